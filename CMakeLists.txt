@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(tp3 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(TP3_BUILD_TESTS "Build the test suite" ON)
+
+# glslang's exported targets name Threads::Threads, so Threads must come first.
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+set(TP3_WARNINGS -Wall -Wextra)
+
+# ---- shaders: one custom command per stage, includes as dependencies ----
+set(TP3_SHADER_DIR ${CMAKE_BINARY_DIR}/shaders)
+file(GLOB TP3_SHADER_INCLUDES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
+file(GLOB TP3_SHADER_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/shaders/*.vert
+  ${CMAKE_SOURCE_DIR}/shaders/*.geom
+  ${CMAKE_SOURCE_DIR}/shaders/*.frag)
+set(TP3_SPIRV)
+foreach(src ${TP3_SHADER_SOURCES})
+  get_filename_component(name ${src} NAME)
+  set(spv ${TP3_SHADER_DIR}/${name}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TP3_SHADER_DIR}
+    COMMAND Vulkan::glslangValidator --target-env vulkan1.3 -I${CMAKE_SOURCE_DIR}/shaders
+            -o ${spv} ${src}
+    DEPENDS ${src} ${TP3_SHADER_INCLUDES}
+    COMMENT "glslang ${name}"
+    VERBATIM)
+  list(APPEND TP3_SPIRV ${spv})
+endforeach()
+add_custom_target(tp3_shaders ALL DEPENDS ${TP3_SPIRV})
+
+# ---- engine ----
+file(GLOB TP3_ENGINE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/engine/*/*.cpp)
+add_library(tp3_engine STATIC ${TP3_ENGINE_SOURCES})
+target_include_directories(tp3_engine PUBLIC ${CMAKE_SOURCE_DIR}/engine)
+target_compile_options(tp3_engine PRIVATE ${TP3_WARNINGS})
+# The programs find their SPIR-V through an absolute build-tree path (overridable with
+# TP3_SHADER_DIR at run time), so nothing depends on the working directory.
+target_compile_definitions(tp3_engine PUBLIC
+  TP3_SHADER_DIR="${TP3_SHADER_DIR}"
+  TP3_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GLM_FORCE_RADIANS)
+target_link_libraries(tp3_engine PUBLIC
+  Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json PkgConfig::SPNG PkgConfig::STB
+  Threads::Threads)
+add_dependencies(tp3_engine tp3_shaders)
+
+# ---- tools ----
+add_executable(tp3-dump tools/tp3_dump.cpp)
+target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
+target_link_libraries(tp3-dump PRIVATE tp3_engine)
+
+if(TP3_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
