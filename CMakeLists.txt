@@ -19,7 +19,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-set(TP3_WARNINGS -Wall -Wextra)
+# Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` (the rest zeroed on purpose),
+# which -Wmissing-field-initializers would flag on every line.
+set(TP3_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 
 # ---- shaders: one custom command per stage, includes as dependencies ----
 set(TP3_SHADER_DIR ${CMAKE_BINARY_DIR}/shaders)

@@ -1,0 +1,40 @@
+// Buffers and images, one allocation each (lavapipe has one memory type and we have few resources).
+#pragma once
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+
+namespace tp3 {
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;  // host-visible buffers stay mapped
+};
+
+struct Image {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    uint32_t mipLevels = 1;
+};
+
+Buffer createBuffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+// A device-local buffer filled through a staging copy.
+Buffer createBufferWithData(Context& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
+void destroyBuffer(Context& ctx, Buffer& b);
+
+Image createImage(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                  VkImageAspectFlags aspect, uint32_t mipLevels = 1);
+void destroyImage(Context& ctx, Image& img);
+
+// A synchronization2 layout transition of the whole image.
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                     VkImageLayout from, VkImageLayout to,
+                     VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
+                     uint32_t mipLevels = 1);
+
+}  // namespace tp3

@@ -1,0 +1,29 @@
+// Every graphics pipeline the program makes goes through createGraphicsPipeline.
+#pragma once
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+
+namespace tp3 {
+
+enum class VertexLayout { Lit, Coloured };  // Lit: pos, normal, uv; Coloured: pos, colour
+
+struct PipelineDesc {
+    VkShaderModule vertex = VK_NULL_HANDLE;
+    VkShaderModule geometry = VK_NULL_HANDLE;  // optional (Lambert)
+    VkShaderModule fragment = VK_NULL_HANDLE;
+    VertexLayout vertexLayout = VertexLayout::Lit;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
+    bool blend = false;       // straight alpha blending
+    bool depthWrite = true;
+    VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+};
+
+// Push constants: view*model and projection, 128 bytes.
+constexpr uint32_t kPushConstantSize = 128;
+
+VkPipelineLayout createScenePipelineLayout(Context& ctx, VkDescriptorSetLayout setLayout);
+VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const PipelineDesc& d);
+
+}  // namespace tp3

@@ -1,0 +1,64 @@
+#include "gpu/targets.h"
+#include <stdexcept>
+#include "gpu/check.h"
+
+namespace tp3 {
+
+OffscreenTarget createOffscreenTarget(Context& ctx, VkExtent2D extent, VkFormat colourFormat) {
+    if (colourFormat != VK_FORMAT_R8G8B8A8_UNORM && colourFormat != VK_FORMAT_R32G32B32A32_SFLOAT)
+        throw std::runtime_error("offscreen target: unsupported colour format");
+    OffscreenTarget t;
+    t.bytesPerPixel = colourFormat == VK_FORMAT_R8G8B8A8_UNORM ? 4 : 16;
+    try {
+        t.colour = createImage(ctx, extent, colourFormat,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT);
+        t.depth = createImage(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                              VK_IMAGE_ASPECT_DEPTH_BIT);
+        t.readback = createBuffer(ctx, VkDeviceSize(extent.width) * extent.height * t.bytesPerPixel,
+                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    } catch (...) {
+        destroyOffscreenTarget(ctx, t);
+        throw;
+    }
+    return t;
+}
+
+void destroyOffscreenTarget(Context& ctx, OffscreenTarget& t) {
+    destroyImage(ctx, t.colour);
+    destroyImage(ctx, t.depth);
+    destroyBuffer(ctx, t.readback);
+}
+
+RenderTarget renderTargetOf(const OffscreenTarget& t) {
+    return {t.colour.image, t.colour.view, t.colour.format,
+            t.depth.image, t.depth.view, t.depth.format, t.colour.extent};
+}
+
+void recordReadback(VkCommandBuffer cmd, const OffscreenTarget& t) {
+    transitionImage(cmd, t.colour.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {t.colour.extent.width, t.colour.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, t.colour.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           t.readback.buffer, 1, &region);
+    VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    b.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    b.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.buffer = t.readback.buffer;
+    b.size = VK_WHOLE_SIZE;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.bufferMemoryBarrierCount = 1;
+    dep.pBufferMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace tp3

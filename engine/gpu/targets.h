@@ -1,0 +1,37 @@
+// What the renderer draws into: a swapchain image or an offscreen image with readback.
+#pragma once
+#include <vector>
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+#include "gpu/memory.h"
+
+namespace tp3 {
+
+// The renderer's view of a target; it leaves the colour image in COLOR_ATTACHMENT_OPTIMAL.
+struct RenderTarget {
+    VkImage colour = VK_NULL_HANDLE;
+    VkImageView colourView = VK_NULL_HANDLE;
+    VkFormat colourFormat = VK_FORMAT_UNDEFINED;
+    VkImage depth = VK_NULL_HANDLE;
+    VkImageView depthView = VK_NULL_HANDLE;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+};
+
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+struct OffscreenTarget {
+    Image colour;
+    Image depth;
+    Buffer readback;  // host-visible, tightly packed rows
+    uint32_t bytesPerPixel = 4;
+};
+
+// colourFormat: VK_FORMAT_R8G8B8A8_UNORM (PNG) or VK_FORMAT_R32G32B32A32_SFLOAT (exact values).
+OffscreenTarget createOffscreenTarget(Context& ctx, VkExtent2D extent, VkFormat colourFormat);
+void destroyOffscreenTarget(Context& ctx, OffscreenTarget& t);
+RenderTarget renderTargetOf(const OffscreenTarget& t);
+// After the frame: copy the colour image into the readback buffer, visible to the host.
+void recordReadback(VkCommandBuffer cmd, const OffscreenTarget& t);
+
+}  // namespace tp3

@@ -1,0 +1,64 @@
+#include "render/headless.h"
+#include <cstring>
+#include <stdexcept>
+
+namespace tp3 {
+namespace {
+
+void ensureTarget(Headless& h, const State& s) {
+    const VkExtent2D want{uint32_t(s.width), uint32_t(s.height)};
+    if (h.target.colour.image && h.target.colour.extent.width == want.width &&
+        h.target.colour.extent.height == want.height)
+        return;
+    destroyOffscreenTarget(h.ctx, h.target);
+    h.target = createOffscreenTarget(h.ctx, want, h.format);
+}
+
+const void* render(Headless& h, const State& s) {
+    if (s.width <= 0 || s.height <= 0) throw std::runtime_error("frame size must be positive");
+    ensureTarget(h, s);
+    submitOnce(h.ctx, [&](VkCommandBuffer cmd) {
+        recordFrame(h.renderer, cmd, s, renderTargetOf(h.target), 0);
+        recordReadback(cmd, h.target);
+    });
+    return h.target.readback.mapped;
+}
+
+}  // namespace
+
+void createHeadless(Headless& h, const ContextOptions& options, VkFormat format) {
+    h.format = format;
+    createContext(h.ctx, options);
+    try {
+        createRenderer(h.renderer, h.ctx, format, 1);
+    } catch (...) {
+        destroyContext(h.ctx);
+        throw;
+    }
+}
+
+void destroyHeadless(Headless& h) {
+    if (!h.ctx.device) return;
+    destroyOffscreenTarget(h.ctx, h.target);
+    destroyRenderer(h.renderer);
+    destroyContext(h.ctx);
+}
+
+FrameRGBA8 renderFrame(Headless& h, const State& s) {
+    if (h.format != VK_FORMAT_R8G8B8A8_UNORM) throw std::logic_error("renderFrame needs an RGBA8 target");
+    const void* data = render(h, s);
+    FrameRGBA8 f{s.width, s.height, std::vector<uint8_t>(size_t(s.width) * s.height * 4)};
+    std::memcpy(f.rgba.data(), data, f.rgba.size());
+    return f;
+}
+
+FrameRGBA32F renderFrameFloat(Headless& h, const State& s) {
+    if (h.format != VK_FORMAT_R32G32B32A32_SFLOAT)
+        throw std::logic_error("renderFrameFloat needs an RGBA32F target");
+    const void* data = render(h, s);
+    FrameRGBA32F f{s.width, s.height, std::vector<float>(size_t(s.width) * s.height * 4)};
+    std::memcpy(f.rgba.data(), data, f.rgba.size() * sizeof(float));
+    return f;
+}
+
+}  // namespace tp3

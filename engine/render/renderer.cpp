@@ -1,0 +1,291 @@
+#include "render/renderer.h"
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include "gpu/check.h"
+#include "gpu/descriptors.h"
+#include "gpu/pipelines.h"
+#include "gpu/shaders.h"
+#include "render/frame_data.h"
+#include "render/overlays.h"
+#include "scene/camera.h"
+#include "scene/shapes.h"
+
+namespace tp3 {
+namespace {
+
+VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * a; }
+
+template <class V>
+GpuMesh uploadMesh(Context& ctx, const std::vector<V>& vertices, const std::vector<uint32_t>* indices) {
+    GpuMesh m;
+    m.vertices = createBufferWithData(ctx, vertices.data(), vertices.size() * sizeof(V),
+                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    if (indices) {
+        m.indices = createBufferWithData(ctx, indices->data(), indices->size() * sizeof(uint32_t),
+                                         VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        m.count = uint32_t(indices->size());
+    } else {
+        m.count = uint32_t(vertices.size());
+    }
+    return m;
+}
+
+void destroyMesh(Context& ctx, GpuMesh& m) {
+    destroyBuffer(ctx, m.vertices);
+    destroyBuffer(ctx, m.indices);
+    m.count = 0;
+}
+
+Image createWhiteTexture(Context& ctx) {
+    Image img = createImage(ctx, {1, 1}, VK_FORMAT_R8G8B8A8_UNORM,
+                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                            VK_IMAGE_ASPECT_COLOR_BIT);
+    const uint8_t white[4] = {255, 255, 255, 255};
+    Buffer staging = createBuffer(ctx, 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    std::memcpy(staging.mapped, white, 4);
+    submitOnce(ctx, [&](VkCommandBuffer cmd) {
+        transitionImage(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {1, 1, 1};
+        vkCmdCopyBufferToImage(cmd, staging.buffer, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               1, &region);
+        transitionImage(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    destroyBuffer(ctx, staging);
+    return img;
+}
+
+VkSampler createSampler(Context& ctx) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = VK_FILTER_LINEAR;
+    info.minFilter = VK_FILTER_LINEAR;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.maxLod = VK_LOD_CLAMP_NONE;
+    VkSampler s;
+    VK_CHECK(vkCreateSampler(ctx.device, &info, nullptr, &s));
+    return s;
+}
+
+void createSlots(Renderer& r, uint32_t count) {
+    Context& ctx = *r.ctx;
+    const VkDeviceSize align = ctx.properties.limits.minUniformBufferOffsetAlignment;
+    const VkDeviceSize sizes[4] = {sizeof(LightSourceStd140), sizeof(MaterialStd140),
+                                   sizeof(LightModelStd140), sizeof(VarsUnifStd140)};
+    VkDeviceSize offset = 0;
+    for (int i = 0; i < 4; ++i) {
+        r.blockOffsets[i] = offset;
+        r.blockSizes[i] = sizes[i];
+        offset = alignUp(offset + sizes[i], align);
+    }
+    for (uint32_t i = 0; i < count; ++i) {
+        FrameSlot slot;
+        slot.uniforms = createBuffer(ctx, offset, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+        slot.set = allocateSceneSet(ctx, r.pool, r.setLayout);
+        SceneBindings b{slot.uniforms.buffer, {}, {}, r.whiteTexture.view, r.sampler};
+        for (int k = 0; k < 4; ++k) {
+            b.offsets[k] = r.blockOffsets[k];
+            b.sizes[k] = r.blockSizes[k];
+        }
+        writeSceneSet(ctx, slot.set, b);
+        r.slots.push_back(slot);
+    }
+}
+
+void writeUniforms(Renderer& r, const FrameSlot& slot, const UniformBlocks& u) {
+    auto* base = static_cast<uint8_t*>(slot.uniforms.mapped);
+    std::memcpy(base + r.blockOffsets[0], &u.lightSource, sizeof u.lightSource);
+    std::memcpy(base + r.blockOffsets[1], &u.frontMaterial, sizeof u.frontMaterial);
+    std::memcpy(base + r.blockOffsets[2], &u.lightModel, sizeof u.lightModel);
+    std::memcpy(base + r.blockOffsets[3], &u.varsUnif, sizeof u.varsUnif);
+}
+
+VkPipeline modelPipeline(Renderer& r, PipelineKey key) {
+    auto it = r.modelPipelines.find(key);
+    if (it != r.modelPipelines.end()) return it->second;
+    PipelineDesc d;
+    d.vertex = r.modelVert;
+    d.geometry = key.lambert ? r.modelGeom : VK_NULL_HANDLE;
+    d.fragment = r.modelFrag;
+    d.polygonMode = key.wireframe && r.ctx->features.fillModeNonSolid ? VK_POLYGON_MODE_LINE
+                                                                       : VK_POLYGON_MODE_FILL;
+    d.colourFormat = r.colourFormat;
+    d.depthFormat = kDepthFormat;
+    VkPipeline p = createGraphicsPipeline(*r.ctx, r.layout, d);
+    r.modelPipelines[key] = p;
+    return p;
+}
+
+const GpuMesh& modelMesh(Renderer& r, const State& s) {
+    // The cube's coordinates depend on the texture (die atlas or 0..3); other models ignore it.
+    const int tex = (s.model == Cube || s.model == SecondCube) ? s.varsUnif.texnumero : 0;
+    auto key = std::make_tuple(s.model, s.tessellation, tex);
+    auto it = r.meshes.find(key);
+    if (it != r.meshes.end()) return it->second;
+    Mesh mesh = makeModelMesh(s.model, s.tessellation, tex);
+    return r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
+}
+
+void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push) {
+    vkCmdPushConstants(cmd, layout,
+                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
+                           VK_SHADER_STAGE_FRAGMENT_BIT,
+                       0, sizeof push, &push);
+    VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &zero);
+    if (m.indices.buffer) {
+        vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, 0);
+    } else {
+        vkCmdDraw(cmd, m.count, 1, 0, 0);
+    }
+}
+
+void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t) {
+    transitionImage(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    const VkPipelineStageFlags2 depthStages =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    transitionImage(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+
+    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    colour.imageView = t.colourView;
+    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colour.clearValue.color = {{s.background.r, s.background.g, s.background.b, s.background.a}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = t.depthView;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, t.extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &colour;
+    info.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+
+    // Negative height: NDC y = +1 at the top row, as in OpenGL, so CCW stays front-facing.
+    VkViewport viewport{0, float(t.extent.height), float(t.extent.width),
+                        -float(t.extent.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, t.extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+// The marker line as a degenerate matrix mapping (1,0,0) to the spot direction at the light.
+glm::mat4 markerLineMatrix(const State& s) {
+    glm::mat4 m(0.0f);
+    m[0] = glm::vec4(s.LightSource.spotDirection, 0.0f);
+    m[3] = glm::vec4(glm::vec3(s.LightSource.position) / s.LightSource.position.w, 1.0f);
+    return m;
+}
+
+}  // namespace
+
+void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight) {
+    r.ctx = &ctx;
+    r.colourFormat = colourFormat;
+    try {
+        r.setLayout = createSceneSetLayout(ctx);
+        r.layout = createScenePipelineLayout(ctx, r.setLayout);
+        r.pool = createScenePool(ctx, framesInFlight);
+        r.modelVert = loadShaderModule(ctx, "model.vert");
+        r.modelGeom = loadShaderModule(ctx, "model.geom");
+        r.modelFrag = loadShaderModule(ctx, "model.frag");
+        r.lineVert = loadShaderModule(ctx, "line.vert");
+        r.lineFrag = loadShaderModule(ctx, "line.frag");
+        PipelineDesc d;
+        d.vertex = r.lineVert;
+        d.fragment = r.lineFrag;
+        d.vertexLayout = VertexLayout::Coloured;
+        d.colourFormat = colourFormat;
+        d.depthFormat = kDepthFormat;
+        d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+        r.linePipeline = createGraphicsPipeline(ctx, r.layout, d);
+        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        r.markerPipeline = createGraphicsPipeline(ctx, r.layout, d);
+        r.whiteTexture = createWhiteTexture(ctx);
+        r.sampler = createSampler(ctx);
+        createSlots(r, framesInFlight);
+        r.axes = uploadMesh(ctx, makeAxes(1.0f), nullptr);
+        r.markerSphere = uploadMesh(ctx, makeMarkerSphere(0.5f, {1.0f, 1.0f, 0.6f}), nullptr);
+        const glm::vec3 yellow(1, 1, 0);
+        r.markerLine = uploadMesh(
+            ctx, std::vector<ColouredVertex>{{{0, 0, 0}, yellow}, {{1, 0, 0}, yellow}}, nullptr);
+    } catch (...) {
+        destroyRenderer(r);
+        throw;
+    }
+}
+
+void destroyRenderer(Renderer& r) {
+    if (!r.ctx) return;
+    Context& ctx = *r.ctx;
+    VkDevice dev = ctx.device;
+    vkDeviceWaitIdle(dev);
+    for (auto& [key, mesh] : r.meshes) destroyMesh(ctx, mesh);
+    destroyMesh(ctx, r.axes);
+    destroyMesh(ctx, r.markerSphere);
+    destroyMesh(ctx, r.markerLine);
+    for (auto& slot : r.slots) destroyBuffer(ctx, slot.uniforms);
+    if (r.sampler) vkDestroySampler(dev, r.sampler, nullptr);
+    destroyImage(ctx, r.whiteTexture);
+    for (auto& [key, p] : r.modelPipelines) vkDestroyPipeline(dev, p, nullptr);
+    if (r.linePipeline) vkDestroyPipeline(dev, r.linePipeline, nullptr);
+    if (r.markerPipeline) vkDestroyPipeline(dev, r.markerPipeline, nullptr);
+    for (VkShaderModule m : {r.modelVert, r.modelGeom, r.modelFrag, r.lineVert, r.lineFrag})
+        if (m) vkDestroyShaderModule(dev, m, nullptr);
+    if (r.pool) vkDestroyDescriptorPool(dev, r.pool, nullptr);
+    if (r.layout) vkDestroyPipelineLayout(dev, r.layout, nullptr);
+    if (r.setLayout) vkDestroyDescriptorSetLayout(dev, r.setLayout, nullptr);
+    r = Renderer{};
+}
+
+void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderTarget& target,
+                 uint32_t slotIndex) {
+    const FrameSlot& slot = r.slots.at(slotIndex);
+    const FrameMatrices m = computeMatrices(s);
+    writeUniforms(r, slot, packUniforms(s, m));
+    const GpuMesh& mesh = modelMesh(r, s);
+    VkPipeline model = modelPipeline(
+        r, {s.varsUnif.typeIllumination == Lambert, s.wireframe});
+
+    beginRendering(cmd, s, target);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
+                            nullptr);
+    if (s.showAxes) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.linePipeline);
+        glm::mat4 axes = m.view * glm::scale(rotationMatrix(s), glm::vec3(s.axesLength));
+        bindAndDraw(cmd, r.layout, r.axes, {axes, m.projection});
+    }
+    if (s.showLightMarker) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.linePipeline);
+        bindAndDraw(cmd, r.layout, r.markerLine, {m.view * markerLineMatrix(s), m.projection});
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.markerPipeline);
+        glm::mat4 at = glm::translate(glm::mat4(1.0f), glm::vec3(s.LightSource.position) /
+                                                           s.LightSource.position.w);
+        bindAndDraw(cmd, r.layout, r.markerSphere, {m.view * at, m.projection});
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, model);
+    bindAndDraw(cmd, r.layout, mesh, {m.view * m.model, m.projection});
+    vkCmdEndRendering(cmd);
+}
+
+}  // namespace tp3

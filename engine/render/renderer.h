@@ -1,0 +1,60 @@
+// The frame: a function of (State, RenderTarget). It does not know whether the target is a
+// window or memory.
+#pragma once
+#include <map>
+#include <tuple>
+#include <vector>
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+#include "gpu/memory.h"
+#include "gpu/targets.h"
+#include "scene/state.h"
+
+namespace tp3 {
+
+struct GpuMesh {
+    Buffer vertices;
+    Buffer indices;     // empty for non-indexed overlays
+    uint32_t count = 0;  // indices, or vertices when not indexed
+};
+
+// What decides the model's pipeline.
+struct PipelineKey {
+    bool lambert = false;  // geometry-shader pipeline
+    bool wireframe = false;
+    auto operator<=>(const PipelineKey&) const = default;
+};
+
+// Per frame in flight: its own uniform memory and descriptor set.
+struct FrameSlot {
+    Buffer uniforms;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
+struct Renderer {
+    Context* ctx = nullptr;
+    VkFormat colourFormat = VK_FORMAT_UNDEFINED;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkShaderModule modelVert = VK_NULL_HANDLE, modelGeom = VK_NULL_HANDLE,
+                   modelFrag = VK_NULL_HANDLE, lineVert = VK_NULL_HANDLE, lineFrag = VK_NULL_HANDLE;
+    std::map<PipelineKey, VkPipeline> modelPipelines;  // created on first use
+    VkPipeline linePipeline = VK_NULL_HANDLE;    // axes, marker line
+    VkPipeline markerPipeline = VK_NULL_HANDLE;  // marker sphere (unlit triangles)
+    std::vector<FrameSlot> slots;
+    VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
+    Image whiteTexture;  // binding 4 until a texture is chosen
+    VkSampler sampler = VK_NULL_HANDLE;
+    std::map<std::tuple<int, int, int>, GpuMesh> meshes;  // (model, tessellation, texnumero)
+    GpuMesh axes, markerSphere, markerLine;
+};
+
+void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight);
+void destroyRenderer(Renderer& r);
+// Writes the slot's uniforms (the slot must not be in flight) and records the frame.
+// The colour image ends in COLOR_ATTACHMENT_OPTIMAL.
+void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderTarget& target,
+                 uint32_t slot);
+
+}  // namespace tp3

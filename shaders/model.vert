@@ -1,0 +1,24 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inTexCoord;
+
+layout(location = 0) out vec3 eyePosition;
+layout(location = 1) out vec3 eyeNormal;
+layout(location = 2) out vec2 texCoord;
+layout(location = 3) out vec4 gouraudColour;
+
+void main() {
+    vec4 P = draw.matrVisuModel * vec4(inPosition, 1.0);
+    mat3 matrNormale = transpose(inverse(mat3(draw.matrVisuModel)));
+    vec3 N = normalize(matrNormale * inNormal);
+    eyePosition = P.xyz;
+    eyeNormal = N;
+    texCoord = inTexCoord;
+    // Gouraud (E2) lights here, spot included; the other models light per fragment.
+    gouraudColour = illuminationModel() == 1 ? surfaceColour(P.xyz, N) : vec4(0.0);
+    gl_Position = draw.matrProj * P;
+}

@@ -1,0 +1,177 @@
+// tp3-dump: renders a frame of the TP3 scene with no display and writes a PNG.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include "gpu/check.h"
+#include "render/headless.h"
+#include "scene/controls.h"
+#include "scene/image_io.h"
+#include "scene/state_json.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: tp3-dump [--out FILE.png] [--size WxH] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
+    "                [--state FILE.json] [--state-out FILE.json] [--frames N] [--validate]\n"
+    "                [--device INDEX|NAME] [--list-devices] [--help]\n";
+
+const char* kHelp =
+    "Renders the INF2705 TP3 scene offscreen (no window, no display) and writes a PNG.\n\n"
+    "  --out FILE.png        where to write the frame (default tp3-dump.png)\n"
+    "  --size WxH            frame size in pixels (default 900x600, or the state file's)\n"
+    "  --keys \"...\"          inputs applied in order through the controls table; keys as in\n"
+    "                        the window (i r s a z ... SPACE ESC LEFT), drags LMB:dx,dy\n"
+    "                        MMB:dx,dy RMB:dx,dy and the wheel WHEEL:n\n"
+    "  --state FILE.json     start from this state (as written by --state-out)\n"
+    "  --state-out FILE.json write the resolved state, with its derived matrices\n"
+    "  --frames N            render N frames with the animation advancing; write the last\n"
+    "  --validate            Khronos validation layer on; exit 3 if it reported anything\n"
+    "                        (also TP3_VALIDATE=1)\n"
+    "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
+    "  --list-devices        list the Vulkan devices and exit\n"
+    "  --help                this text, then the key table\n\n"
+    "Exit status: 0 done, 1 rendering failed, 2 bad usage or input, 3 validation messages.\n";
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct Options {
+    std::string out = "tp3-dump.png";
+    std::optional<std::pair<int, int>> size;
+    std::string keys;
+    std::string stateIn, stateOut;
+    int frames = 1;
+    bool validate = false;
+    std::string device;
+    bool listDevices = false;
+};
+
+std::pair<int, int> parseSize(const std::string& v) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+        throw UsageError("--size: expected WxH, e.g. 900x600, got '" + v + "'");
+    if (w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw UsageError("--size: each side must be in 1..16384, got '" + v + "'");
+    return {w, h};
+}
+
+int parseFrames(const std::string& v) {
+    char* end = nullptr;
+    long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || n < 1 || n > 1000000)
+        throw UsageError("--frames: expected a count in 1..1000000, got '" + v + "'");
+    return int(n);
+}
+
+Options parseOptions(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw UsageError(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::printf("%s\n%s\nKeys and mouse:\n%s", kUsage, kHelp, tp3::controlsHelp().c_str());
+            std::exit(0);
+        } else if (a == "--out") o.out = value();
+        else if (a == "--size") o.size = parseSize(value());
+        else if (a == "--keys") o.keys += " " + value();
+        else if (a == "--state") o.stateIn = value();
+        else if (a == "--state-out") o.stateOut = value();
+        else if (a == "--frames") o.frames = parseFrames(value());
+        else if (a == "--validate") o.validate = true;
+        else if (a == "--device") o.device = value();
+        else if (a == "--list-devices") o.listDevices = true;
+        else throw UsageError("unknown option '" + a + "'");
+    }
+    return o;
+}
+
+// Everything the frame depends on, resolved before any Vulkan object exists.
+tp3::State resolveState(const Options& o) {
+    tp3::State s;
+    if (!o.stateIn.empty()) s = tp3::loadStateFile(o.stateIn);
+    if (o.size) {
+        s.width = o.size->first;
+        s.height = o.size->second;
+    }
+    for (const std::string& token : tp3::splitInputs(o.keys)) {
+        tp3::InputResult r = tp3::applyInput(s, token);
+        s = r.state;
+        std::printf("%s\n", r.message.c_str());
+        if (r.quit) break;
+    }
+    return s;
+}
+
+int run(const Options& o) {
+    if (o.listDevices) {
+        for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
+        return 0;
+    }
+    tp3::State s = resolveState(o);
+    tp3::ContextOptions co;
+    co.validate = o.validate;
+    co.device = o.device;
+    co = tp3::contextOptionsFromEnvironment(co);
+
+    tp3::Headless h;
+    tp3::createHeadless(h, co);
+    std::shared_ptr<tp3::ValidationLog> log = h.ctx.log;
+    const auto start = std::chrono::steady_clock::now();
+    tp3::FrameRGBA8 frame;
+    try {
+        if (uint32_t(s.width) > h.ctx.properties.limits.maxImageDimension2D ||
+            uint32_t(s.height) > h.ctx.properties.limits.maxImageDimension2D)
+            throw UsageError("--size: the device allows at most " +
+                             std::to_string(h.ctx.properties.limits.maxImageDimension2D) +
+                             " pixels a side");
+        for (int i = 0; i < o.frames; ++i) {
+            if (i > 0) s = tp3::advanceAnimation(s);
+            frame = tp3::renderFrame(h, s);
+        }
+    } catch (...) {
+        tp3::destroyHeadless(h);
+        throw;
+    }
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("device: %s\n", h.ctx.properties.deviceName);
+    tp3::destroyHeadless(h);
+
+    tp3::writePng(o.out, frame.width, frame.height, frame.rgba);
+    if (!o.stateOut.empty()) tp3::saveStateFile(o.stateOut, s);
+    std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms)\n", o.out.c_str(), frame.width,
+                frame.height, o.frames, o.frames > 1 ? "s" : "", ms);
+    if (co.validate && (log->warnings > 0 || log->errors > 0)) {
+        std::fprintf(stderr, "tp3-dump: the validation layer reported %d error(s) and %d warning(s)\n",
+                     log->errors.load(), log->warnings.load());
+        return 3;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(parseOptions(argc, argv));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
+    } catch (const tp3::InputError& e) {
+        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
+    } catch (const tp3::StateError& e) {
+        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "tp3-dump: %s\n", e.what());
+        return 1;
+    }
+    return 2;
+}
