@@ -23,16 +23,19 @@ target_link_libraries(tp3_render_tests PRIVATE tp3_engine GTest::gtest_main)
 gtest_discover_tests(tp3_render_tests
   PROPERTIES LABELS render ENVIRONMENT "${TP3_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
-# The command-line contract of tp3-dump: misuse exits 2 with a usage line.
-add_test(NAME dump_default_frame
-  COMMAND tp3-dump --validate --out ${CMAKE_CURRENT_BINARY_DIR}/default.png)
-add_test(NAME dump_unknown_key COMMAND tp3-dump --keys "Z9" --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
-add_test(NAME dump_bad_size COMMAND tp3-dump --size 0x0 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
-add_test(NAME dump_unknown_option COMMAND tp3-dump --frobnicate)
-add_test(NAME dump_broken_state
-  COMMAND tp3-dump --state ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_state.json
-          --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
-set_tests_properties(dump_unknown_key dump_bad_size dump_unknown_option dump_broken_state
-  PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "usage: tp3-dump")
-set_tests_properties(dump_default_frame dump_unknown_key dump_bad_size dump_unknown_option
-  dump_broken_state PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+# The command-line contract of tp3-dump: misuse exits 2 with a message and the usage line.
+function(tp3_cli_test name expect pattern)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXPECT=${expect}
+           "-DPATTERN=${pattern}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+endfunction()
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+tp3_cli_test(dump_default_frame 0 "wrote .*900x600" $<TARGET_FILE:tp3-dump> --validate --out ${out}/default.png --state-out ${out}/default.json)
+tp3_cli_test(dump_unknown_key 2 "Z9.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --keys "i Z9" --out ${out}/x.png)
+tp3_cli_test(dump_bad_size 2 "--size.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --size 0x0 --out ${out}/x.png)
+tp3_cli_test(dump_bad_size_text 2 "--size.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --size big --out ${out}/x.png)
+tp3_cli_test(dump_unknown_option 2 "--frobnicate.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --frobnicate)
+tp3_cli_test(dump_missing_value 2 "--out needs a value.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out)
+tp3_cli_test(dump_broken_state 2 "broken_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_state.json --out ${out}/x.png)
+tp3_cli_test(dump_missing_state 2 "no_such_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${out}/no_such_state.json --out ${out}/x.png)
+tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
