@@ -68,6 +68,9 @@ add_executable(tp3-dump tools/tp3_dump.cpp)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-dump PRIVATE tp3_engine)
 
+include(cmake/textures.cmake)
+include(cmake/window.cmake)
+
 if(TP3_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

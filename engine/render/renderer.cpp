@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 #include <cstring>
+#include <stdexcept>
 #include <glm/gtc/matrix_transform.hpp>
 #include "gpu/check.h"
 #include "gpu/descriptors.h"
@@ -199,6 +200,94 @@ glm::mat4 markerLineMatrix(const State& s) {
 
 }  // namespace
 
+const std::vector<std::string>& shaderStageNames() {
+    static const std::vector<std::string> names{"model.vert", "model.geom", "model.frag",
+                                                "line.vert", "line.frag"};
+    return names;
+}
+
+namespace {
+
+struct ShaderModules {
+    VkShaderModule modelVert = VK_NULL_HANDLE, modelGeom = VK_NULL_HANDLE,
+                   modelFrag = VK_NULL_HANDLE, lineVert = VK_NULL_HANDLE, lineFrag = VK_NULL_HANDLE;
+    VkPipeline linePipeline = VK_NULL_HANDLE, markerPipeline = VK_NULL_HANDLE;
+};
+
+void destroyModules(Context& ctx, ShaderModules& m) {
+    for (VkPipeline p : {m.linePipeline, m.markerPipeline})
+        if (p) vkDestroyPipeline(ctx.device, p, nullptr);
+    for (VkShaderModule s : {m.modelVert, m.modelGeom, m.modelFrag, m.lineVert, m.lineFrag})
+        if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
+    m = ShaderModules{};
+}
+
+// Modules plus the overlay pipelines (the model pipelines are made on first use).
+ShaderModules buildShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
+    Context& ctx = *r.ctx;
+    ShaderModules m;
+    try {
+        m.modelVert = createShaderModule(ctx, spirv.at(0));
+        m.modelGeom = createShaderModule(ctx, spirv.at(1));
+        m.modelFrag = createShaderModule(ctx, spirv.at(2));
+        m.lineVert = createShaderModule(ctx, spirv.at(3));
+        m.lineFrag = createShaderModule(ctx, spirv.at(4));
+        PipelineDesc d;
+        d.vertex = m.lineVert;
+        d.fragment = m.lineFrag;
+        d.vertexLayout = VertexLayout::Coloured;
+        d.colourFormat = r.colourFormat;
+        d.depthFormat = kDepthFormat;
+        d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+        m.linePipeline = createGraphicsPipeline(ctx, r.layout, d);
+        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        m.markerPipeline = createGraphicsPipeline(ctx, r.layout, d);
+    } catch (...) {
+        destroyModules(ctx, m);
+        throw;
+    }
+    return m;
+}
+
+ShaderModules currentShaders(const Renderer& r) {
+    return {r.modelVert, r.modelGeom, r.modelFrag, r.lineVert, r.lineFrag, r.linePipeline,
+            r.markerPipeline};
+}
+
+void installShaders(Renderer& r, const ShaderModules& m) {
+    r.modelVert = m.modelVert;
+    r.modelGeom = m.modelGeom;
+    r.modelFrag = m.modelFrag;
+    r.lineVert = m.lineVert;
+    r.lineFrag = m.lineFrag;
+    r.linePipeline = m.linePipeline;
+    r.markerPipeline = m.markerPipeline;
+}
+
+}  // namespace
+
+void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
+    if (spirv.size() != shaderStageNames().size())
+        throw std::invalid_argument("replaceShaders: one SPIR-V blob per stage is needed");
+    ShaderModules fresh = buildShaders(r, spirv);
+    // Model pipelines are built on first use; check the new stages link before swapping.
+    std::map<PipelineKey, VkPipeline> oldPipelines;
+    oldPipelines.swap(r.modelPipelines);
+    ShaderModules old = currentShaders(r);
+    installShaders(r, fresh);
+    try {
+        for (auto& [key, p] : oldPipelines) modelPipeline(r, key);
+    } catch (...) {
+        for (auto& [key, p] : r.modelPipelines) vkDestroyPipeline(r.ctx->device, p, nullptr);
+        r.modelPipelines.swap(oldPipelines);
+        installShaders(r, old);
+        destroyModules(*r.ctx, fresh);
+        throw;
+    }
+    for (auto& [key, p] : oldPipelines) vkDestroyPipeline(r.ctx->device, p, nullptr);
+    destroyModules(*r.ctx, old);
+}
+
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight) {
     r.ctx = &ctx;
     r.colourFormat = colourFormat;
@@ -206,21 +295,10 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         r.setLayout = createSceneSetLayout(ctx);
         r.layout = createScenePipelineLayout(ctx, r.setLayout);
         r.pool = createScenePool(ctx, framesInFlight);
-        r.modelVert = loadShaderModule(ctx, "model.vert");
-        r.modelGeom = loadShaderModule(ctx, "model.geom");
-        r.modelFrag = loadShaderModule(ctx, "model.frag");
-        r.lineVert = loadShaderModule(ctx, "line.vert");
-        r.lineFrag = loadShaderModule(ctx, "line.frag");
-        PipelineDesc d;
-        d.vertex = r.lineVert;
-        d.fragment = r.lineFrag;
-        d.vertexLayout = VertexLayout::Coloured;
-        d.colourFormat = colourFormat;
-        d.depthFormat = kDepthFormat;
-        d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
-        r.linePipeline = createGraphicsPipeline(ctx, r.layout, d);
-        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-        r.markerPipeline = createGraphicsPipeline(ctx, r.layout, d);
+        std::vector<std::vector<uint32_t>> spirv;
+        for (const std::string& name : shaderStageNames())
+            spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
+        installShaders(r, buildShaders(r, spirv));
         r.whiteTexture = createWhiteTexture(ctx);
         r.sampler = createSampler(ctx);
         createSlots(r, framesInFlight);
@@ -248,10 +326,8 @@ void destroyRenderer(Renderer& r) {
     if (r.sampler) vkDestroySampler(dev, r.sampler, nullptr);
     destroyImage(ctx, r.whiteTexture);
     for (auto& [key, p] : r.modelPipelines) vkDestroyPipeline(dev, p, nullptr);
-    if (r.linePipeline) vkDestroyPipeline(dev, r.linePipeline, nullptr);
-    if (r.markerPipeline) vkDestroyPipeline(dev, r.markerPipeline, nullptr);
-    for (VkShaderModule m : {r.modelVert, r.modelGeom, r.modelFrag, r.lineVert, r.lineFrag})
-        if (m) vkDestroyShaderModule(dev, m, nullptr);
+    ShaderModules shaders = currentShaders(r);
+    destroyModules(ctx, shaders);
     if (r.pool) vkDestroyDescriptorPool(dev, r.pool, nullptr);
     if (r.layout) vkDestroyPipelineLayout(dev, r.layout, nullptr);
     if (r.setLayout) vkDestroyDescriptorSetLayout(dev, r.setLayout, nullptr);

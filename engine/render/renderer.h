@@ -2,6 +2,7 @@
 // window or memory.
 #pragma once
 #include <map>
+#include <string>
 #include <tuple>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -51,6 +52,13 @@ struct Renderer {
 };
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight);
+// The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
+// "line.vert", "line.frag").
+const std::vector<std::string>& shaderStageNames();
+// Live reload (key v): new SPIR-V for every stage of shaderStageNames(), in that order. The
+// device must be idle. Builds everything first and swaps only if all of it succeeded, so a
+// failure leaves the previous shaders and pipelines in use; throws with the reason.
+void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv);
 void destroyRenderer(Renderer& r);
 // Writes the slot's uniforms (the slot must not be in flight) and records the frame.
 // The colour image ends in COLOR_ATTACHMENT_OPTIMAL.

@@ -1,0 +1,1 @@
+# The texture maker tool (tools/) and anything textures need at build time.
