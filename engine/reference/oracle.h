@@ -15,13 +15,34 @@ struct OracleImage {
     std::vector<glm::dvec4> color;  // row 0 is the top row, RGBA in [0,1]
     std::vector<uint8_t> covered;   // 1 where a triangle of the mesh is the front-most surface
     std::vector<uint8_t> edge;      // 1 where coverage or the front-most surface changes within one pixel
+
+    // Diagnostics, same layout (index y * width + x). Meaningful only where covered is 1.
+    std::vector<int32_t> triangle;     // front-most mesh triangle (index into indices / 3), -1 if none
+    std::vector<double> depth;         // window depth in [0,1] (1 where nothing was drawn)
+    std::vector<glm::dvec3> position;  // eye-space position, perspective-correctly interpolated
+    std::vector<glm::dvec3> normal;    // eye-space unit normal used for lighting (Gouraud: the
+                                       // renormalised interpolated vertex normal, for information)
+    std::vector<uint16_t> fragments;   // fragments generated before the depth test (all triangles)
 };
 
 // Renders the State's model (background + mesh only: no axes, no light marker).
+// Edge mask rule (a pixel is an edge if any holds):
+//  1. one of its 8 neighbours differs in coverage;
+//  2. it and a covered 8-neighbour show different triangles that share no vertex position
+//     (an occlusion boundary: the surfaces are not connected there), or that do share one but
+//     whose depths differ by more than 4x the sum of both triangles' per-pixel depth slopes;
+//  3. its sample lies within 1/128 pixel of an edge of its own front-most triangle (float
+//     rounding on the GPU may give the sample to the neighbouring triangle);
+//  4. another triangle not connected to the front-most one covers the sample at a depth within
+//     1e-6 of it (a depth-test tie the GPU may resolve the other way).
 OracleImage renderOracle(const State& s, const Mesh& mesh);
 
-// The lit colour of one surface point, in eye space (exposed for unit tests).
-// pos: eye-space position; n: eye-space unit normal.
+// The lit colour of one surface point, in eye space (exposed for unit tests); clamped to [0,1].
+// pos: eye-space position; n: eye-space unit normal. Ignores afficheNormales.
 glm::dvec4 oracleLight(const State& s, const glm::dvec3& pos, const glm::dvec3& n);
+
+// The spot factor for the cosine of the angle between the spot axis and the direction from
+// the light to the point (1 for a point light, spotCutoff >= 180).
+double oracleSpotFactor(const State& s, double cosGamma);
 
 }  // namespace tp3
