@@ -39,3 +39,6 @@ tp3_cli_test(dump_missing_value 2 "--out needs a value.*usage: tp3-dump" $<TARGE
 tp3_cli_test(dump_broken_state 2 "broken_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_state.json --out ${out}/x.png)
 tp3_cli_test(dump_missing_state 2 "no_such_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${out}/no_such_state.json --out ${out}/x.png)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
+add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
+         -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)
+set_tests_properties(dump_state_roundtrip PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")

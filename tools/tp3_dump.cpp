@@ -146,10 +146,13 @@ int run(const Options& o) {
     std::printf("device: %s\n", h.ctx.properties.deviceName);
     tp3::destroyHeadless(h);
 
+    const auto pngStart = std::chrono::steady_clock::now();
     tp3::writePng(o.out, frame.width, frame.height, frame.rgba);
+    const double pngMs = std::chrono::duration<double, std::milli>(
+                             std::chrono::steady_clock::now() - pngStart).count();
     if (!o.stateOut.empty()) tp3::saveStateFile(o.stateOut, s);
-    std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms)\n", o.out.c_str(), frame.width,
-                frame.height, o.frames, o.frames > 1 ? "s" : "", ms);
+    std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms, PNG in %.1f ms)\n", o.out.c_str(),
+                frame.width, frame.height, o.frames, o.frames > 1 ? "s" : "", ms, pngMs);
     if (co.validate && (log->warnings > 0 || log->errors > 0)) {
         std::fprintf(stderr, "tp3-dump: the validation layer reported %d error(s) and %d warning(s)\n",
                      log->errors.load(), log->warnings.load());

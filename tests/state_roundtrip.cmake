@@ -1,0 +1,23 @@
+# A frame is reproducible from its state file: render with keys and write the state, render
+# again from the state alone, and the two PNGs must be byte-identical.
+set(a ${OUT}/roundtrip_a.png)
+set(b ${OUT}/roundtrip_b.png)
+set(json ${OUT}/roundtrip.json)
+file(REMOVE ${a} ${b} ${json})
+execute_process(COMMAND ${DUMP} --validate --size 480x320 --keys "m m i r s LMB:30,-10 MMB:4,2 RMB:-10,5 WHEEL:3 p j"
+                --out ${a} --state-out ${json} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "first render failed (${rc})")
+endif()
+execute_process(COMMAND ${DUMP} --validate --state ${json} --out ${b} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "render from ${json} failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${a} ${b} RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "the frame rendered from its state file differs")
+endif()
+file(READ ${json} text)
+if(NOT text MATCHES "\"matrices\"" OR NOT text MATCHES "\"spotCutoff\": 18")
+  message(FATAL_ERROR "the state file lacks the matrices or the resolved cutoff")
+endif()
