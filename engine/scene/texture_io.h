@@ -1,0 +1,34 @@
+// Texture files: where they are, decoding them (stb_image) and their mip chains, on the CPU.
+// Textures are UNORM, like the course's plain GL_RGBA: no sRGB conversion anywhere.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+#include "scene/image.h"
+
+namespace tp3 {
+
+// A texture that cannot be used; the message names the file and the reason.
+struct TextureError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+constexpr int kMaxTextureSide = 16384;
+
+// Any format stb_image reads (PNG in this project), converted to RGBA8. Non-power-of-two sizes
+// are fine. Throws TextureError for a missing, empty, truncated or non-image file, and for a
+// side of 0 or above kMaxTextureSide (checked from the header, before anything is allocated).
+ImageRGBA8 loadTexture(const std::string& path);
+
+// $TP3_TEXTURE_DIR when set and not empty, else the source tree's textures/ folder.
+std::string textureDirectory();
+// The file of a TextureChoice: 1 (dice) de.png, 2 (checkerboard) echiquier.png, in
+// textureDirectory(). Other values throw std::invalid_argument.
+std::string texturePath(int texnumero);
+
+// Level 0 is base, then each level half the previous one (rounded down, at least 1) by a 2x2
+// box filter, down to 1x1: floor(log2(max side)) + 1 levels, Vulkan's mip sizes. Odd sides
+// clamp the filter at the last row or column.
+std::vector<ImageRGBA8> buildMipChain(const ImageRGBA8& base);
+
+}  // namespace tp3
