@@ -53,5 +53,8 @@ int illuminationModel() { return varsUnif.typeIllumination; }
 bool blinnSpecular() { return varsUnif.utiliseBlinn; }
 bool direct3DSpot() { return varsUnif.utiliseDirect; }
 bool normalsAsColour() { return varsUnif.afficheNormales; }
+bool textured() { return varsUnif.texnumero != 0; }
+bool materialColour() { return varsUnif.utiliseCouleur || !textured(); }
+int blackTexelMode() { return varsUnif.afficheTexelNoir; }
 
 #endif

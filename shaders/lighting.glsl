@@ -48,10 +48,13 @@ vec4 lightColour(vec3 P, vec3 N) {
                        LightSource[0].quadraticAttenuation * dist * dist);
     float NdotL = dot(N, L);
     float spec = NdotL > 0.0 ? powSafe(specularDot(N, L, O), FrontMaterial.shininess) : 0.0;
-    vec3 light = LightSource[0].ambient.rgb * FrontMaterial.ambient.rgb +
-                 LightSource[0].diffuse.rgb * FrontMaterial.diffuse.rgb * max(NdotL, 0.0) +
+    // Textured without the material colour (exercise 6): the texel is lit as a white material.
+    vec3 ambient = materialColour() ? FrontMaterial.ambient.rgb : vec3(1.0);
+    vec3 diffuse = materialColour() ? FrontMaterial.diffuse.rgb : vec3(1.0);
+    vec3 light = LightSource[0].ambient.rgb * ambient +
+                 LightSource[0].diffuse.rgb * diffuse * max(NdotL, 0.0) +
                  LightSource[0].specular.rgb * FrontMaterial.specular.rgb * spec;
-    vec3 colour = FrontMaterial.emission.rgb + LightModel.ambient.rgb * FrontMaterial.ambient.rgb +
+    vec3 colour = FrontMaterial.emission.rgb + LightModel.ambient.rgb * ambient +
                   spotFactor(L) * att * light;
     return vec4(clamp(colour, 0.0, 1.0), FrontMaterial.diffuse.a);
 }
@@ -61,6 +64,23 @@ vec4 normalColour(vec3 N) { return vec4(0.5 + 0.5 * N, 1.0); }
 // What a surface point shows: its lit colour, or its normal when debugging.
 vec4 surfaceColour(vec3 P, vec3 N) {
     return normalsAsColour() ? normalColour(N) : lightColour(P, N);
+}
+
+// How black a texel is: 1 for pure black, 0 from 0.1 up (a black texel has r, g and b below
+// about 0.1); smooth between, so the anti-aliased edges of the checkerboard stay smooth.
+float blackness(vec3 texel) {
+    return 1.0 - smoothstep(0.0, 0.1, max(texel.r, max(texel.g, texel.b)));
+}
+
+// The lit colour modulated by the texel (E8), with the black-texel mode (E12): black
+// (colour x texel), half-coloured (half the lit colour on black texels) or transparent
+// (alpha from the blackness, drawn by the blended pipeline).
+vec4 textureColour(vec4 lit, vec4 texel) {
+    float k = blackness(texel.rgb);
+    int mode = blackTexelMode();
+    if (mode == 1) return vec4(lit.rgb * mix(texel.rgb, vec3(0.5), k), lit.a);
+    if (mode == 2) return vec4(lit.rgb * texel.rgb, lit.a * (1.0 - k));
+    return vec4(lit.rgb * texel.rgb, lit.a);
 }
 
 #endif

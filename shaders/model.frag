@@ -10,10 +10,14 @@ layout(location = 3) in vec4 gouraudColour;
 layout(location = 0) out vec4 outColour;
 
 void main() {
+    vec4 colour;
     if (illuminationModel() == 1) {
-        outColour = gouraudColour;
+        colour = gouraudColour;
     } else {
         // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
-        outColour = surfaceColour(eyePosition, normalize(eyeNormal));
+        colour = surfaceColour(eyePosition, normalize(eyeNormal));
     }
+    // No texture fetch when there is no texture (nor when showing normals).
+    if (textured() && !normalsAsColour()) colour = textureColour(colour, texture(laTexture, texCoord));
+    outColour = colour;
 }

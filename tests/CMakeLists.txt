@@ -38,6 +38,8 @@ tp3_cli_test(dump_unknown_option 2 "--frobnicate.*usage: tp3-dump" $<TARGET_FILE
 tp3_cli_test(dump_missing_value 2 "--out needs a value.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out)
 tp3_cli_test(dump_broken_state 2 "broken_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_state.json --out ${out}/x.png)
 tp3_cli_test(dump_missing_state 2 "no_such_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${out}/no_such_state.json --out ${out}/x.png)
+tp3_cli_test(dump_missing_texture 2 "no_textures_here/de.png: cannot open.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --keys t --out ${out}/x.png)
+set_property(TEST dump_missing_texture APPEND PROPERTY ENVIRONMENT TP3_TEXTURE_DIR=${out}/no_textures_here)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)

@@ -11,6 +11,7 @@
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/state_json.h"
+#include "scene/texture_io.h"
 
 namespace {
 
@@ -34,7 +35,9 @@ const char* kHelp =
     "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
     "  --list-devices        list the Vulkan devices and exit\n"
     "  --help                this text, then the key table\n\n"
-    "Exit status: 0 done, 1 rendering failed, 2 bad usage or input, 3 validation messages.\n";
+    "Textures are read from TP3_TEXTURE_DIR when set, else from the source tree's textures/.\n"
+    "Exit status: 0 done, 1 rendering failed, 2 bad usage or input (options, keys, state file,\n"
+    "texture file), 3 validation messages.\n";
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -171,6 +174,8 @@ int main(int argc, char** argv) {
     } catch (const tp3::InputError& e) {
         std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
     } catch (const tp3::StateError& e) {
+        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
+    } catch (const tp3::TextureError& e) {
         std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "tp3-dump: %s\n", e.what());

@@ -64,10 +64,9 @@ VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const P
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
 
-    // No culling: the course draws both sides (transparent texels show the inside).
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = d.polygonMode;
-    raster.cullMode = VK_CULL_MODE_NONE;
+    raster.cullMode = d.cullMode;
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     raster.lineWidth = 1.0f;
 

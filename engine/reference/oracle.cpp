@@ -4,6 +4,7 @@
 #include "reference/oracle.h"
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 #include "reference/oracle_detail.h"
 
@@ -54,6 +55,7 @@ std::vector<ClipVertex> transformVertices(const State& s, const DoubleFrame& f, 
         c.eyePosition = glm::dvec3(f.modelView * glm::dvec4(glm::dvec3(v.position), 1.0));
         c.eyeNormal = safeNormalize(f.normal * glm::dvec3(v.normal), glm::dvec3(0, 0, 1));
         c.clip = f.projection * glm::dvec4(c.eyePosition, 1.0);
+        c.texCoord = glm::dvec2(v.texCoord);
         // The vertex shader's colour is clamped before the GPU interpolates it.
         c.color = gouraud ? glm::clamp(shadePoint(s, f, c.eyePosition, c.eyeNormal), 0.0, 1.0)
                           : glm::dvec4(0.0);
@@ -76,8 +78,23 @@ struct Assembly {
 };
 
 // Clips one mesh triangle and appends its fan of window-space triangles.
+// Vulkan's facing: the signed area in framebuffer coordinates (y down), positive when the
+// triangle turns counter-clockwise on screen, which with our negative-height viewport is the
+// mesh's counter-clockwise front.
+bool culled(const RasterTriangle& t, OracleCull cull) {
+    if (cull == OracleCull::None) return false;
+    double a = 0;
+    for (int i = 0; i < 3; ++i) {
+        const glm::dvec3& p = t.window[i];
+        const glm::dvec3& q = t.window[(i + 1) % 3];
+        a -= p.x * q.y - q.x * p.y;
+    }
+    const bool front = a > 0;
+    return cull == OracleCull::Back ? !front : front;
+}
+
 void assembleTriangle(const std::array<ClipVertex, 3>& corners, int source, int width, int height,
-                      std::vector<RasterTriangle>& out) {
+                      OracleCull cull, std::vector<RasterTriangle>& out) {
     const std::vector<ClipVertex> polygon =
         clipPolygon(std::vector<ClipVertex>(corners.begin(), corners.end()));
     for (size_t i = 1; i + 1 < polygon.size(); ++i) {
@@ -89,20 +106,21 @@ void assembleTriangle(const std::array<ClipVertex, 3>& corners, int source, int 
             valid = valid && t.v[k].clip.w > 0.0;
             t.window[k] = toWindow(t.v[k].clip, width, height);
         }
-        if (!valid) continue;
+        if (!valid || culled(t, cull)) continue;
         prepare(t, width, height);
         out.push_back(t);
     }
 }
 
-Assembly assemble(const State& s, const std::vector<ClipVertex>& vertices, const Mesh& mesh) {
+Assembly assemble(const State& s, const std::vector<ClipVertex>& vertices, const Mesh& mesh,
+                  OracleCull cull) {
     Assembly a;
     for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         const std::array<ClipVertex, 3> corners = {vertices[mesh.indices[i]],
                                                    vertices[mesh.indices[i + 1]],
                                                    vertices[mesh.indices[i + 2]]};
         a.faceNormals.push_back(faceNormal(corners[0], corners[1], corners[2]));
-        assembleTriangle(corners, int(i / 3), s.width, s.height, a.triangles);
+        assembleTriangle(corners, int(i / 3), s.width, s.height, cull, a.triangles);
     }
     return a;
 }
@@ -112,9 +130,30 @@ struct Surface {
     glm::dvec4 color;
 };
 
+// Perspective-correct texture coordinates of triangle t at a window point.
+glm::dvec2 texCoordAt(const RasterTriangle& t, const glm::dvec2& p) {
+    const glm::dvec3 lambda = barycentricsAt(t, p);
+    glm::dvec3 w(lambda[0] / t.v[0].clip.w, lambda[1] / t.v[1].clip.w, lambda[2] / t.v[2].clip.w);
+    w /= w[0] + w[1] + w[2];
+    return w[0] * t.v[0].texCoord + w[1] * t.v[1].texCoord + w[2] * t.v[2].texCoord;
+}
+
+// The texel at the centre of pixel (px, py), with the level of detail from the derivatives of
+// the coordinates over one pixel (central differences of the triangle's own interpolation).
+glm::dvec4 sampleTexture(const RasterTriangle& t, const std::vector<ImageRGBA8>& mips, int px, int py) {
+    const glm::dvec2 c(px + 0.5, py + 0.5);
+    const glm::dvec2 size(mips[0].width, mips[0].height);
+    const glm::dvec2 dx = (texCoordAt(t, c + glm::dvec2(0.5, 0)) - texCoordAt(t, c - glm::dvec2(0.5, 0))) * size;
+    const glm::dvec2 dy = (texCoordAt(t, c + glm::dvec2(0, 0.5)) - texCoordAt(t, c - glm::dvec2(0, 0.5))) * size;
+    const double rho = std::max(glm::length(dx), glm::length(dy));
+    const double lambda = rho > 0.0 ? std::log2(rho) : -1.0;
+    return sampleTrilinear(mips, texCoordAt(t, c), lambda);
+}
+
 // The fragment stage for one pixel of triangle t with screen barycentrics lambda.
 Surface shadeFragment(const State& s, const DoubleFrame& f, const Assembly& a,
-                      const RasterTriangle& t, const glm::dvec3& lambda) {
+                      const RasterTriangle& t, const glm::dvec3& lambda,
+                      const std::vector<ImageRGBA8>* texture, int px, int py) {
     // Perspective-correct weights: screen barycentrics divided by clip w, renormalised.
     glm::dvec3 w(lambda[0] / t.v[0].clip.w, lambda[1] / t.v[1].clip.w, lambda[2] / t.v[2].clip.w);
     w /= w[0] + w[1] + w[2];
@@ -138,6 +177,10 @@ Surface shadeFragment(const State& s, const DoubleFrame& f, const Assembly& a,
             break;
     }
     out.color = glm::clamp(out.color, 0.0, 1.0);
+    if (s.varsUnif.texnumero != TextureNone && !s.varsUnif.afficheNormales) {
+        if (!texture) throw std::invalid_argument("renderOracle: the state is textured but no texture was given");
+        out.color = applyTexture(s, out.color, sampleTexture(t, *texture, px, py));
+    }
     return out;
 }
 
@@ -157,12 +200,12 @@ OracleImage emptyImage(const State& s) {
 }
 
 void shadePixel(const State& s, const DoubleFrame& f, const Assembly& a, const RasterBuffers& b,
-                int x, int y, OracleImage& img) {
+                int x, int y, const std::vector<ImageRGBA8>* texture, OracleImage& img) {
     const size_t p = size_t(y) * b.width + x;
     const RasterTriangle& t = a.triangles[size_t(b.triangle[p])];
     std::array<int64_t, 3> e{};
     covers(t, x, y, e);  // true: this triangle won the pixel
-    const Surface surface = shadeFragment(s, f, a, t, barycentrics(t, x, y, e));
+    const Surface surface = shadeFragment(s, f, a, t, barycentrics(t, x, y, e), texture, x, y);
     img.color[p] = surface.color;
     img.position[p] = surface.position;
     img.normal[p] = surface.normal;
@@ -171,10 +214,10 @@ void shadePixel(const State& s, const DoubleFrame& f, const Assembly& a, const R
 }
 
 void shadeImage(const State& s, const DoubleFrame& f, const Assembly& a, const RasterBuffers& b,
-                OracleImage& img) {
+                const std::vector<ImageRGBA8>* texture, OracleImage& img) {
     for (int y = 0; y < b.height; ++y)
         for (int x = 0; x < b.width; ++x)
-            if (b.triangle[size_t(y) * b.width + x] >= 0) shadePixel(s, f, a, b, x, y, img);
+            if (b.triangle[size_t(y) * b.width + x] >= 0) shadePixel(s, f, a, b, x, y, texture, img);
 }
 
 // Rule 2 of the edge mask for a pair of covered neighbours.
@@ -234,16 +277,16 @@ std::vector<glm::vec3> positionsOf(const Mesh& mesh) {
 
 }  // namespace
 
-OracleImage renderOracle(const State& s, const Mesh& mesh) {
+OracleImage renderOracle(const State& s, const Mesh& mesh, const OracleOptions& options) {
     OracleImage img = emptyImage(s);
     if (s.width <= 0 || s.height <= 0) return img;
     const DoubleFrame f = makeFrame(s);
-    const Assembly a = assemble(s, transformVertices(s, f, mesh), mesh);
+    const Assembly a = assemble(s, transformVertices(s, f, mesh), mesh, options.cull);
     const Topology topology(positionsOf(mesh), mesh.indices);
 
     RasterBuffers buffers(s.width, s.height);
     for (size_t i = 0; i < a.triangles.size(); ++i) rasterize(a.triangles, int(i), topology, buffers);
-    shadeImage(s, f, a, buffers, img);
+    shadeImage(s, f, a, buffers, options.texture, img);
     markEdges(a, topology, buffers, img);
     img.depth = std::move(buffers.depth);
     img.fragments = std::move(buffers.fragments);

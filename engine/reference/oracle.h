@@ -7,6 +7,7 @@
 #include "scene/mesh.h"
 #include "scene/state.h"
 #include "scene/camera.h"
+#include "scene/image.h"
 
 namespace tp3 {
 
@@ -25,7 +26,19 @@ struct OracleImage {
     std::vector<uint16_t> fragments;   // fragments generated before the depth test (all triangles)
 };
 
-// Renders the State's model (background + mesh only: no axes, no light marker).
+enum class OracleCull { None, Front, Back };  // Back: draw only front faces (CCW on screen)
+
+struct OracleOptions {
+    // The state's texture as the GPU samples it (row 0 at t = 0, see flipRows) with its mip
+    // chain (buildMipChain); needed when varsUnif.texnumero is not 0. Sampled as Vulkan's
+    // trilinear filter does, with the level of detail from the analytic screen derivatives of
+    // the texture coordinates (no anisotropy: lavapipe's anisotropic filter is not modelled).
+    const std::vector<ImageRGBA8>* texture = nullptr;
+    OracleCull cull = OracleCull::None;
+};
+
+// Renders the State's model (background + mesh only: no axes, no light marker). Colours are
+// not blended: where texels are transparent, alpha says how much of what is behind shows.
 // Edge mask rule (a pixel is an edge if any holds):
 //  1. one of its 8 neighbours differs in coverage;
 //  2. it and a covered 8-neighbour show different triangles that share no vertex position
@@ -35,7 +48,7 @@ struct OracleImage {
 //     rounding on the GPU may give the sample to the neighbouring triangle);
 //  4. another triangle not connected to the front-most one covers the sample at a depth within
 //     1e-6 of it (a depth-test tie the GPU may resolve the other way).
-OracleImage renderOracle(const State& s, const Mesh& mesh);
+OracleImage renderOracle(const State& s, const Mesh& mesh, const OracleOptions& options = {});
 
 // The lit colour of one surface point, in eye space (exposed for unit tests); clamped to [0,1].
 // pos: eye-space position; n: eye-space unit normal. Ignores afficheNormales.

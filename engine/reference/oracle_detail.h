@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 #include <glm/glm.hpp>
+#include "scene/image.h"
 #include "scene/state.h"
 
 namespace tp3::oracle_detail {
@@ -20,6 +21,16 @@ LightFrame lightFrame(const State& s, const glm::dmat4& view);
 glm::dvec4 lightPoint(const State& s, const LightFrame& frame, const glm::dvec3& pos,
                       const glm::dvec3& n);
 
+// Bilinear sample of mip 0 with REPEAT wrapping, Vulkan's texel-centre convention
+// (row 0 of the image is v = 0).
+glm::dvec4 sampleBilinear(const ImageRGBA8& image, const glm::dvec2& uv);
+// Vulkan's LINEAR / LINEAR / MIPMAP_LINEAR sampling at level of detail lambda (log2 of the
+// texel footprint): bilinear on level 0 when magnifying, else a blend of the two levels.
+glm::dvec4 sampleTrilinear(const std::vector<ImageRGBA8>& mips, const glm::dvec2& uv, double lambda);
+// The fragment shader's texturing step: the lit colour modulated by the texel, with the
+// black-texel mode.
+glm::dvec4 applyTexture(const State& s, const glm::dvec4& lit, const glm::dvec4& texel);
+
 // ---- clipping ----
 
 // A vertex as the rasterizer sees it: clip position plus the varyings, all linear in clip space.
@@ -28,6 +39,7 @@ struct ClipVertex {
     glm::dvec3 eyePosition;
     glm::dvec3 eyeNormal;  // interpolated vertex normal (not renormalised)
     glm::dvec4 color;      // Gouraud: the clamped per-vertex colour
+    glm::dvec2 texCoord;
 };
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t);
@@ -75,6 +87,8 @@ bool covers(const RasterTriangle& t, int px, int py, std::array<int64_t, 3>& e);
 // Screen-space barycentrics at the centre of pixel (px, py) (unsnapped, as the GPU's
 // interpolation setup uses the float positions; the snapped edges only decide coverage).
 glm::dvec3 barycentrics(const RasterTriangle& t, int px, int py, const std::array<int64_t, 3>& e);
+// Screen-space barycentrics of the (unsnapped) triangle at any window point, inside or not.
+glm::dvec3 barycentricsAt(const RasterTriangle& t, const glm::dvec2& p);
 // Distance in pixels from the centre of pixel (px, py) to the nearest edge of the triangle.
 double edgeDistance(const RasterTriangle& t, const std::array<int64_t, 3>& e);
 

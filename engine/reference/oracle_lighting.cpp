@@ -71,7 +71,10 @@ LightFrame lightFrame(const State& s, const glm::dmat4& view) {
 glm::dvec4 lightPoint(const State& s, const LightFrame& frame, const glm::dvec3& pos,
                       const glm::dvec3& n) {
     const LightSourceParameters& light = s.LightSource;
-    const MaterialParameters& mat = s.FrontMaterial;
+    MaterialParameters mat = s.FrontMaterial;
+    // Exercise 6: textured without the material colour, the texel is lit as a white material.
+    if (s.varsUnif.texnumero != TextureNone && !s.varsUnif.utiliseCouleur)
+        mat.ambient = mat.diffuse = glm::vec4(1, 1, 1, mat.diffuse.a);
 
     const glm::dvec3 toLight = frame.position - pos;
     const double dist = glm::length(toLight);
@@ -92,6 +95,52 @@ glm::dvec4 lightPoint(const State& s, const LightFrame& frame, const glm::dvec3&
     const glm::dvec3 color = rgb(mat.emission) + rgb(s.LightModel.ambient) * rgb(mat.ambient) +
                              spot * attenuation(light, dist) * fromLight;
     return glm::clamp(glm::dvec4(color, mat.diffuse.a), 0.0, 1.0);
+}
+
+glm::dvec4 sampleBilinear(const ImageRGBA8& image, const glm::dvec2& uv) {
+    auto texel = [&](long i, long j) {
+        const long w = image.width, h = image.height;
+        const long x = ((i % w) + w) % w, y = ((j % h) + h) % h;  // REPEAT
+        const uint8_t* p = &image.rgba[size_t(y * w + x) * 4];
+        return glm::dvec4(p[0], p[1], p[2], p[3]) / 255.0;
+    };
+    const double u = uv.x * image.width - 0.5, v = uv.y * image.height - 0.5;
+    const double fu = std::floor(u), fv = std::floor(v);
+    const double a = u - fu, b = v - fv;
+    const long i = long(fu), j = long(fv);
+    return glm::mix(glm::mix(texel(i, j), texel(i + 1, j), a),
+                    glm::mix(texel(i, j + 1), texel(i + 1, j + 1), a), b);
+}
+
+glm::dvec4 sampleTrilinear(const std::vector<ImageRGBA8>& mips, const glm::dvec2& uv, double lambda) {
+    if (lambda <= 0.0 || mips.size() == 1) return sampleBilinear(mips[0], uv);  // magnification
+    const double d = std::min(lambda, double(mips.size() - 1));
+    const size_t lower = size_t(std::floor(d));
+    const double frac = d - double(lower);
+    const glm::dvec4 a = sampleBilinear(mips[lower], uv);
+    if (frac == 0.0) return a;
+    return glm::mix(a, sampleBilinear(mips[lower + 1], uv), frac);
+}
+
+// A texel is black when r, g and b are all below about 0.1: 1 for pure black, 0 from 0.1 up,
+// smooth (smoothstep) between.
+double blackness(const glm::dvec4& texel) {
+    const double m = std::max({texel.r, texel.g, texel.b});
+    const double t = std::clamp(m / 0.1, 0.0, 1.0);
+    return 1.0 - t * t * (3.0 - 2.0 * t);
+}
+
+glm::dvec4 applyTexture(const State& s, const glm::dvec4& lit, const glm::dvec4& texel) {
+    const double k = blackness(texel);
+    const glm::dvec3 t(texel);
+    switch (s.varsUnif.afficheTexelNoir) {
+        case BlackTexelHalf:  // black texels show half the lit colour
+            return glm::dvec4(glm::dvec3(lit) * glm::mix(t, glm::dvec3(0.5), k), lit.a);
+        case BlackTexelTransparent:
+            return glm::dvec4(glm::dvec3(lit) * t, lit.a * (1.0 - k));
+        default:
+            return glm::dvec4(glm::dvec3(lit) * t, lit.a);
+    }
 }
 
 }  // namespace oracle_detail

@@ -80,6 +80,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
     r.eyePosition = glm::mix(a.eyePosition, b.eyePosition, t);
     r.eyeNormal = glm::mix(a.eyeNormal, b.eyeNormal, t);
     r.color = glm::mix(a.color, b.color, t);
+    r.texCoord = glm::mix(a.texCoord, b.texCoord, t);
     return r;
 }
 
@@ -179,6 +180,13 @@ glm::dvec3 barycentrics(const RasterTriangle& t, int px, int py, const std::arra
         for (int k = 0; k < 3; ++k) lambda[t.opposite[k]] = double(e[k]) / t.fixedArea;
     }
     return lambda;
+}
+
+glm::dvec3 barycentricsAt(const RasterTriangle& t, const glm::dvec2& p) {
+    const glm::dvec2 w0(t.window[0]), w1(t.window[1]), w2(t.window[2]);
+    const double area = edgeFunction(w0, w1, w2);
+    if (std::abs(area) < 1e-12) return glm::dvec3(1.0 / 3.0);
+    return glm::dvec3(edgeFunction(w1, w2, p), edgeFunction(w2, w0, p), edgeFunction(w0, w1, p)) / area;
 }
 
 double edgeDistance(const RasterTriangle& t, const std::array<int64_t, 3>& e) {

@@ -6,10 +6,12 @@
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
 #include "gpu/shaders.h"
+#include "gpu/textures.h"
 #include "render/frame_data.h"
 #include "render/overlays.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
+#include "scene/texture_io.h"
 
 namespace tp3 {
 namespace {
@@ -37,41 +39,34 @@ void destroyMesh(Context& ctx, GpuMesh& m) {
     m.count = 0;
 }
 
+// Binding 4 needs an image even when no texture is chosen.
 Image createWhiteTexture(Context& ctx) {
-    Image img = createImage(ctx, {1, 1}, VK_FORMAT_R8G8B8A8_UNORM,
-                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                            VK_IMAGE_ASPECT_COLOR_BIT);
-    const uint8_t white[4] = {255, 255, 255, 255};
-    Buffer staging = createBuffer(ctx, 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-    std::memcpy(staging.mapped, white, 4);
-    submitOnce(ctx, [&](VkCommandBuffer cmd) {
-        transitionImage(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {1, 1, 1};
-        vkCmdCopyBufferToImage(cmd, staging.buffer, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               1, &region);
-        transitionImage(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT,
-                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    });
-    destroyBuffer(ctx, staging);
-    return img;
+    return createTexture(ctx, {ImageRGBA8{1, 1, {255, 255, 255, 255}}});
 }
 
-VkSampler createSampler(Context& ctx) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_LINEAR;
-    info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    info.maxLod = VK_LOD_CLAMP_NONE;
-    VkSampler s;
-    VK_CHECK(vkCreateSampler(ctx.device, &info, nullptr, &s));
-    return s;
+// The texture of texnumero, loaded, mipmapped and uploaded on first use.
+const Image& textureFor(Renderer& r, int texnumero) {
+    if (texnumero == TextureNone) return r.whiteTexture;
+    auto it = r.textures.find(texnumero);
+    if (it != r.textures.end()) return it->second;
+    const ImageRGBA8 image = flipRows(loadTexture(texturePath(texnumero)));
+    return r.textures[texnumero] = createTexture(*r.ctx, buildMipChain(image));
+}
+
+void bindTexture(Renderer& r, FrameSlot& slot, int texnumero, bool anisotropic) {
+    if (slot.boundTexture == texnumero && slot.boundAnisotropic == anisotropic) return;
+    const Image& texture = textureFor(r, texnumero);
+    VkDescriptorImageInfo info{anisotropic ? r.anisotropicSampler : r.sampler, texture.view,
+                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = slot.set;
+    w.dstBinding = BindingTexture;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &info;
+    vkUpdateDescriptorSets(r.ctx->device, 1, &w, 0, nullptr);
+    slot.boundTexture = texnumero;
+    slot.boundAnisotropic = anisotropic;
 }
 
 void createSlots(Renderer& r, uint32_t count) {
@@ -116,6 +111,8 @@ VkPipeline modelPipeline(Renderer& r, PipelineKey key) {
     d.fragment = r.modelFrag;
     d.polygonMode = key.wireframe && r.ctx->features.fillModeNonSolid ? VK_POLYGON_MODE_LINE
                                                                        : VK_POLYGON_MODE_FILL;
+    d.cullMode = key.cull;
+    d.blend = key.blend;
     d.colourFormat = r.colourFormat;
     d.depthFormat = kDepthFormat;
     VkPipeline p = createGraphicsPipeline(*r.ctx, r.layout, d);
@@ -300,7 +297,8 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
             spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
         installShaders(r, buildShaders(r, spirv));
         r.whiteTexture = createWhiteTexture(ctx);
-        r.sampler = createSampler(ctx);
+        r.sampler = createTextureSampler(ctx, false);
+        r.anisotropicSampler = createTextureSampler(ctx, true);
         createSlots(r, framesInFlight);
         r.axes = uploadMesh(ctx, makeAxes(1.0f), nullptr);
         r.markerSphere = uploadMesh(ctx, makeMarkerSphere(0.5f, {1.0f, 1.0f, 0.6f}), nullptr);
@@ -323,8 +321,10 @@ void destroyRenderer(Renderer& r) {
     destroyMesh(ctx, r.markerSphere);
     destroyMesh(ctx, r.markerLine);
     for (auto& slot : r.slots) destroyBuffer(ctx, slot.uniforms);
-    if (r.sampler) vkDestroySampler(dev, r.sampler, nullptr);
+    for (VkSampler sampler : {r.sampler, r.anisotropicSampler})
+        if (sampler) vkDestroySampler(dev, sampler, nullptr);
     destroyImage(ctx, r.whiteTexture);
+    for (auto& [n, texture] : r.textures) destroyImage(ctx, texture);
     for (auto& [key, p] : r.modelPipelines) vkDestroyPipeline(dev, p, nullptr);
     ShaderModules shaders = currentShaders(r);
     destroyModules(ctx, shaders);
@@ -336,12 +336,24 @@ void destroyRenderer(Renderer& r) {
 
 void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderTarget& target,
                  uint32_t slotIndex) {
-    const FrameSlot& slot = r.slots.at(slotIndex);
+    FrameSlot& slot = r.slots.at(slotIndex);
+    // Everything that can fail on bad input (a missing texture) happens before recording.
+    bindTexture(r, slot, s.varsUnif.texnumero, s.anisotropicFiltering);
     const FrameMatrices m = computeMatrices(s);
     writeUniforms(r, slot, packUniforms(s, m));
     const GpuMesh& mesh = modelMesh(r, s);
-    VkPipeline model = modelPipeline(
-        r, {s.varsUnif.typeIllumination == Lambert, s.wireframe});
+    // Opaque: one pass, both sides. Transparent texels: the inside first (back faces), then
+    // the outside blended over it; exact for convex models.
+    const bool lambert = s.varsUnif.typeIllumination == Lambert;
+    const bool transparent = s.varsUnif.texnumero != TextureNone &&
+                             s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
+    std::vector<VkPipeline> modelPasses;
+    if (transparent) {
+        modelPasses.push_back(modelPipeline(r, {lambert, s.wireframe, VK_CULL_MODE_FRONT_BIT, true}));
+        modelPasses.push_back(modelPipeline(r, {lambert, s.wireframe, VK_CULL_MODE_BACK_BIT, true}));
+    } else {
+        modelPasses.push_back(modelPipeline(r, {lambert, s.wireframe}));
+    }
 
     beginRendering(cmd, s, target);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
@@ -359,8 +371,11 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderT
                                                            s.LightSource.position.w);
         bindAndDraw(cmd, r.layout, r.markerSphere, {m.view * at, m.projection});
     }
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, model);
-    bindAndDraw(cmd, r.layout, mesh, {m.view * m.model, m.projection});
+    // The model last, so what shows through its transparent texels is already drawn.
+    for (VkPipeline pass : modelPasses) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass);
+        bindAndDraw(cmd, r.layout, mesh, {m.view * m.model, m.projection});
+    }
     vkCmdEndRendering(cmd);
 }
 

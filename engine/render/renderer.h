@@ -23,6 +23,9 @@ struct GpuMesh {
 struct PipelineKey {
     bool lambert = false;  // geometry-shader pipeline
     bool wireframe = false;
+    // Transparent black texels: blended, drawn as back faces then front faces.
+    VkCullModeFlags cull = VK_CULL_MODE_NONE;
+    bool blend = false;
     auto operator<=>(const PipelineKey&) const = default;
 };
 
@@ -30,6 +33,8 @@ struct PipelineKey {
 struct FrameSlot {
     Buffer uniforms;
     VkDescriptorSet set = VK_NULL_HANDLE;
+    int boundTexture = TextureNone;  // what binding 4 shows
+    bool boundAnisotropic = false;
 };
 
 struct Renderer {
@@ -45,8 +50,10 @@ struct Renderer {
     VkPipeline markerPipeline = VK_NULL_HANDLE;  // marker sphere (unlit triangles)
     std::vector<FrameSlot> slots;
     VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
-    Image whiteTexture;  // binding 4 until a texture is chosen
-    VkSampler sampler = VK_NULL_HANDLE;
+    Image whiteTexture;  // binding 4 while no texture is chosen
+    std::map<int, Image> textures;  // by texnumero, loaded on first use
+    VkSampler sampler = VK_NULL_HANDLE;             // trilinear
+    VkSampler anisotropicSampler = VK_NULL_HANDLE;  // trilinear and anisotropic
     std::map<std::tuple<int, int, int>, GpuMesh> meshes;  // (model, tessellation, texnumero)
     GpuMesh axes, markerSphere, markerLine;
 };

@@ -77,6 +77,9 @@ struct State {
     float axesLength = 8.0f;
     bool showLightMarker = true;
     bool wireframe = false;
+    // Anisotropic texture filtering where the device offers it. lavapipe's anisotropic filter
+    // is not bilinear even when magnifying, so the oracle comparisons turn it off.
+    bool anisotropicFiltering = true;
 
     // SPACE animation
     bool animate = false;

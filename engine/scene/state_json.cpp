@@ -102,6 +102,7 @@ const Field kFields[] = {
     {"scene", "axesLength", TP3_AT(axesLength), nonNegative, "a number >= 0"},
     {"scene", "showLightMarker", TP3_AT(showLightMarker), anyNumber, kBool},
     {"scene", "wireframe", TP3_AT(wireframe), anyNumber, kBool},
+    {"scene", "anisotropicFiltering", TP3_AT(anisotropicFiltering), anyNumber, kBool},
 
     {"view", "cameraDistance", TP3_AT(cameraDistance), positive, "a number > 0"},
     {"view", "perspective", TP3_AT(perspective), anyNumber, kBool},

@@ -103,3 +103,14 @@ std::vector<ImageRGBA8> buildMipChain(const ImageRGBA8& base) {
 }
 
 }  // namespace tp3
+
+namespace tp3 {
+ImageRGBA8 flipRows(const ImageRGBA8& image) {
+    ImageRGBA8 out{image.width, image.height, std::vector<uint8_t>(image.rgba.size())};
+    const size_t row = size_t(image.width) * 4;
+    for (int y = 0; y < image.height; ++y)
+        std::copy_n(image.rgba.begin() + ptrdiff_t(size_t(y) * row), row,
+                    out.rgba.begin() + ptrdiff_t(size_t(image.height - 1 - y) * row));
+    return out;
+}
+}  // namespace tp3

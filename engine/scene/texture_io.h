@@ -32,3 +32,9 @@ std::string texturePath(int texnumero);
 std::vector<ImageRGBA8> buildMipChain(const ImageRGBA8& base);
 
 }  // namespace tp3
+
+namespace tp3 {
+// The rows reordered so row 0 is t = 0 (the bottom of the displayed image, GL convention):
+// the image as the GPU samples it with v = t, and as the oracle samples it.
+ImageRGBA8 flipRows(const ImageRGBA8& image);
+}  // namespace tp3

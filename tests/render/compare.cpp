@@ -68,6 +68,7 @@ State comparisonState(int model, int w, int h) {
     s.height = h;
     s.showAxes = false;
     s.showLightMarker = false;
+    s.anisotropicFiltering = false;  // the oracle samples bilinearly
     return s;
 }
 

@@ -54,7 +54,6 @@ TEST(ControlsTable, TokensAreUniqueAndListedInTheHelp) {
             EXPECT_NE(help.find(t), std::string::npos) << t;
         }
     for (const DragEntry& d : dragTable()) EXPECT_NE(help.find(d.token + ":"), std::string::npos);
-    EXPECT_NE(help.find("(not available yet)"), std::string::npos);
 }
 
 TEST(ControlsTable, AliasesEqualTheirKey) {
@@ -178,25 +177,20 @@ TEST(ControlsKeys, ZeroResetsTheViewAndTheLightOnly) {
     EXPECT_TRUE(sameState(resetView(s), r));
 }
 
-TEST(ControlsKeys, UnavailableFeatures) {
+TEST(ControlsKeys, TextureKeys) {
     const State s;
-    EXPECT_EQ(inputError(s, "t"), "key 't' (texture) is not available yet");
-    EXPECT_NE(inputError(s, "o").find("not available"), std::string::npos);
-    EXPECT_NE(inputError(s, "c").find("not available"), std::string::npos);
-    // the effects are written and ready for when the flag flips
-    for (const KeyEntry& k : controlsTable()) {
-        if (k.tokens[0] == "t") {
-            EXPECT_EQ(k.apply(s).varsUnif.texnumero, TextureDice);
-            EXPECT_EQ(k.message(k.apply(s)), "texnumero = 1 (dice)");
-            EXPECT_EQ(k.apply(k.apply(k.apply(s))).varsUnif.texnumero, TextureNone);
-        }
-        if (k.tokens[0] == "o") {
-            EXPECT_EQ(k.apply(s).varsUnif.afficheTexelNoir, BlackTexelHalf);
-        }
-        if (k.tokens[0] == "c") {
-            EXPECT_FALSE(k.apply(s).varsUnif.utiliseCouleur);
-        }
-    }
+    InputResult t = applyInput(s, "t");
+    EXPECT_EQ(t.state.varsUnif.texnumero, TextureDice);
+    EXPECT_EQ(t.message, "texnumero = 1 (dice)");
+    EXPECT_EQ(applyInput(t.state, "t").state.varsUnif.texnumero, TextureCheckerboard);
+    EXPECT_EQ(applyInput(applyInput(t.state, "t").state, "t").state.varsUnif.texnumero, TextureNone);
+    InputResult o = applyInput(s, "o");
+    EXPECT_EQ(o.state.varsUnif.afficheTexelNoir, BlackTexelHalf);
+    EXPECT_EQ(applyInput(o.state, "o").state.varsUnif.afficheTexelNoir, BlackTexelTransparent);
+    EXPECT_EQ(applyInput(applyInput(o.state, "o").state, "o").state.varsUnif.afficheTexelNoir,
+              BlackTexelBlack);
+    EXPECT_FALSE(applyInput(s, "c").state.varsUnif.utiliseCouleur);
+    EXPECT_TRUE(applyInput(applyInput(s, "c").state, "c").state.varsUnif.utiliseCouleur);
 }
 
 TEST(ControlsMouse, LeftDragTurnsTheModel) {
