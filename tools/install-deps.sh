@@ -7,7 +7,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev
   libglfw3-dev libglm-dev libstb-dev nlohmann-json3-dev libspng-dev
-  libgtest-dev xvfb
+  libgtest-dev xvfb xdotool
 )
 missing=()
 for p in "${packages[@]}"; do

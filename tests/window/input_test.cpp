@@ -1,0 +1,100 @@
+// The window's event-to-token mapping: every key and gesture of the controls table can be
+// produced from GLFW events, and what is produced means the same as the --keys token.
+#include <gtest/gtest.h>
+#include <GLFW/glfw3.h>
+#include "scene/controls.h"
+#include "scene/state_json.h"
+#include "window/input.h"
+
+namespace {
+
+using tp3w::charToken;
+using tp3w::specialKeyToken;
+
+// The GLFW keys without a character whose tokens the table knows.
+const int kSpecialKeys[] = {GLFW_KEY_SPACE, GLFW_KEY_ESCAPE, GLFW_KEY_LEFT,
+                            GLFW_KEY_RIGHT, GLFW_KEY_UP,     GLFW_KEY_DOWN};
+
+bool producible(const std::string& token) {
+    for (unsigned c = 0; c < 128; ++c)
+        if (charToken(c) == token) return true;
+    for (int key : kSpecialKeys)
+        if (specialKeyToken(key) == token) return true;
+    return false;
+}
+
+TEST(WindowInput, EveryTableKeyCanBeTyped) {
+    for (const tp3::KeyEntry& k : tp3::controlsTable())
+        for (const std::string& token : k.tokens) EXPECT_TRUE(producible(token)) << token;
+}
+
+TEST(WindowInput, EveryProducedKeyTokenIsKnownOrReportedUnknown) {
+    for (unsigned c = 0; c < 128; ++c) {
+        const auto token = charToken(c);
+        if (!token) continue;
+        if (tp3w::isKnownKey(*token)) {
+            tp3::State s;
+            try {
+                tp3::applyInput(s, *token);
+            } catch (const tp3::InputError& e) {
+                // Known keys only fail for a feature not available yet, never as unknown.
+                EXPECT_NE(std::string(e.what()).find("not available"), std::string::npos) << *token;
+            }
+        } else {
+            EXPECT_THROW(tp3::applyInput(tp3::State{}, *token), tp3::InputError) << *token;
+        }
+    }
+}
+
+TEST(WindowInput, LettersAreLowerCasedAndSymbolsKeptAsTyped) {
+    EXPECT_EQ(charToken('i'), "i");
+    EXPECT_EQ(charToken('I'), "i");  // Caps Lock or Shift still give the command
+    EXPECT_EQ(charToken('+'), "+");
+    EXPECT_EQ(charToken('='), "=");
+    EXPECT_EQ(charToken('/'), "/");
+    EXPECT_EQ(charToken('.'), ".");
+    EXPECT_EQ(charToken('['), "[");
+    EXPECT_EQ(charToken(']'), "]");
+    EXPECT_EQ(charToken('_'), "_");
+    EXPECT_EQ(charToken('0'), "0");
+}
+
+TEST(WindowInput, SpaceControlAndNonAsciiHaveNoCharToken) {
+    EXPECT_FALSE(charToken(' '));  // the key callback gives "SPACE", once
+    EXPECT_FALSE(charToken('\t'));
+    EXPECT_FALSE(charToken(127));
+    EXPECT_FALSE(charToken(0xE9));  // é
+}
+
+TEST(WindowInput, SpecialKeys) {
+    EXPECT_EQ(specialKeyToken(GLFW_KEY_SPACE), "SPACE");
+    EXPECT_EQ(specialKeyToken(GLFW_KEY_ESCAPE), "ESC");
+    EXPECT_EQ(specialKeyToken(GLFW_KEY_LEFT), "LEFT");
+    EXPECT_EQ(specialKeyToken(GLFW_KEY_DOWN), "DOWN");
+    EXPECT_FALSE(specialKeyToken(GLFW_KEY_A));  // printable: the char callback's
+    EXPECT_FALSE(specialKeyToken(GLFW_KEY_F1));
+    EXPECT_TRUE(tp3w::isModifierKey(GLFW_KEY_LEFT_SHIFT));
+    EXPECT_FALSE(tp3w::isModifierKey(GLFW_KEY_F1));
+}
+
+TEST(WindowInput, EscAndQQuit) {
+    EXPECT_TRUE(tp3::applyInput(tp3::State{}, *specialKeyToken(GLFW_KEY_ESCAPE)).quit);
+    EXPECT_TRUE(tp3::applyInput(tp3::State{}, *charToken('q')).quit);
+}
+
+// A drag token from the window does exactly what the same --keys token does.
+TEST(WindowInput, DragsAndWheelMatchTheirKeysTokens) {
+    const tp3::State s;
+    auto same = [&](const std::string& produced, const std::string& written) {
+        EXPECT_EQ(produced, written);
+        EXPECT_EQ(tp3::stateToJson(tp3::applyInput(s, produced).state),
+                  tp3::stateToJson(tp3::applyInput(s, written).state));
+    };
+    same(*tp3w::dragToken(GLFW_MOUSE_BUTTON_LEFT, 30, -10), "LMB:30,-10");
+    same(*tp3w::dragToken(GLFW_MOUSE_BUTTON_MIDDLE, 5, 5), "MMB:5,5");
+    same(*tp3w::dragToken(GLFW_MOUSE_BUTTON_RIGHT, -20, 10.5), "RMB:-20,10.5");
+    same(tp3w::wheelToken(-1), "WHEEL:-1");
+    EXPECT_FALSE(tp3w::dragToken(GLFW_MOUSE_BUTTON_4, 1, 1));
+}
+
+}  // namespace

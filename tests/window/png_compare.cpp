@@ -1,0 +1,52 @@
+// png_compare A.png B.png [TOLERANCE]: exit 0 when the two images have the same size and no
+// channel of any pixel differs by more than TOLERANCE (default 2); prints the statistics.
+// Exit 1 when they differ, 2 when an image cannot be read.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <stb_image.h>
+
+namespace {
+
+struct Png {
+    int width = 0, height = 0;
+    unsigned char* rgba = nullptr;
+    ~Png() { stbi_image_free(rgba); }
+};
+
+bool load(const char* path, Png& p) {
+    int channels = 0;
+    p.rgba = stbi_load(path, &p.width, &p.height, &channels, 4);
+    if (!p.rgba) std::fprintf(stderr, "png_compare: cannot read %s: %s\n", path, stbi_failure_reason());
+    return p.rgba != nullptr;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 3 || argc > 4) {
+        std::fprintf(stderr, "usage: png_compare A.png B.png [TOLERANCE]\n");
+        return 2;
+    }
+    const int tolerance = argc == 4 ? std::atoi(argv[3]) : 2;
+    Png a, b;
+    if (!load(argv[1], a) || !load(argv[2], b)) return 2;
+    if (a.width != b.width || a.height != b.height) {
+        std::printf("png_compare: sizes differ: %dx%d and %dx%d\n", a.width, a.height, b.width,
+                    b.height);
+        return 1;
+    }
+    int maxDiff = 0;
+    long differing = 0, beyond = 0;
+    const long pixels = long(a.width) * a.height;
+    for (long i = 0; i < pixels; ++i) {
+        int d = 0;
+        for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.rgba[4 * i + c]) - int(b.rgba[4 * i + c])));
+        maxDiff = std::max(maxDiff, d);
+        differing += d > 0;
+        beyond += d > tolerance;
+    }
+    std::printf("png_compare: %dx%d, max channel difference %d, %ld pixel(s) differ, %ld beyond %d\n",
+                a.width, a.height, maxDiff, differing, beyond, tolerance);
+    return maxDiff <= tolerance ? 0 : 1;
+}

@@ -1,0 +1,42 @@
+// Everything the window program holds, created in order and destroyed in reverse: the GLFW
+// window, the Vulkan context, the surface, the renderer and the presenter.
+#pragma once
+#include <string>
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+#include "render/renderer.h"
+#include "window/input.h"
+#include "window/presenter.h"
+
+struct GLFWwindow;
+
+namespace tp3w {
+
+struct App {
+    bool glfwStarted = false;
+    GLFWwindow* window = nullptr;
+    tp3::Context ctx;  // the renderer and presenter point at it: App never moves
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    tp3::Renderer renderer;
+    Presenter presenter;
+    InputQueue input;
+
+    App() = default;
+    App(const App&) = delete;
+    App& operator=(const App&) = delete;
+    ~App() { close(); }
+    void close();
+};
+
+// Opens a width x height window (screen coordinates) and everything that draws into it.
+// Throws std::runtime_error when there is no display, tp3::VulkanError for Vulkan failures.
+void openApp(App& app, int width, int height, tp3::ContextOptions options);
+
+// Key v: recompiles the GLSL in dir at run time and swaps the pipelines. On a compile (or
+// pipeline) error it prints glslang's log and keeps the previous pipelines; never throws for a
+// broken shader. Returns whether the new shaders are in use.
+bool reloadShaders(App& app, const std::string& dir);
+
+void setTitle(App& app, const std::string& title);
+
+}  // namespace tp3w

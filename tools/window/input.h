@@ -1,0 +1,40 @@
+// GLFW events turned into the controls table's tokens ("i", "SPACE", "LMB:3,-2", "WHEEL:1").
+// The window only translates and queues; what a token does is decided by applyInput alone.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace tp3w {
+
+// What the callbacks collected since the main loop last drained it.
+struct InputQueue {
+    std::vector<std::string> tokens;  // in the order the events came
+    std::vector<std::string> notes;   // console lines for input that maps to no token
+    bool framebufferResized = false;
+    double cursorX = 0, cursorY = 0;  // last cursor position, window coordinates
+    bool haveCursor = false;
+};
+
+// Installs the key, char, mouse button, cursor, scroll and framebuffer-size callbacks; the
+// queue must outlive the window (it is the window's user pointer).
+void installInputCallbacks(GLFWwindow* window, InputQueue* queue);
+
+// The pure parts of the mapping (tested without a display):
+// a printable character as its token: letters lower-cased (Caps Lock or Shift still give the
+// command), other ASCII as typed; nothing for space (the key callback gives "SPACE"), control
+// characters or non-ASCII.
+std::optional<std::string> charToken(unsigned codepoint);
+// SPACE, ESC and the arrows: the keys that have a token but no character.
+std::optional<std::string> specialKeyToken(int glfwKey);
+// Shift, Control, Alt, Super, the locks and Menu: pressed alone they mean nothing.
+bool isModifierKey(int glfwKey);
+// "LMB:dx,dy" for GLFW_MOUSE_BUTTON_LEFT, MMB middle, RMB right; nothing for other buttons.
+std::optional<std::string> dragToken(int glfwButton, double dx, double dy);
+std::string wheelToken(double yoffset);
+// Whether token is one of the controls table's keys (so "unknown key" can be said up front).
+bool isKnownKey(const std::string& token);
+
+}  // namespace tp3w

@@ -1,0 +1,91 @@
+#include "window/options.h"
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <tuple>
+
+namespace tp3w {
+
+const char* const kUsage =
+    "usage: tp3 [--size WxH] [--state FILE.json] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
+    "           [--frames N] [--screenshot FILE.png] [--shaders DIR] [--validate]\n"
+    "           [--device INDEX|NAME] [--list-devices] [--help]\n";
+
+const char* const kHelp =
+    "Opens the INF2705 TP3 scene in a window (Vulkan, GLFW). Every change prints one line.\n\n"
+    "  --size WxH            window size (default 900x600, or the state file's)\n"
+    "  --state FILE.json     start from this state (as written by tp3-dump --state-out)\n"
+    "  --keys \"...\"          inputs applied in order before the first frame, as tp3-dump's\n"
+    "  --frames N            render N frames, then exit (default: until the window closes)\n"
+    "  --screenshot FILE.png save the last frame as presented (implies --frames 1 if not given)\n"
+    "  --shaders DIR         GLSL sources that key v recompiles (default: the source tree's\n"
+    "                        shaders/)\n"
+    "  --validate            Khronos validation layer on; exit 3 if it reported anything\n"
+    "                        (also TP3_VALIDATE=1)\n"
+    "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
+    "  --list-devices        list the Vulkan devices and exit\n"
+    "  --help                this text, then the key table\n\n"
+    "Exit status: 0 done, 1 failure (no display, Vulkan error), 2 bad usage or input,\n"
+    "3 validation messages.\n";
+
+namespace {
+
+std::pair<int, int> parseSize(const std::string& v, const std::string& option) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+        throw UsageError(option + ": expected WxH, e.g. 900x600, got '" + v + "'");
+    if (w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw UsageError(option + ": each side must be in 1..16384, got '" + v + "'");
+    return {w, h};
+}
+
+int parseCount(const std::string& v, const std::string& option, long min) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || n < min || n > 1000000)
+        throw UsageError(option + ": expected a count in " + std::to_string(min) +
+                         "..1000000, got '" + v + "'");
+    return int(n);
+}
+
+// FRAME:WxH, e.g. 2:640x480.
+ResizeAt parseResizeAt(const std::string& v) {
+    const std::size_t colon = v.find(':');
+    if (colon == std::string::npos)
+        throw UsageError("--resize-at: expected FRAME:WxH, e.g. 2:640x480, got '" + v + "'");
+    ResizeAt r;
+    r.frame = parseCount(v.substr(0, colon), "--resize-at", 0);
+    std::tie(r.width, r.height) = parseSize(v.substr(colon + 1), "--resize-at");
+    return r;
+}
+
+}  // namespace
+
+Options parseOptions(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw UsageError(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") o.help = true;
+        else if (a == "--size") o.size = parseSize(value(), a);
+        else if (a == "--state") o.stateIn = value();
+        else if (a == "--keys") o.keys += " " + value();
+        else if (a == "--frames") o.frames = parseCount(value(), a, 1);
+        else if (a == "--screenshot") o.screenshot = value();
+        else if (a == "--shaders") o.shaderDir = value();
+        else if (a == "--validate") o.validate = true;
+        else if (a == "--device") o.device = value();
+        else if (a == "--list-devices") o.listDevices = true;
+        else if (a == "--resize-at") o.resizeAt = parseResizeAt(value());
+        else throw UsageError("unknown option '" + a + "'");
+    }
+    if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;
+    if (o.shaderDir.empty()) o.shaderDir = std::string(TP3_SOURCE_DIR) + "/shaders";
+    return o;
+}
+
+}  // namespace tp3w

@@ -1,0 +1,41 @@
+// tp3's command line: what to open, which inputs to apply first, and the test aids (--frames,
+// --screenshot, the hidden --resize-at).
+#pragma once
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace tp3w {
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct ResizeAt {
+    int frame = 0;  // before this frame (0-based) is drawn
+    int width = 0, height = 0;
+};
+
+struct Options {
+    std::optional<std::pair<int, int>> size;  // window size in screen coordinates
+    std::string stateIn;
+    std::string keys;
+    int frames = 0;          // 0: run until the window is closed
+    std::string screenshot;  // written after the last frame
+    std::string shaderDir;   // GLSL sources for key v
+    bool validate = false;
+    std::string device;
+    bool listDevices = false;
+    bool help = false;
+    std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
+};
+
+extern const char* const kUsage;
+// The --help text (options; the caller appends the key table).
+extern const char* const kHelp;
+
+// Throws UsageError naming the option.
+Options parseOptions(int argc, char** argv);
+
+}  // namespace tp3w
