@@ -38,6 +38,7 @@ layout(std140, set = 0, binding = 3) uniform varsUnifBlock {
     int texnumero;         // 0 none, 1 dice, 2 checkerboard
     bool utiliseCouleur;
     int afficheTexelNoir;  // 0 black, 1 half-coloured, 2 transparent
+    vec2 decalageTexture;  // the sliding texture's offset at this frame (key k, report Q2)
 } varsUnif;
 
 layout(set = 0, binding = 4) uniform sampler2D laTexture;

@@ -17,7 +17,7 @@ void main() {
     vec3 N = normalize(matrNormale * inNormal);
     eyePosition = P.xyz;
     eyeNormal = N;
-    texCoord = inTexCoord;
+    texCoord = inTexCoord + varsUnif.decalageTexture;  // REPEAT wrapping keeps it seamless
     // Gouraud (E2) lights here, spot included; the other models light per fragment.
     gouraudColour = illuminationModel() == 1 ? surfaceColour(P.xyz, N) : vec4(0.0);
     gl_Position = draw.matrProj * P;

@@ -48,6 +48,7 @@ glm::dvec3 safeNormalize(const glm::dvec3& v, const glm::dvec3& fallback) {
 // The vertex stage: eye-space position and normal, clip position, Gouraud colour.
 std::vector<ClipVertex> transformVertices(const State& s, const DoubleFrame& f, const Mesh& mesh) {
     std::vector<ClipVertex> out(mesh.vertices.size());
+    const glm::dvec2 slide(textureOffset(s));
     const bool gouraud = s.varsUnif.typeIllumination == Gouraud;
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
         const Vertex& v = mesh.vertices[i];
@@ -55,7 +56,7 @@ std::vector<ClipVertex> transformVertices(const State& s, const DoubleFrame& f, 
         c.eyePosition = glm::dvec3(f.modelView * glm::dvec4(glm::dvec3(v.position), 1.0));
         c.eyeNormal = safeNormalize(f.normal * glm::dvec3(v.normal), glm::dvec3(0, 0, 1));
         c.clip = f.projection * glm::dvec4(c.eyePosition, 1.0);
-        c.texCoord = glm::dvec2(v.texCoord);
+        c.texCoord = glm::dvec2(v.texCoord) + slide;
         // The vertex shader's colour is clamped before the GPU interpolates it.
         c.color = gouraud ? glm::clamp(shadePoint(s, f, c.eyePosition, c.eyeNormal), 0.0, 1.0)
                           : glm::dvec4(0.0);

@@ -15,7 +15,7 @@ UniformBlocks packUniforms(const State& s, const FrameMatrices& m) {
     u.lightModel = {s.LightModel.ambient, s.LightModel.localViewer, s.LightModel.twoSide, {}};
     const auto& V = s.varsUnif;
     u.varsUnif = {V.typeIllumination, V.utiliseBlinn, V.utiliseDirect, V.afficheNormales,
-                  V.texnumero, V.utiliseCouleur, V.afficheTexelNoir, 0};
+                  V.texnumero, V.utiliseCouleur, V.afficheTexelNoir, 0, textureOffset(s), {}};
     return u;
 }
 

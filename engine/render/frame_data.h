@@ -30,12 +30,14 @@ struct VarsUnifStd140 {
     int32_t texnumero;
     uint32_t utiliseCouleur;
     int32_t afficheTexelNoir;
-    uint32_t pad;
+    uint32_t pad0;                // std140 aligns the vec2 to 8 bytes
+    glm::vec2 decalageTexture;    // the sliding texture's offset (key k)
+    uint32_t pad1[2];
 };
 static_assert(sizeof(LightSourceStd140) == 96);
 static_assert(sizeof(MaterialStd140) == 80);
 static_assert(sizeof(LightModelStd140) == 32);
-static_assert(sizeof(VarsUnifStd140) == 32);
+static_assert(sizeof(VarsUnifStd140) == 48);
 
 struct UniformBlocks {
     LightSourceStd140 lightSource;

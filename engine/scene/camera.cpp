@@ -1,4 +1,5 @@
 #include "scene/camera.h"
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include "scene/shapes.h"
@@ -25,6 +26,14 @@ FrameMatrices computeMatrices(const State& s) {
     }
     f.normal = glm::inverseTranspose(glm::mat3(f.view * f.model));
     return f;
+}
+
+glm::vec2 textureOffset(const State& s) {
+    if (!s.textureSliding) return glm::vec2(0.0f);
+    // In double, and wrapped: the frame count grows without bound, a float offset would not.
+    const double seconds = double(s.frame) / 60.0;
+    const double u = double(s.textureScroll.x) * seconds, v = double(s.textureScroll.y) * seconds;
+    return glm::vec2(float(u - std::floor(u)), float(v - std::floor(v)));
 }
 
 }  // namespace tp3

@@ -17,5 +17,8 @@ struct FrameMatrices {
 FrameMatrices computeMatrices(const State& s);
 // The model frame without the placement: rotation only (axes are drawn in it).
 glm::mat4 rotationMatrix(const State& s);
+// How far the sliding texture has moved at this frame (texture units, in [0,1) per axis;
+// REPEAT wrapping makes the wrap invisible). Zero unless textureSliding.
+glm::vec2 textureOffset(const State& s);
 
 }  // namespace tp3

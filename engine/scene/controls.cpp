@@ -225,6 +225,15 @@ const std::vector<KeyEntry> kKeys = {
          return "afficheTexelNoir = " + std::to_string(t) + " (" + kBlackTexelNames[t] + ")";
      },
      .feature = "black texels"},
+    {.tokens = {"k"},
+     .help = "slide the texture over the surface or stop it (report, question 2)",
+     .available = true,
+     .apply = [](const State& s) {
+         State r = s;
+         r.textureSliding = !s.textureSliding;
+         return r;
+     },
+     .message = [](const State& s) { return "textureSliding = " + flag(s.textureSliding); }},
     {.tokens = {"c"},
      .help = "use the object's colour with the texture or not",
      .available = true,

@@ -86,6 +86,11 @@ struct State {
     float animPhiStep = 0.5f;    // sign flips when phi bounces at +-90
     float animSpotStep = 0.3f;   // sign flips when the cutoff reaches 5 or 60 degrees
     int frame = 0;               // frames rendered so far
+
+    // Key k: the texture slides over the surface (the report's question 2), by textureScroll
+    // texture units per second of a nominal 60 Hz frame clock.
+    bool textureSliding = false;
+    glm::vec2 textureScroll{0.25f, 0.125f};
 };
 
 }  // namespace tp3

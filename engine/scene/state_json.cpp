@@ -22,7 +22,8 @@ using json = nlohmann::json;
 
 template <class T>
 using Ref = T& (*)(State&);
-using AnyRef = std::variant<Ref<float>, Ref<int>, Ref<bool>, Ref<glm::vec3>, Ref<glm::vec4>>;
+using AnyRef = std::variant<Ref<float>, Ref<int>, Ref<bool>, Ref<glm::vec2>, Ref<glm::vec3>,
+                            Ref<glm::vec4>>;
 
 struct Field {
     const char* group;
@@ -48,6 +49,7 @@ bool modelRange(double v) { return v >= 0 && v < int(ModelCount); }
 bool tessellationRange(double v) { return v >= 0 && v <= 4096; }
 bool sizeRange(double v) { return v >= 1 && v <= 16384; }
 bool frameRange(double v) { return v >= 0 && v <= INT_MAX; }
+bool scrollRange(double v) { return v >= -100 && v <= 100; }
 
 constexpr const char* kBool = "true or false";
 constexpr const char* kNumber = "a number";
@@ -119,6 +121,8 @@ const Field kFields[] = {
     {"animation", "animPhiStep", TP3_AT(animPhiStep), anyNumber, kNumber},
     {"animation", "animSpotStep", TP3_AT(animSpotStep), anyNumber, kNumber},
     {"animation", "frame", TP3_AT(frame), frameRange, "an integer >= 0"},
+    {"animation", "textureSliding", TP3_AT(textureSliding), anyNumber, kBool},
+    {"animation", "textureScroll", TP3_AT(textureScroll), scrollRange, "a number in [-100,100]"},
 };
 #undef TP3_AT
 
