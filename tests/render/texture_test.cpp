@@ -319,6 +319,23 @@ TEST_F(Die, AnisotropicFilteringIsOnByDefault) {
     EXPECT_LT(far, a.rgba.size() / 50) << "and it stays close to the trilinear image";
 }
 
+// Report question 2, demonstrated: with k the board slides with the frame clock, seamlessly.
+TEST_F(Die, KeyKSlidesTheCheckerboard) {
+    State still = checkerScene();
+    State sliding = applyInput(still, "k").state;
+    ASSERT_TRUE(sliding.textureSliding);
+    State later = sliding, stillLater = still;
+    for (int i = 0; i < 40; ++i) {
+        later = advanceAnimation(later);
+        stillLater = advanceAnimation(stillLater);
+    }
+    FrameRGBA8 a = renderFrame(gpu8(), still), b = renderFrame(gpu8(), later);
+    EXPECT_EQ(renderFrame(gpu8(), stillLater).rgba, a.rgba) << "without k nothing moves";
+    EXPECT_NE(a.rgba, b.rgba) << "with k the board moved";
+    const Comparison c = compareToOracle(b, oracleOf(later));
+    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+}
+
 TEST_F(Die, TransparentKeepsDepthForTheRestOfTheScene) {
     // The axes (drawn before the model) still show through the holes, and the light marker in
     // front of the cube still covers it.

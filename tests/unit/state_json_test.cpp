@@ -370,3 +370,18 @@ TEST(StateJsonFiles, MissingAndUnwritableFiles) {
 
 }  // namespace
 }  // namespace tp3
+
+// The sliding texture's offset (key k) comes from the frame clock and wraps into [0,1).
+TEST(StateJsonTextureOffset, FollowsTheFrameClockAndWraps) {
+    tp3::State s;
+    EXPECT_EQ(tp3::textureOffset(s), glm::vec2(0.0f));
+    s.textureSliding = true;
+    s.frame = 60;  // one second
+    EXPECT_NEAR(tp3::textureOffset(s).x, s.textureScroll.x, 1e-6);
+    EXPECT_NEAR(tp3::textureOffset(s).y, s.textureScroll.y, 1e-6);
+    s.frame = 60 * 1000000 + 60;  // a million seconds later: still exact after wrapping
+    EXPECT_NEAR(tp3::textureOffset(s).x, s.textureScroll.x, 1e-6);
+    s.textureScroll = {-0.25f, 0.0f};
+    s.frame = 60;
+    EXPECT_NEAR(tp3::textureOffset(s).x, 0.75f, 1e-6);
+}
