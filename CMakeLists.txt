@@ -23,6 +23,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # which -Wmissing-field-initializers would flag on every line.
 set(TP3_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 
+# Sanitizer builds (TP3_SANITIZE): flags that must apply to every target, so before them.
+include(cmake/sanitizers.cmake OPTIONAL)
+
 # ---- shaders: one custom command per stage, includes as dependencies ----
 set(TP3_SHADER_DIR ${CMAKE_BINARY_DIR}/shaders)
 file(GLOB TP3_SHADER_INCLUDES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
@@ -70,6 +73,10 @@ target_link_libraries(tp3-dump PRIVATE tp3_engine)
 
 include(cmake/textures.cmake)
 include(cmake/window.cmake)
+include(cmake/exr.cmake OPTIONAL)      # OpenEXR output of float frames (tinyexr)
+include(cmake/figures.cmake OPTIONAL)  # the statement's figures, rendered
+include(cmake/bench.cmake OPTIONAL)    # tp3-bench: accuracy against time
+include(cmake/fuzz.cmake OPTIONAL)     # libFuzzer targets for the loaders
 
 if(TP3_BUILD_TESTS)
   enable_testing()
