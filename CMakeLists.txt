@@ -23,6 +23,16 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # which -Wmissing-field-initializers would flag on every line.
 set(TP3_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 
+# Every test pins lavapipe (so a machine with another driver still tests the same thing), runs
+# with the validation layer, and keeps its pipeline cache inside the build tree.
+set(TP3_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
+set(TP3_TEST_ENV
+  VK_DRIVER_FILES=${TP3_LAVAPIPE_ICD}
+  VK_ICD_FILENAMES=${TP3_LAVAPIPE_ICD}
+  TP3_VALIDATE=1
+  LP_NUM_THREADS=2
+  XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache)
+
 # Sanitizer builds (TP3_SANITIZE): flags that must apply to every target, so before them.
 include(cmake/sanitizers.cmake OPTIONAL)
 
@@ -67,7 +77,8 @@ target_link_libraries(tp3_engine PUBLIC
 add_dependencies(tp3_engine tp3_shaders)
 
 # ---- tools ----
-add_executable(tp3-dump tools/tp3_dump.cpp)
+add_executable(tp3-dump tools/tp3_dump.cpp tools/cli_args.cpp)
+target_include_directories(tp3-dump PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-dump PRIVATE tp3_engine)
 

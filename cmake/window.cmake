@@ -10,22 +10,18 @@ find_package(glfw3 REQUIRED)
 set(TP3_WINDOW_SOURCES
   tools/window/app.cpp tools/window/input.cpp tools/window/options.cpp
   tools/window/presenter.cpp tools/window/title.cpp)
-add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
+add_executable(tp3 tools/tp3_window.cpp tools/cli_args.cpp ${TP3_WINDOW_SOURCES})
 target_include_directories(tp3 PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_engine glfw)
 
 # ---- tests (label "window") ----
-# tests/CMakeLists.txt is added after this file, so its TP3_TEST_ENV and tp3_cli_test are not
-# visible here: the environment is restated (same values) and tests/window/window_test.cmake
-# plays expect_exit.cmake's part, plus the screenshot comparison.
+# tests/CMakeLists.txt is added after this file, so its tp3_cli_test is not visible here:
+# tests/window/window_test.cmake plays expect_exit.cmake's part, plus the screenshot comparison.
 if(TP3_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(TP3_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
-  set(TP3_WINDOW_TEST_ENV
-    VK_DRIVER_FILES=${TP3_LAVAPIPE_ICD} VK_ICD_FILENAMES=${TP3_LAVAPIPE_ICD}
-    TP3_VALIDATE=1 LP_NUM_THREADS=2)
+  set(TP3_WINDOW_TEST_ENV ${TP3_TEST_ENV})
 
   # The window's event-to-token mapping, without a display.
   add_executable(tp3_window_input_tests tests/window/input_test.cpp tools/window/input.cpp)

@@ -49,13 +49,25 @@ layout(push_constant) uniform DrawMatrices {
     mat4 matrProj;
 } draw;
 
-// Each model choice is read in exactly one place, so a later variant can fold it.
-int illuminationModel() { return varsUnif.typeIllumination; }
-bool blinnSpecular() { return varsUnif.utiliseBlinn; }
-bool direct3DSpot() { return varsUnif.utiliseDirect; }
-bool normalsAsColour() { return varsUnif.afficheNormales; }
-bool textured() { return varsUnif.texnumero != 0; }
-bool materialColour() { return varsUnif.utiliseCouleur || !textured(); }
-int blackTexelMode() { return varsUnif.afficheTexelNoir; }
+// Each model choice is read in exactly one place. A specialization constant of -1 (the
+// default: the über shader of the statement's section 3.2) reads the uniform; a specialized
+// pipeline sets it to the value, and the compiler folds the branches away.
+layout(constant_id = 0) const int SC_ILLUMINATION = -1;  // 0 Lambert, 1 Gouraud, 2 Phong
+layout(constant_id = 1) const int SC_BLINN = -1;         // 0 Phong, 1 Blinn
+layout(constant_id = 2) const int SC_DIRECT3D = -1;      // 0 OpenGL spot, 1 Direct3D spot
+layout(constant_id = 3) const int SC_NORMALS = -1;       // 1 normals as colour
+layout(constant_id = 4) const int SC_TEXTURED = -1;      // 1 a texture is fetched
+layout(constant_id = 5) const int SC_COLOUR = -1;        // 1 the material colour is used
+layout(constant_id = 6) const int SC_BLACK_TEXEL = -1;   // 0 black, 1 half, 2 transparent
+
+int illuminationModel() { return SC_ILLUMINATION >= 0 ? SC_ILLUMINATION : varsUnif.typeIllumination; }
+bool blinnSpecular() { return SC_BLINN >= 0 ? SC_BLINN == 1 : varsUnif.utiliseBlinn; }
+bool direct3DSpot() { return SC_DIRECT3D >= 0 ? SC_DIRECT3D == 1 : varsUnif.utiliseDirect; }
+bool normalsAsColour() { return SC_NORMALS >= 0 ? SC_NORMALS == 1 : varsUnif.afficheNormales; }
+bool textured() { return SC_TEXTURED >= 0 ? SC_TEXTURED == 1 : varsUnif.texnumero != 0; }
+bool materialColour() {
+    return (SC_COLOUR >= 0 ? SC_COLOUR == 1 : varsUnif.utiliseCouleur) || !textured();
+}
+int blackTexelMode() { return SC_BLACK_TEXEL >= 0 ? SC_BLACK_TEXEL : varsUnif.afficheTexelNoir; }
 
 #endif

@@ -1,13 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The tests pin lavapipe so a machine with another driver still tests the same thing.
-set(TP3_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
-set(TP3_TEST_ENV
-  VK_DRIVER_FILES=${TP3_LAVAPIPE_ICD}
-  VK_ICD_FILENAMES=${TP3_LAVAPIPE_ICD}
-  TP3_VALIDATE=1
-  LP_NUM_THREADS=2)
+# TP3_TEST_ENV (top level): lavapipe pinned, validation on, the pipeline cache in the build tree.
 
 file(GLOB TP3_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(tp3_unit_tests ${TP3_UNIT_TESTS})

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include "cli_args.h"
 #include "gpu/check.h"
 #include "render/headless.h"
 #include "scene/controls.h"
@@ -18,6 +19,7 @@ namespace {
 const char* kUsage =
     "usage: tp3-dump [--out FILE.png] [--size WxH] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
     "                [--state FILE.json] [--state-out FILE.json] [--frames N] [--validate]\n"
+    "                [--shading uber|specialized|hybrid] [--no-pipeline-cache] [--list-pipelines]\n"
     "                [--device INDEX|NAME] [--list-devices] [--help]\n";
 
 const char* kHelp =
@@ -32,6 +34,12 @@ const char* kHelp =
     "  --frames N            render N frames with the animation advancing; write the last\n"
     "  --validate            Khronos validation layer on; exit 3 if it reported anything\n"
     "                        (also TP3_VALIDATE=1)\n"
+    "  --shading MODE        specialized (default): one pipeline per effect set, built when\n"
+    "                        first needed; uber: one shader reads every switch from uniforms\n"
+    "                        (statement 3.2); hybrid: uber while the variant is being built\n"
+    "  --no-pipeline-cache   do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
+    "                        ~/.cache/tp3)\n"
+    "  --list-pipelines      print the model pipelines the run built\n"
     "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
     "  --list-devices        list the Vulkan devices and exit\n"
     "  --help                this text, then the key table\n\n"
@@ -39,9 +47,7 @@ const char* kHelp =
     "Exit status: 0 done, 1 rendering failed, 2 bad usage or input (options, keys, state file,\n"
     "texture file), 3 validation messages.\n";
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using tp3cli::UsageError;
 
 struct Options {
     std::string out = "tp3-dump.png";
@@ -51,26 +57,11 @@ struct Options {
     int frames = 1;
     bool validate = false;
     std::string device;
+    tp3::Shading shading = tp3::Shading::Specialized;
+    bool pipelineCache = true;
+    bool listPipelines = false;
     bool listDevices = false;
 };
-
-std::pair<int, int> parseSize(const std::string& v) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-        throw UsageError("--size: expected WxH, e.g. 900x600, got '" + v + "'");
-    if (w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw UsageError("--size: each side must be in 1..16384, got '" + v + "'");
-    return {w, h};
-}
-
-int parseFrames(const std::string& v) {
-    char* end = nullptr;
-    long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || n < 1 || n > 1000000)
-        throw UsageError("--frames: expected a count in 1..1000000, got '" + v + "'");
-    return int(n);
-}
 
 Options parseOptions(int argc, char** argv) {
     Options o;
@@ -84,13 +75,16 @@ Options parseOptions(int argc, char** argv) {
             std::printf("%s\n%s\nKeys and mouse:\n%s", kUsage, kHelp, tp3::controlsHelp().c_str());
             std::exit(0);
         } else if (a == "--out") o.out = value();
-        else if (a == "--size") o.size = parseSize(value());
+        else if (a == "--size") o.size = tp3cli::parseSize(value(), a);
         else if (a == "--keys") o.keys += " " + value();
         else if (a == "--state") o.stateIn = value();
         else if (a == "--state-out") o.stateOut = value();
-        else if (a == "--frames") o.frames = parseFrames(value());
+        else if (a == "--frames") o.frames = tp3cli::parseCount(value(), a, 1);
         else if (a == "--validate") o.validate = true;
         else if (a == "--device") o.device = value();
+        else if (a == "--shading") o.shading = tp3cli::parseShadingOption(value());
+        else if (a == "--no-pipeline-cache") o.pipelineCache = false;
+        else if (a == "--list-pipelines") o.listPipelines = true;
         else if (a == "--list-devices") o.listDevices = true;
         else throw UsageError("unknown option '" + a + "'");
     }
@@ -126,7 +120,10 @@ int run(const Options& o) {
     co = tp3::contextOptionsFromEnvironment(co);
 
     tp3::Headless h;
-    tp3::createHeadless(h, co);
+    tp3::RendererOptions ro;
+    ro.shading = o.shading;
+    if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
+    tp3::createHeadless(h, co, VK_FORMAT_R8G8B8A8_UNORM, ro);
     std::shared_ptr<tp3::ValidationLog> log = h.ctx.log;
     const auto start = std::chrono::steady_clock::now();
     tp3::FrameRGBA8 frame;
@@ -147,6 +144,10 @@ int run(const Options& o) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("device: %s\n", h.ctx.properties.deviceName);
+    if (o.listPipelines) {
+        tp3::finishBuilding(h.ctx, h.renderer.modelPipelines);
+        for (const std::string& line : tp3::builtPipelines(h.renderer)) std::printf("pipeline: %s\n", line.c_str());
+    }
     tp3::destroyHeadless(h);
 
     const auto pngStart = std::chrono::steady_clock::now();

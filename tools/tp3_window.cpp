@@ -152,7 +152,10 @@ int run(const Options& o) {
     std::shared_ptr<tp3::ValidationLog> log;
     {
         App app;
-        tp3w::openApp(app, s.width, s.height, co);
+        tp3::RendererOptions ro;
+        ro.shading = o.shading;
+        if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
+        tp3w::openApp(app, s.width, s.height, co, ro);
         log = app.ctx.log;
         say(std::string("device: ") + app.ctx.properties.deviceName);
         runWindow(app, o, s);

@@ -35,20 +35,29 @@ VertexInput vertexInput(VertexLayout layout) {
             {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}}};
 }
 
-VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits s, VkShaderModule m) {
+VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits s, VkShaderModule m,
+                                      const VkSpecializationInfo* specialization) {
     VkPipelineShaderStageCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     info.stage = s;
     info.module = m;
     info.pName = "main";
+    info.pSpecializationInfo = specialization;
     return info;
 }
 
 }  // namespace
 
 VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const PipelineDesc& d) {
-    std::vector<VkPipelineShaderStageCreateInfo> stages{stage(VK_SHADER_STAGE_VERTEX_BIT, d.vertex)};
-    if (d.geometry) stages.push_back(stage(VK_SHADER_STAGE_GEOMETRY_BIT, d.geometry));
-    stages.push_back(stage(VK_SHADER_STAGE_FRAGMENT_BIT, d.fragment));
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < d.specialization.size(); ++i)
+        entries.push_back({i, uint32_t(i * sizeof(int32_t)), sizeof(int32_t)});
+    VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                        d.specialization.size() * sizeof(int32_t),
+                                        d.specialization.data()};
+    const VkSpecializationInfo* spec = entries.empty() ? nullptr : &specialization;
+    std::vector<VkPipelineShaderStageCreateInfo> stages{stage(VK_SHADER_STAGE_VERTEX_BIT, d.vertex, spec)};
+    if (d.geometry) stages.push_back(stage(VK_SHADER_STAGE_GEOMETRY_BIT, d.geometry, spec));
+    stages.push_back(stage(VK_SHADER_STAGE_FRAGMENT_BIT, d.fragment, spec));
 
     VertexInput vi = vertexInput(d.vertexLayout);
     VkPipelineVertexInputStateCreateInfo vertex{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -118,7 +127,7 @@ VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const P
     info.pDynamicState = &dynamic;
     info.layout = layout;
     VkPipeline pipeline;
-    VK_CHECK(vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK(vkCreateGraphicsPipelines(ctx.device, d.cache, 1, &info, nullptr, &pipeline));
     return pipeline;
 }
 

@@ -1,5 +1,7 @@
 // Every graphics pipeline the program makes goes through createGraphicsPipeline.
 #pragma once
+#include <cstdint>
+#include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 
@@ -19,6 +21,9 @@ struct PipelineDesc {
     bool depthWrite = true;
     VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    // Specialization constants 0..n-1 (int32), the same for every stage; none: the defaults.
+    std::vector<int32_t> specialization;
+    VkPipelineCache cache = VK_NULL_HANDLE;
 };
 
 // Push constants: view*model and projection, 128 bytes.

@@ -26,11 +26,12 @@ const void* render(Headless& h, const State& s) {
 
 }  // namespace
 
-void createHeadless(Headless& h, const ContextOptions& options, VkFormat format) {
+void createHeadless(Headless& h, const ContextOptions& options, VkFormat format,
+                    const RendererOptions& rendererOptions) {
     h.format = format;
     createContext(h.ctx, options);
     try {
-        createRenderer(h.renderer, h.ctx, format, 1);
+        createRenderer(h.renderer, h.ctx, format, 1, rendererOptions);
     } catch (...) {
         destroyContext(h.ctx);
         throw;

@@ -27,7 +27,7 @@ struct FrameRGBA32F {
 
 // format: VK_FORMAT_R8G8B8A8_UNORM or VK_FORMAT_R32G32B32A32_SFLOAT.
 void createHeadless(Headless& h, const ContextOptions& options,
-                    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM);
+                    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM, const RendererOptions& renderer = {});
 void destroyHeadless(Headless& h);
 // Renders one frame of s (the target follows s.width x s.height) and reads it back.
 FrameRGBA8 renderFrame(Headless& h, const State& s);

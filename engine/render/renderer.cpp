@@ -102,22 +102,9 @@ void writeUniforms(Renderer& r, const FrameSlot& slot, const UniformBlocks& u) {
     std::memcpy(base + r.blockOffsets[3], &u.varsUnif, sizeof u.varsUnif);
 }
 
-VkPipeline modelPipeline(Renderer& r, PipelineKey key) {
-    auto it = r.modelPipelines.find(key);
-    if (it != r.modelPipelines.end()) return it->second;
-    PipelineDesc d;
-    d.vertex = r.modelVert;
-    d.geometry = key.lambert ? r.modelGeom : VK_NULL_HANDLE;
-    d.fragment = r.modelFrag;
-    d.polygonMode = key.wireframe && r.ctx->features.fillModeNonSolid ? VK_POLYGON_MODE_LINE
-                                                                       : VK_POLYGON_MODE_FILL;
-    d.cullMode = key.cull;
-    d.blend = key.blend;
-    d.colourFormat = r.colourFormat;
-    d.depthFormat = kDepthFormat;
-    VkPipeline p = createGraphicsPipeline(*r.ctx, r.layout, d);
-    r.modelPipelines[key] = p;
-    return p;
+PipelineSources pipelineSources(const Renderer& r) {
+    return {r.layout, r.modelVert, r.modelGeom, r.modelFrag, r.colourFormat, kDepthFormat,
+            bool(r.ctx->features.fillModeNonSolid), r.pipelineCache.cache};
 }
 
 const GpuMesh& modelMesh(Renderer& r, const State& s) {
@@ -268,27 +255,38 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
         throw std::invalid_argument("replaceShaders: one SPIR-V blob per stage is needed");
     ShaderModules fresh = buildShaders(r, spirv);
     // Model pipelines are built on first use; check the new stages link before swapping.
-    std::map<PipelineKey, VkPipeline> oldPipelines;
-    oldPipelines.swap(r.modelPipelines);
+    finishBuilding(*r.ctx, r.modelPipelines);
+    ModelPipelines fresh_pipelines;
+    fresh_pipelines.shading = r.modelPipelines.shading;
     ShaderModules old = currentShaders(r);
     installShaders(r, fresh);
+    fresh_pipelines.sources = pipelineSources(r);
     try {
-        for (auto& [key, p] : oldPipelines) modelPipeline(r, key);
+        for (auto& [key, p] : r.modelPipelines.ready) pipelineForKey(*r.ctx, fresh_pipelines, key);
     } catch (...) {
-        for (auto& [key, p] : r.modelPipelines) vkDestroyPipeline(r.ctx->device, p, nullptr);
-        r.modelPipelines.swap(oldPipelines);
+        destroyModelPipelines(*r.ctx, fresh_pipelines);
         installShaders(r, old);
         destroyModules(*r.ctx, fresh);
         throw;
     }
-    for (auto& [key, p] : oldPipelines) vkDestroyPipeline(r.ctx->device, p, nullptr);
+    destroyModelPipelines(*r.ctx, r.modelPipelines);
+    r.modelPipelines = std::move(fresh_pipelines);
     destroyModules(*r.ctx, old);
 }
 
-void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight) {
+std::vector<std::string> builtPipelines(const Renderer& r) {
+    std::vector<std::string> lines;
+    for (const PipelineKey& k : r.modelPipelines.built) lines.push_back(describe(k));
+    return lines;
+}
+
+void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
+                    const RendererOptions& options) {
     r.ctx = &ctx;
     r.colourFormat = colourFormat;
+    r.options = options;
     try {
+        r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
         r.setLayout = createSceneSetLayout(ctx);
         r.layout = createScenePipelineLayout(ctx, r.setLayout);
         r.pool = createScenePool(ctx, framesInFlight);
@@ -296,6 +294,11 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         for (const std::string& name : shaderStageNames())
             spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
         installShaders(r, buildShaders(r, spirv));
+        r.modelPipelines.shading = options.shading;
+        r.modelPipelines.sources = pipelineSources(r);
+        if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
+            for (bool lambert : {false, true})
+                pipelineForKey(ctx, r.modelPipelines, {kUberSpecialization, lambert});
         r.whiteTexture = createWhiteTexture(ctx);
         r.sampler = createTextureSampler(ctx, false);
         r.anisotropicSampler = createTextureSampler(ctx, true);
@@ -325,7 +328,8 @@ void destroyRenderer(Renderer& r) {
         if (sampler) vkDestroySampler(dev, sampler, nullptr);
     destroyImage(ctx, r.whiteTexture);
     for (auto& [n, texture] : r.textures) destroyImage(ctx, texture);
-    for (auto& [key, p] : r.modelPipelines) vkDestroyPipeline(dev, p, nullptr);
+    destroyModelPipelines(ctx, r.modelPipelines);
+    closePipelineCache(ctx, r.pipelineCache);
     ShaderModules shaders = currentShaders(r);
     destroyModules(ctx, shaders);
     if (r.pool) vkDestroyDescriptorPool(dev, r.pool, nullptr);
@@ -344,15 +348,18 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderT
     const GpuMesh& mesh = modelMesh(r, s);
     // Opaque: one pass, both sides. Transparent texels: the inside first (back faces), then
     // the outside blended over it; exact for convex models.
-    const bool lambert = s.varsUnif.typeIllumination == Lambert;
+    const Effects effects = effectsOf(s);
+    const bool lambert = effects.illumination == Lambert;
     const bool transparent = s.varsUnif.texnumero != TextureNone &&
                              s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
     std::vector<VkPipeline> modelPasses;
     if (transparent) {
-        modelPasses.push_back(modelPipeline(r, {lambert, s.wireframe, VK_CULL_MODE_FRONT_BIT, true}));
-        modelPasses.push_back(modelPipeline(r, {lambert, s.wireframe, VK_CULL_MODE_BACK_BIT, true}));
+        for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
+            modelPasses.push_back(pipelineFor(*r.ctx, r.modelPipelines, effects,
+                                              {kUberSpecialization, lambert, s.wireframe, cull, true}));
     } else {
-        modelPasses.push_back(modelPipeline(r, {lambert, s.wireframe}));
+        modelPasses.push_back(pipelineFor(*r.ctx, r.modelPipelines, effects,
+                                          {kUberSpecialization, lambert, s.wireframe}));
     }
 
     beginRendering(cmd, s, target);

@@ -8,7 +8,10 @@
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 #include "gpu/memory.h"
+#include "gpu/pipeline_cache.h"
 #include "gpu/targets.h"
+#include "render/effects.h"
+#include "render/model_pipelines.h"
 #include "scene/state.h"
 
 namespace tp3 {
@@ -19,22 +22,18 @@ struct GpuMesh {
     uint32_t count = 0;  // indices, or vertices when not indexed
 };
 
-// What decides the model's pipeline.
-struct PipelineKey {
-    bool lambert = false;  // geometry-shader pipeline
-    bool wireframe = false;
-    // Transparent black texels: blended, drawn as back faces then front faces.
-    VkCullModeFlags cull = VK_CULL_MODE_NONE;
-    bool blend = false;
-    auto operator<=>(const PipelineKey&) const = default;
-};
-
 // Per frame in flight: its own uniform memory and descriptor set.
 struct FrameSlot {
     Buffer uniforms;
     VkDescriptorSet set = VK_NULL_HANDLE;
     int boundTexture = TextureNone;  // what binding 4 shows
     bool boundAnisotropic = false;
+};
+
+struct RendererOptions {
+    Shading shading = Shading::Specialized;
+    // Where the VkPipelineCache lives between runs; empty: in memory only.
+    std::string pipelineCachePath;
 };
 
 struct Renderer {
@@ -45,7 +44,9 @@ struct Renderer {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkShaderModule modelVert = VK_NULL_HANDLE, modelGeom = VK_NULL_HANDLE,
                    modelFrag = VK_NULL_HANDLE, lineVert = VK_NULL_HANDLE, lineFrag = VK_NULL_HANDLE;
-    std::map<PipelineKey, VkPipeline> modelPipelines;  // created on first use
+    RendererOptions options;
+    PipelineCache pipelineCache;
+    ModelPipelines modelPipelines;  // created on first use
     VkPipeline linePipeline = VK_NULL_HANDLE;    // axes, marker line
     VkPipeline markerPipeline = VK_NULL_HANDLE;  // marker sphere (unlit triangles)
     std::vector<FrameSlot> slots;
@@ -58,7 +59,10 @@ struct Renderer {
     GpuMesh axes, markerSphere, markerLine;
 };
 
-void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight);
+void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
+                    const RendererOptions& options = {});
+// What the renderer built so far, one line per model pipeline, in order.
+std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
 // "line.vert", "line.frag").
 const std::vector<std::string>& shaderStageNames();

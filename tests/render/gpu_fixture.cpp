@@ -13,12 +13,13 @@ ContextOptions testOptions() {
 }
 
 struct Shared {
-    Headless h8, h32;
-    bool made8 = false, made32 = false;
+    Headless h8, h32, uber;
+    bool made8 = false, made32 = false, madeUber = false;
     int seenWarnings = 0, seenErrors = 0;
     ~Shared() {
         if (made8) destroyHeadless(h8);
         if (made32) destroyHeadless(h32);
+        if (madeUber) destroyHeadless(uber);
     }
 };
 
@@ -32,10 +33,11 @@ class LeakCheck : public ::testing::Environment {
 public:
     void TearDown() override {
         Shared& s = shared();
-        std::shared_ptr<ValidationLog> logs[2] = {s.h8.ctx.log, s.h32.ctx.log};
+        std::shared_ptr<ValidationLog> logs[3] = {s.h8.ctx.log, s.h32.ctx.log, s.uber.ctx.log};
         if (s.made8) destroyHeadless(s.h8);
         if (s.made32) destroyHeadless(s.h32);
-        s.made8 = s.made32 = false;
+        if (s.madeUber) destroyHeadless(s.uber);
+        s.made8 = s.made32 = s.madeUber = false;
         for (auto& log : logs)
             if (log) {
                 EXPECT_EQ(log->errors.load(), 0) << "validation errors (see stderr), e.g. leaks";
@@ -70,10 +72,21 @@ Headless& gpu32f() {
     return s.h32;
 }
 
+Headless& gpu8Uber() {
+    Shared& s = shared();
+    if (!s.madeUber) {
+        RendererOptions o;
+        o.shading = Shading::Uber;
+        createHeadless(s.uber, testOptions(), VK_FORMAT_R8G8B8A8_UNORM, o);
+        s.madeUber = true;
+    }
+    return s.uber;
+}
+
 void expectNoValidationMessages() {
     Shared& s = shared();
-    const int w = total(s.h8, false) + total(s.h32, false);
-    const int e = total(s.h8, true) + total(s.h32, true);
+    const int w = total(s.h8, false) + total(s.h32, false) + total(s.uber, false);
+    const int e = total(s.h8, true) + total(s.h32, true) + total(s.uber, true);
     EXPECT_EQ(e, s.seenErrors) << "the validation layer reported errors (see stderr)";
     EXPECT_EQ(w, s.seenWarnings) << "the validation layer reported warnings (see stderr)";
     s.seenErrors = e;

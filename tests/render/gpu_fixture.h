@@ -9,8 +9,9 @@
 namespace tp3::test {
 
 // Shared renderers, created on first use (RGBA8 for PNG-like frames, RGBA32F for exact values).
-Headless& gpu8();
+Headless& gpu8();      // specialized pipelines (the dump's default)
 Headless& gpu32f();
+Headless& gpu8Uber();  // the über shader of the statement's section 3.2
 
 // Fails the current test if the validation layer spoke since the last call.
 void expectNoValidationMessages();

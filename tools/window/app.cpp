@@ -28,7 +28,8 @@ void App::close() {
     glfwStarted = false;
 }
 
-void openApp(App& app, int width, int height, tp3::ContextOptions options) {
+void openApp(App& app, int width, int height, tp3::ContextOptions options,
+             const tp3::RendererOptions& rendererOptions) {
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit())
         throw std::runtime_error("cannot open a window (no display?); tp3-dump renders without one, "
@@ -48,7 +49,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options) {
     tp3::createContext(app.ctx, options);
     VK_CHECK(glfwCreateWindowSurface(app.ctx.instance, app.window, nullptr, &app.surface));
     const VkFormat format = tp3::chooseSwapchainFormat(app.ctx, app.surface);
-    tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight);
+    tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
     createPresenter(app.presenter, app.ctx, app.surface, format);
 }
 

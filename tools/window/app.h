@@ -30,7 +30,8 @@ struct App {
 
 // Opens a width x height window (screen coordinates) and everything that draws into it.
 // Throws std::runtime_error when there is no display, tp3::VulkanError for Vulkan failures.
-void openApp(App& app, int width, int height, tp3::ContextOptions options);
+void openApp(App& app, int width, int height, tp3::ContextOptions options,
+             const tp3::RendererOptions& rendererOptions);
 
 // Key v: recompiles the GLSL in dir at run time and swaps the pipelines. On a compile (or
 // pipeline) error it prints glslang's log and keeps the previous pipelines; never throws for a

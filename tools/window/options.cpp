@@ -9,6 +9,7 @@ namespace tp3w {
 const char* const kUsage =
     "usage: tp3 [--size WxH] [--state FILE.json] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
     "           [--frames N] [--screenshot FILE.png] [--shaders DIR] [--validate]\n"
+    "           [--shading uber|specialized|hybrid] [--no-pipeline-cache]\n"
     "           [--device INDEX|NAME] [--list-devices] [--help]\n";
 
 const char* const kHelp =
@@ -22,6 +23,12 @@ const char* const kHelp =
     "                        shaders/)\n"
     "  --validate            Khronos validation layer on; exit 3 if it reported anything\n"
     "                        (also TP3_VALIDATE=1)\n"
+    "  --shading MODE        uber: one shader reads every switch from uniforms (statement 3.2);\n"
+    "                        specialized: one pipeline per effect set, built when first needed;\n"
+    "                        hybrid (default): specialized, drawing with the uber pipeline\n"
+    "                        while a variant is built on a worker thread\n"
+    "  --no-pipeline-cache   do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
+    "                        ~/.cache/tp3)\n"
     "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
     "  --list-devices        list the Vulkan devices and exit\n"
     "  --help                this text, then the key table\n\n"
@@ -30,24 +37,8 @@ const char* const kHelp =
 
 namespace {
 
-std::pair<int, int> parseSize(const std::string& v, const std::string& option) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-        throw UsageError(option + ": expected WxH, e.g. 900x600, got '" + v + "'");
-    if (w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw UsageError(option + ": each side must be in 1..16384, got '" + v + "'");
-    return {w, h};
-}
-
-int parseCount(const std::string& v, const std::string& option, long min) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || n < min || n > 1000000)
-        throw UsageError(option + ": expected a count in " + std::to_string(min) +
-                         "..1000000, got '" + v + "'");
-    return int(n);
-}
+using tp3cli::parseCount;
+using tp3cli::parseSize;
 
 // FRAME:WxH, e.g. 2:640x480.
 ResizeAt parseResizeAt(const std::string& v) {
@@ -79,6 +70,8 @@ Options parseOptions(int argc, char** argv) {
         else if (a == "--shaders") o.shaderDir = value();
         else if (a == "--validate") o.validate = true;
         else if (a == "--device") o.device = value();
+        else if (a == "--shading") o.shading = tp3cli::parseShadingOption(value());
+        else if (a == "--no-pipeline-cache") o.pipelineCache = false;
         else if (a == "--list-devices") o.listDevices = true;
         else if (a == "--resize-at") o.resizeAt = parseResizeAt(value());
         else throw UsageError("unknown option '" + a + "'");

@@ -5,12 +5,11 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include "cli_args.h"
 
 namespace tp3w {
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using tp3cli::UsageError;
 
 struct ResizeAt {
     int frame = 0;  // before this frame (0-based) is drawn
@@ -26,6 +25,8 @@ struct Options {
     std::string shaderDir;   // GLSL sources for key v
     bool validate = false;
     std::string device;
+    tp3::Shading shading = tp3::Shading::Hybrid;
+    bool pipelineCache = true;
     bool listDevices = false;
     bool help = false;
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests

@@ -1,0 +1,52 @@
+// The model's pipelines: made lazily per key and kept; über or specialized by the effect set;
+// in hybrid mode a missing variant is built on a worker thread while the über one draws.
+#pragma once
+#include <future>
+#include <map>
+#include <string>
+#include <vector>
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+#include "render/effects.h"
+
+namespace tp3 {
+
+struct PipelineKey {
+    SpecializationValues constants = kUberSpecialization;
+    bool lambert = false;  // the geometry-shader stage
+    bool wireframe = false;
+    // Transparent black texels: blended, drawn as back faces then front faces.
+    VkCullModeFlags cull = VK_CULL_MODE_NONE;
+    bool blend = false;
+    auto operator<=>(const PipelineKey&) const = default;
+};
+std::string describe(const PipelineKey& k);
+
+// What the pipelines are made from; shared by the main thread and the workers (read-only).
+struct PipelineSources {
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkShaderModule vertex = VK_NULL_HANDLE, geometry = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
+    VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
+    bool fillModeNonSolid = false;
+    VkPipelineCache cache = VK_NULL_HANDLE;
+};
+
+struct ModelPipelines {
+    Shading shading = Shading::Specialized;
+    PipelineSources sources;
+    std::map<PipelineKey, VkPipeline> ready;
+    std::map<PipelineKey, std::future<VkPipeline>> building;  // hybrid only
+    std::vector<PipelineKey> built;  // every pipeline made, in order (for reports and tests)
+    int fallbackDraws = 0;           // hybrid: draws that used the über pipeline meanwhile
+};
+
+// The pipeline for the frame's effects and pass; never blocks in hybrid mode once the über
+// pipeline of that pass exists.
+VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass);
+// Exactly this pipeline, built now if it is not ready.
+VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& key);
+// Waits for the workers (hybrid) and moves what they made into ready.
+void finishBuilding(Context& ctx, ModelPipelines& m);
+void destroyModelPipelines(Context& ctx, ModelPipelines& m);
+
+}  // namespace tp3

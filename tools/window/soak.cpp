@@ -1,0 +1,154 @@
+#include "window/soak.h"
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <vector>
+#include <GLFW/glfw3.h>
+#include "scene/controls.h"
+#include "window/app.h"
+#include "window/input.h"
+#include "window/options.h"
+
+namespace tp3w {
+
+const char* const kSoakUsage = "[--soak N [--seed S]] [--report-memory]";
+
+const char* const kSoakHelp =
+    "  --soak N              test aid: N frames of seeded random input (every key but q, ESC\n"
+    "                        and v, drags, wheel steps, window resizes), then exit; implies\n"
+    "                        --report-memory\n"
+    "  --seed S              the soak's random seed (default 1)\n"
+    "  --report-memory       print the resident memory after 500 frames and after the last\n";
+
+namespace {
+
+constexpr int kMemoryFrame = 500;  // the reference point: pipelines, meshes, textures all made
+// The resizes stay within a small range (the soak test opens 320x240): each one recreates the
+// swapchain, which is the path under test, not the cost of large frames.
+constexpr int kMinWidth = 240, kMaxWidth = 400, kMinHeight = 180, kMaxHeight = 300;
+constexpr int kMaxDrag = 30;   // pixels per drag event, each way
+constexpr int kMaxWheel = 3;   // wheel steps per event, each way
+
+void say(const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+}
+
+// The keys a soak presses: every token (aliases too) of the keys that neither quit nor reload the
+// shaders (a reload recompiles GLSL, seconds on lavapipe, and is tested on its own).
+const std::vector<std::string>& soakKeys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const tp3::KeyEntry& e : tp3::controlsTable())
+            if (e.action == tp3::KeyAction::None) k.insert(k.end(), e.tokens.begin(), e.tokens.end());
+        return k;
+    }();
+    return keys;
+}
+
+template <class T>
+T parseNumber(const std::string& v, const std::string& option, T min, T max) {
+    T n{};
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || n < min || n > max)
+        throw UsageError(option + ": expected an integer in " + std::to_string(min) + ".." +
+                         std::to_string(max) + ", got '" + v + "'");
+    return n;
+}
+
+std::string kib(long v) { return v < 0 ? std::string("unknown") : std::to_string(v) + " kB"; }
+
+}  // namespace
+
+bool parseSoakOption(const std::string& arg, const std::function<std::string()>& value,
+                     SoakOptions& o, int* frames) {
+    if (arg == "--soak") {
+        o.frames = parseNumber<int>(value(), arg, 1, 1000000);
+        o.reportMemory = true;
+        if (frames && *frames == 0) *frames = o.frames;
+    } else if (arg == "--seed") {
+        o.seed = parseNumber<uint64_t>(value(), arg, 0, std::numeric_limits<uint64_t>::max());
+    } else if (arg == "--report-memory") {
+        o.reportMemory = true;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+long residentKiB() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+    return -1;
+}
+
+Soak::Soak(const SoakOptions& options, int frames)
+    : options_(options), frames_(frames), rng_(options.seed) {
+    if (options_.frames > 0)
+        say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed));
+}
+
+Soak::~Soak() {
+    if (options_.frames == 0) return;
+    say("soak: " + std::to_string(endFrame_) + " frames presented, seed " +
+        std::to_string(options_.seed) + ": " + std::to_string(keys_) + " keys, " +
+        std::to_string(drags_) + " drags, " + std::to_string(wheels_) + " wheel steps, " +
+        std::to_string(resizes_) + " resizes");
+}
+
+uint32_t Soak::draw(uint32_t n) { return uint32_t(rng_() % n); }
+
+int Soak::between(int lo, int hi) { return lo + int(draw(uint32_t(hi - lo + 1))); }
+
+void Soak::beforeFrame(App& app, int presented) {
+    if (options_.frames == 0 || presented == lastFrame_) return;
+    lastFrame_ = presented;
+    const uint32_t r = draw(100);
+    if (r < 35) {
+        const auto& keys = soakKeys();
+        app.input.tokens.push_back(keys[draw(uint32_t(keys.size()))]);
+        ++keys_;
+    } else if (r < 47) {
+        static const int buttons[] = {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE,
+                                      GLFW_MOUSE_BUTTON_RIGHT};
+        const int button = buttons[draw(3)];
+        const int dx = between(-kMaxDrag, kMaxDrag), dy = between(-kMaxDrag, kMaxDrag);
+        app.input.tokens.push_back(*dragToken(button, dx, dy));
+        ++drags_;
+    } else if (r < 53) {
+        int steps = between(-kMaxWheel, kMaxWheel - 1);
+        if (steps >= 0) ++steps;  // never 0: a wheel event always turns
+        app.input.tokens.push_back(wheelToken(steps));
+        ++wheels_;
+    } else if (r < 56) {
+        const int w = between(kMinWidth, kMaxWidth), h = between(kMinHeight, kMaxHeight);
+        glfwSetWindowSize(app.window, w, h);
+        ++resizes_;
+    }
+}
+
+void Soak::afterFrame(int presented) {
+    endFrame_ = presented;
+    if (!options_.reportMemory) return;
+    if (presented == kMemoryFrame) {
+        rssAt500_ = residentKiB();
+        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAt500_));
+    }
+    if (presented == frames_) {
+        rssAtEnd_ = residentKiB();
+        std::string line =
+            "memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAtEnd_);
+        if (rssAt500_ > 0 && rssAtEnd_ > 0) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, " (%+.2f%% from frame %d)",
+                          100.0 * double(rssAtEnd_ - rssAt500_) / double(rssAt500_), kMemoryFrame);
+            line += buf;
+        }
+        say(line);
+    }
+}
+
+}  // namespace tp3w
