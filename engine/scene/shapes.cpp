@@ -315,7 +315,8 @@ Mesh makeModelMesh(int model, int tessellation, int texnumero) {
         case SecondCube: return makeCube(1.0f, texnumero);  // edge 2; the second's 0.5 is its placement
         case Torus: return makeTorus(0.4f, 0.8f, segments, segments);
         case Sphere: return makeSphere(1.0f, segments, segments);
-        case Teapot: return makeTeapot(tessellation > 0 ? tessellation + 1 : 14);
+        // 32 patches: past 64 segments a side the teapot alone would pass 4M vertices.
+        case Teapot: return makeTeapot(tessellation > 0 ? std::min(tessellation, 64) + 1 : 14);
         case Cylinder: return makeCylinder(0.3f, 0.3f, 3.0f, segments, segments);
         case Cone: return makeCylinder(0.0f, 0.5f, 3.0f, segments, segments);
         default: return {};

@@ -46,7 +46,8 @@ bool phiRange(double v) { return v >= -90 && v <= 90; }
 bool fovyRange(double v) { return v > 0 && v < 180; }
 bool zeroToTwo(double v) { return v >= 0 && v <= 2; }
 bool modelRange(double v) { return v >= 0 && v < int(ModelCount); }
-bool tessellationRange(double v) { return v >= 0 && v <= 4096; }
+// 256 x 256 is the benchmark's finest ladder step; beyond it meshes grow past memory budgets.
+bool tessellationRange(double v) { return v >= 0 && v <= 256; }
 bool sizeRange(double v) { return v >= 1 && v <= 16384; }
 bool frameRange(double v) { return v >= 0 && v <= INT_MAX; }
 bool scrollRange(double v) { return v >= -100 && v <= 100; }
@@ -96,7 +97,7 @@ const Field kFields[] = {
     {"scene", "model", TP3_AT(model), modelRange,
      "an integer in 0..6 (cube, torus, sphere, teapot, second cube, cylinder, cone)"},
     {"scene", "tessellation", TP3_AT(tessellation), tessellationRange,
-     "an integer in 0..4096 (0: the model's default)"},
+     "an integer in 0..256 (0: the model's default)"},
     {"scene", "theta", TP3_AT(theta), thetaRange, "a number in [0,360)"},
     {"scene", "phi", TP3_AT(phi), phiRange, "a number in [-90,90]"},
     {"scene", "modelScale", TP3_AT(modelScale), positive, "a number > 0"},
@@ -235,9 +236,18 @@ void crossChecks(const State& s) {
     if (!(s.farPlane > s.nearPlane))
         expectedGot("view.farPlane", "a number > view.nearPlane (" + floatText(s.nearPlane) + ")",
                     floatText(s.farPlane));
-    // normalize() of a zero direction is NaN in the shaders
-    if (s.LightSource.spotDirection == glm::vec3(0))
-        expectedGot("LightSource.spotDirection", "a non-zero vector", "[0,0,0]");
+    // normalize() of a zero (or underflowing) direction is NaN in the shaders
+    const glm::vec3 d = s.LightSource.spotDirection;
+    if (!(double(d.x) * d.x + double(d.y) * d.y + double(d.z) * d.z >= 1e-20))
+        expectedGot("LightSource.spotDirection", "a non-zero vector",
+                    "[" + floatText(d.x) + "," + floatText(d.y) + "," + floatText(d.z) + "]");
+    // The light is positional (the course's w = 1): the shaders use its xyz as a point.
+    if (s.LightSource.position.w != 1.0f)
+        expectedGot("LightSource.position[3]", "1 (a positional light)", floatText(s.LightSource.position.w));
+    // 1 / (c + l d + q d^2) must stay finite, also at d = 0.
+    if (!(s.LightSource.constantAttenuation > 0))
+        expectedGot("LightSource.constantAttenuation", "a number > 0",
+                    floatText(s.LightSource.constantAttenuation));
 }
 
 // ---- reading ----
@@ -321,8 +331,11 @@ struct KeyFrame {
 
 json::parser_callback_t duplicateKeyGuard() {
     auto frames = std::make_shared<std::vector<KeyFrame>>();
-    return [frames](int, json::parse_event_t event, json& parsed) {
+    return [frames](int depth, json::parse_event_t event, json& parsed) {
         using E = json::parse_event_t;
+        // The schema is two objects deep; refusing deeper input early also keeps a hostile
+        // file from costing memory in proportion to its depth.
+        if (depth > 3) throw StateError("the state file nests deeper than its layout allows");
         if (event == E::object_start) {
             const std::string path =
                 frames->empty() ? "" : join(frames->back().path, frames->back().last);

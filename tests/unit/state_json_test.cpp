@@ -72,7 +72,7 @@ State modifiedState() {
     s.LightSource.ambient = {0.1f, 0.2f, 0.3f, 0.4f};
     s.LightSource.diffuse = {1.0f / 3, 2.5f, -0.7f, 1};
     s.LightSource.specular = {0.9f, 0.8f, 0.7f, 0.6f};
-    s.LightSource.position = {-4.3f, 1.7f, 14.9f, 0};
+    s.LightSource.position = {-4.3f, 1.7f, 14.9f, 1};
     s.LightSource.spotDirection = {-4.94f, -1.7f, -10.01f};
     s.LightSource.spotExponent = 1.3f;
     s.LightSource.spotCutoff = 180;
@@ -278,7 +278,7 @@ TEST(StateJsonErrors, OutOfRangeValuesNameTheirPath) {
         {"/LightSource/spotCutoff", -1},    {"/LightSource/spotCutoff", 90.5},
         {"/LightSource/spotExponent", -0.1}, {"/FrontMaterial/shininess", -1},
         {"/window/width", 0},               {"/window/height", 16385},
-        {"/scene/tessellation", -1},        {"/scene/tessellation", 4097},
+        {"/scene/tessellation", -1},        {"/scene/tessellation", 257},
         {"/scene/phi", 90.5},               {"/scene/theta", 360},
         {"/scene/theta", -1},               {"/LightSource/linearAttenuation", -1},
         {"/LightSource/constantAttenuation", -0.5}, {"/LightSource/quadraticAttenuation", -1},
@@ -286,12 +286,15 @@ TEST(StateJsonErrors, OutOfRangeValuesNameTheirPath) {
         {"/view/fovy", 180},                {"/scene/modelScale", 0},
         {"/window/background/0", 1.5},      {"/animation/frame", -1},
         {"/varsUnif/typeIllumination", 4294967296LL},
+        {"/LightSource/position/3", 0},     {"/LightSource/position/3", 2},
+        {"/LightSource/constantAttenuation", 0},
     };
     for (const auto& c : cases) {
         std::string path = std::string(c.pointer).substr(1);
         std::replace(path.begin(), path.end(), '/', '.');
-        if (const auto slash = path.rfind(".0"); slash == path.size() - 2)
-            path = path.substr(0, slash) + "[0]";
+        for (const char* index : {".0", ".3"})
+            if (const auto dot = path.rfind(index); dot != std::string::npos && dot == path.size() - 2)
+                path = path.substr(0, dot) + "[" + path.substr(dot + 1) + "]";
         const std::string e = errorOf(withValue(c.pointer, c.value));
         EXPECT_EQ(e.rfind(path + ": expected ", 0), 0u) << c.pointer << " = " << c.value << ": " << e;
     }
@@ -385,3 +388,28 @@ TEST(StateJsonTextureOffset, FollowsTheFrameClockAndWraps) {
     s.frame = 60;
     EXPECT_NEAR(tp3::textureOffset(s).x, 0.75f, 1e-6);
 }
+
+namespace tp3 {
+// A hostile file nested far deeper than the layout is refused at once, not parsed in depth.
+TEST(StateJsonErrors, DeepNestingIsRefused) {
+    const std::string path = (std::filesystem::temp_directory_path() / "tp3_deep_state.json").string();
+    {
+        std::ofstream out(path);
+        out << std::string(100000, '[') << std::string(100000, ']');
+    }
+    try {
+        loadStateFile(path);
+        ADD_FAILURE() << "a deeply nested file was accepted";
+    } catch (const StateError& e) {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+}
+
+TEST(StateJsonErrors, TinySpotDirectionIsRefused) {
+    State s;
+    s.LightSource.spotDirection = {1e-30f, 0, 0};
+    EXPECT_THROW(validateState(s), StateError);
+}
+
+}  // namespace tp3
