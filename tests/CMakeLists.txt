@@ -34,7 +34,13 @@ tp3_cli_test(dump_broken_state 2 "broken_state.json.*usage: tp3-dump" $<TARGET_F
 tp3_cli_test(dump_missing_state 2 "no_such_state.json.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --state ${out}/no_such_state.json --out ${out}/x.png)
 tp3_cli_test(dump_missing_texture 2 "no_textures_here/de.png: cannot open.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --keys t --out ${out}/x.png)
 set_property(TEST dump_missing_texture APPEND PROPERTY ENVIRONMENT TP3_TEXTURE_DIR=${out}/no_textures_here)
+tp3_cli_test(dump_out_is_a_directory 2 "--out: .* is a directory.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out})
+tp3_cli_test(dump_out_folder_missing 2 "--state-out: the folder .* does not exist.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out}/x.png --state-out ${out}/no/such/dir/s.json)
+tp3_cli_test(dump_bad_shading 2 "--shading: expected uber, specialized or hybrid.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --shading fast)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)
 set_tests_properties(dump_state_roundtrip PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+add_test(NAME dump_pipeline_cache COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
+         -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.cmake)
+set_tests_properties(dump_pipeline_cache PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")

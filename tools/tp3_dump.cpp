@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -108,7 +109,19 @@ tp3::State resolveState(const Options& o) {
     return s;
 }
 
+// An output the run could not write is a usage error, found before any rendering.
+void checkWritable(const std::string& path, const char* option) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw UsageError(std::string(option) + ": '" + path + "' is a directory");
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec))
+        throw UsageError(std::string(option) + ": the folder of '" + path + "' does not exist");
+}
+
 int run(const Options& o) {
+    checkWritable(o.out, "--out");
+    if (!o.stateOut.empty()) checkWritable(o.stateOut, "--state-out");
     if (o.listDevices) {
         for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
         return 0;
@@ -170,17 +183,14 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
     try {
         return run(parseOptions(argc, argv));
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
-    } catch (const tp3::InputError& e) {
-        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
-    } catch (const tp3::StateError& e) {
-        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
-    } catch (const tp3::TextureError& e) {
-        std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
     } catch (const std::exception& e) {
+        // Bad input of any kind (options, keys, state file, texture): message, usage, exit 2.
+        if (dynamic_cast<const UsageError*>(&e) || dynamic_cast<const tp3::InputError*>(&e) ||
+            dynamic_cast<const tp3::StateError*>(&e) || dynamic_cast<const tp3::TextureError*>(&e)) {
+            std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
+            return 2;
+        }
         std::fprintf(stderr, "tp3-dump: %s\n", e.what());
         return 1;
     }
-    return 2;
 }

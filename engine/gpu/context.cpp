@@ -304,6 +304,11 @@ VkCommandBuffer beginOnce(Context& ctx) {
     return cmd;
 }
 
+void abandonOnce(Context& ctx, VkCommandBuffer cmd) {
+    vkEndCommandBuffer(cmd);  // its result does not matter: the buffer is freed unsubmitted
+    vkFreeCommandBuffers(ctx.device, ctx.commandPool, 1, &cmd);
+}
+
 void endOnce(Context& ctx, VkCommandBuffer cmd) {
     VK_CHECK(vkEndCommandBuffer(cmd));
     VkCommandBufferSubmitInfo c{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};

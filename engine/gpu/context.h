@@ -47,9 +47,17 @@ template <class F> void submitOnce(Context& ctx, F&& record);
 VkCommandBuffer beginOnce(Context& ctx);
 void endOnce(Context& ctx, VkCommandBuffer cmd);
 
+// Frees the command buffer without submitting it (when recording failed).
+void abandonOnce(Context& ctx, VkCommandBuffer cmd);
+
 template <class F> void submitOnce(Context& ctx, F&& record) {
     VkCommandBuffer cmd = beginOnce(ctx);
-    record(cmd);
+    try {
+        record(cmd);
+    } catch (...) {
+        abandonOnce(ctx, cmd);
+        throw;
+    }
     endOnce(ctx, cmd);
 }
 

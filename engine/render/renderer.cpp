@@ -262,7 +262,14 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
     installShaders(r, fresh);
     fresh_pipelines.sources = pipelineSources(r);
     try {
+        // What was in use, plus every über stage layout, so a broken geometry or blended
+        // variant is found now rather than at the first frame that needs it.
         for (auto& [key, p] : r.modelPipelines.ready) pipelineForKey(*r.ctx, fresh_pipelines, key);
+        for (bool lambert : {false, true}) {
+            pipelineForKey(*r.ctx, fresh_pipelines, {kUberSpecialization, lambert});
+            for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
+                pipelineForKey(*r.ctx, fresh_pipelines, {kUberSpecialization, lambert, false, cull, true});
+        }
     } catch (...) {
         destroyModelPipelines(*r.ctx, fresh_pipelines);
         installShaders(r, old);

@@ -19,12 +19,31 @@ double oracleJump(const OracleImage& o, int x, int y) {
     return jump;
 }
 
+// How far (0..1) the GPU pixel lies outside the range of the oracle's 3x3 neighbourhood.
+double outsideNeighbourhood(const FrameRGBA8& gpu, const OracleImage& o, int x, int y) {
+    double worst = 0;
+    for (int k = 0; k < 3; ++k) {
+        double lo = 1, hi = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int nx = x + dx, ny = y + dy;
+                if (nx < 0 || ny < 0 || nx >= o.width || ny >= o.height) continue;
+                const double v = std::clamp(o.color[size_t(ny) * o.width + nx][k], 0.0, 1.0);
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+            }
+        const double g = gpu.rgba[(size_t(y) * o.width + x) * 4 + k] / 255.0;
+        worst = std::max({worst, g - hi - 0.5 / 255, lo - g - 0.5 / 255});
+    }
+    return std::max(worst, 0.0);
+}
+
 }  // namespace
 
 std::string Comparison::summary() const {
     std::ostringstream s;
     s << "compared " << compared << " px (" << edges << " edge px excluded, " << jumps
-      << " at oracle discontinuities), " << 100.0 * fractionWithin3() << "% within 3/255, max "
+      << " at oracle discontinuities, bounded by their neighbourhood), " << 100.0 * fractionWithin3() << "% within 3/255, max "
       << maxDiff * 255.0 << "/255 at (" << worstX << "," << worstY << ")";
     return s.str();
 }
@@ -39,7 +58,7 @@ Comparison compareToOracle(const FrameRGBA8& gpu, const OracleImage& o) {
                 ++c.edges;
                 continue;
             }
-            ++c.compared;
+
             // Both sides in 8-bit units: the oracle rounded as the UNORM target rounds.
             int units = 0;
             for (int k = 0; k < 3; ++k) {
@@ -47,12 +66,20 @@ Comparison compareToOracle(const FrameRGBA8& gpu, const OracleImage& o) {
                 units = std::max(units, std::abs(int(gpu.rgba[i * 4 + k]) - want));
             }
             const double diff = units / 255.0;
-            if (units <= 3) ++c.within3;
-            if (oracleJump(o, x, y) > 8.0 / 255) {
-                ++c.jumps;
-                continue;
+            // The share within 3/255 is over the object's pixels only (background pixels would
+            // dilute it); every non-edge pixel, background included, has the maximum bound.
+            if (o.covered[i]) {
+                ++c.compared;
+                if (units <= 3) ++c.within3;
             }
-            if (diff > c.maxDiff) {
+            double bound = diff;
+            if (oracleJump(o, x, y) > 8.0 / 255) {
+                // At a discontinuity float rounding may put the sample on either side: the GPU
+                // value must lie within what the oracle shows around the pixel.
+                ++c.jumps;
+                bound = outsideNeighbourhood(gpu, o, x, y);
+            }
+            if (bound > c.maxDiff) {
                 c.maxDiff = diff;
                 c.worstX = x;
                 c.worstY = y;

@@ -7,11 +7,11 @@
 namespace tp3::test {
 
 struct Comparison {
-    size_t compared = 0;       // pixels not on an edge
+    size_t compared = 0;       // object pixels not on an edge
     size_t within3 = 0;        // of those, within 3/255 on every channel
     size_t edges = 0;
     size_t jumps = 0;          // non-edge pixels skipped for the max check (oracle discontinuity)
-    double maxDiff = 0;        // worst channel difference on compared, non-jump pixels (0..1)
+    double maxDiff = 0;        // worst channel difference on non-edge, non-jump pixels (0..1)
     int worstX = -1, worstY = -1;
     double fractionWithin3() const { return compared ? double(within3) / double(compared) : 0.0; }
     std::string summary() const;

@@ -81,6 +81,47 @@ INSTANTIATE_TEST_SUITE_P(AllModels, OracleMatch,
                                             ::testing::Bool()),
                          paramName);
 
+// The inputs the default scene leaves at zero or off: each one changes the image, and the GPU
+// still matches the oracle with it, under every illumination model.
+struct LightingInput {
+    const char* name;
+    void (*set)(State&);
+};
+const LightingInput kInputs[] = {
+    {"localViewer", [](State& s) { s.LightModel.localViewer = true; s.perspective = true; }},
+    {"attenuation", [](State& s) { s.LightSource.linearAttenuation = 0.02f; s.LightSource.quadraticAttenuation = 0.002f; }},
+    {"emission", [](State& s) { s.FrontMaterial.emission = {0.1f, 0.2f, 0.0f, 1}; }},
+    {"lightModelAmbient", [](State& s) { s.LightModel.ambient = {0.5f, 0.5f, 0.5f, 1}; }},
+    // Light from the side, shininess 1: Blinn's B.N stays positive past the terminator, so
+    // only the "no specular where N.L <= 0" rule keeps the dark side dark.
+    {"noSpecularPastTheTerminator", [](State& s) {
+         s.LightSource.position = {40, 0, -2, 1};
+         s.LightSource.spotCutoff = 180;
+         s.FrontMaterial.shininess = 1;
+         s.varsUnif.utiliseBlinn = true;
+     }},
+};
+
+class LightingInputs : public GpuTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(LightingInputs, ChangeTheImageAndMatchTheOracle) {
+    const LightingInput& input = kInputs[GetParam()];
+    for (int illumination : {Lambert, Gouraud, Phong}) {
+        State before = litScene(Sphere, illumination, false, false, false);
+        State after = before;
+        input.set(after);
+        const Comparison c = gpuAgainstOracle(after, after);
+        EXPECT_TRUE(matchesOracle(c)) << input.name << " " << illumination << ": " << c.summary();
+        EXPECT_FALSE(matchesOracle(gpuAgainstOracle(after, before)))
+            << input.name << " " << illumination << " made no difference";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, LightingInputs, ::testing::Range(0, int(std::size(kInputs))),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                             return std::string(kInputs[info.param].name);
+                         });
+
 // The oracle tells the models apart on these scenes, so a GPU that computed one model in place
 // of another would fail OracleMatch. Each test pins one requirement.
 class ModelsDiffer : public GpuTest {};

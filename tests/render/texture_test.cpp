@@ -347,6 +347,20 @@ TEST_F(Die, TransparentKeepsDepthForTheRestOfTheScene) {
     Rgb marker = pixel(f, 450 + int(2 * 37.5), 300 - int(3 * 37.5));
     EXPECT_GT(marker.r, 0.9);
     EXPECT_GT(marker.g, 0.9);
+    // The x axis (red) runs from the centre, inside the cube: it shows through the hole of the
+    // "1" pip (radius about 33 px) because it is drawn before the model.
+    auto redAxisAt = [](const FrameRGBA8& frame, int x) {  // the line covers one of these rows
+        for (int y = 298; y <= 301; ++y) {
+            Rgb p = pixel(frame, x, y);
+            if (p.r > 0.9 && p.g < 0.1 && p.b < 0.1) return true;
+        }
+        return false;
+    };
+    for (int x = 455; x < 475; x += 4) EXPECT_TRUE(redAxisAt(f, x)) << x;
+    // With opaque texels the pip hides it.
+    State opaque = s;
+    opaque.varsUnif.afficheTexelNoir = BlackTexelBlack;
+    EXPECT_FALSE(redAxisAt(renderFrame(gpu8(), opaque), 463));
 }
 
 }  // namespace
