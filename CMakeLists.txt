@@ -77,7 +77,7 @@ target_link_libraries(tp3_engine PUBLIC
 add_dependencies(tp3_engine tp3_shaders)
 
 # ---- tools ----
-add_executable(tp3-dump tools/tp3_dump.cpp tools/cli_args.cpp)
+add_executable(tp3-dump tools/tp3_dump.cpp tools/cli_args.cpp tools/dump_bench.cpp)
 target_include_directories(tp3-dump PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-dump PRIVATE tp3_engine)

@@ -37,6 +37,7 @@ set_property(TEST dump_missing_texture APPEND PROPERTY ENVIRONMENT TP3_TEXTURE_D
 tp3_cli_test(dump_out_is_a_directory 2 "--out: .* is a directory.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out})
 tp3_cli_test(dump_out_folder_missing 2 "--state-out: the folder .* does not exist.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out}/x.png --state-out ${out}/no/such/dir/s.json)
 tp3_cli_test(dump_bad_shading 2 "--shading: expected uber, specialized or hybrid.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --shading fast)
+tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*hybrid.*uber" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)

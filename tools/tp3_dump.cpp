@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include "cli_args.h"
+#include "dump_bench.h"
 #include "gpu/check.h"
 #include "render/headless.h"
 #include "scene/controls.h"
@@ -21,6 +22,7 @@ const char* kUsage =
     "usage: tp3-dump [--out FILE.png] [--size WxH] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
     "                [--state FILE.json] [--state-out FILE.json] [--frames N] [--validate]\n"
     "                [--shading uber|specialized|hybrid] [--no-pipeline-cache] [--list-pipelines]\n"
+    "                [--bench]\n"
     "                [--device INDEX|NAME] [--list-devices] [--help]\n";
 
 const char* kHelp =
@@ -41,6 +43,10 @@ const char* kHelp =
     "  --no-pipeline-cache   do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
     "                        ~/.cache/tp3)\n"
     "  --list-pipelines      print the model pipelines the run built\n"
+    "  --bench               measure uber against specialized pipelines (first and steady\n"
+    "                        frame per effect set, worst frame around a mode change) and\n"
+    "                        print Markdown tables; --frames sets the frames timed (default 30).\n"
+    "                        MESA_SHADER_CACHE_DISABLE=true measures lavapipe cold\n"
     "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
     "  --list-devices        list the Vulkan devices and exit\n"
     "  --help                this text, then the key table\n\n"
@@ -56,11 +62,13 @@ struct Options {
     std::string keys;
     std::string stateIn, stateOut;
     int frames = 1;
+    bool framesGiven = false;
     bool validate = false;
     std::string device;
     tp3::Shading shading = tp3::Shading::Specialized;
     bool pipelineCache = true;
     bool listPipelines = false;
+    bool bench = false;
     bool listDevices = false;
 };
 
@@ -80,12 +88,16 @@ Options parseOptions(int argc, char** argv) {
         else if (a == "--keys") o.keys += " " + value();
         else if (a == "--state") o.stateIn = value();
         else if (a == "--state-out") o.stateOut = value();
-        else if (a == "--frames") o.frames = tp3cli::parseCount(value(), a, 1);
+        else if (a == "--frames") {
+            o.frames = tp3cli::parseCount(value(), a, 1);
+            o.framesGiven = true;
+        }
         else if (a == "--validate") o.validate = true;
         else if (a == "--device") o.device = value();
         else if (a == "--shading") o.shading = tp3cli::parseShadingOption(value());
         else if (a == "--no-pipeline-cache") o.pipelineCache = false;
         else if (a == "--list-pipelines") o.listPipelines = true;
+        else if (a == "--bench") o.bench = true;
         else if (a == "--list-devices") o.listDevices = true;
         else throw UsageError("unknown option '" + a + "'");
     }
@@ -126,11 +138,12 @@ int run(const Options& o) {
         for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
         return 0;
     }
-    tp3::State s = resolveState(o);
     tp3::ContextOptions co;
     co.validate = o.validate;
     co.device = o.device;
     co = tp3::contextOptionsFromEnvironment(co);
+    if (o.bench) return tp3cli::runShadingBench(co, o.framesGiven ? o.frames : 30);
+    tp3::State s = resolveState(o);
 
     tp3::Headless h;
     tp3::RendererOptions ro;

@@ -1,0 +1,117 @@
+#include "dump_bench.h"
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+#include "render/headless.h"
+#include "scene/controls.h"
+
+namespace tp3cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+tp3::State withKeys(const char* keys) {
+    tp3::State s;
+    for (const std::string& t : tp3::splitInputs(keys)) s = tp3::applyInput(s, t).state;
+    return s;
+}
+
+struct Scene {
+    const char* name;
+    const char* keys;
+};
+const Scene kScenes[] = {
+    {"Phong (default)", ""},
+    {"Gouraud", "i i"},
+    {"Lambert (geometry shader)", "i"},
+    {"Phong + Blinn + Direct3D", "r s"},
+    {"dice texture", "t"},
+    {"checkerboard, transparent", "t t o o"},
+    {"normals as colour", "n"},
+};
+
+struct Timing {
+    double first = 0, steady = 0;
+};
+
+// A fresh device each time, so the first frame pays for its pipeline like a new run does
+// (Mesa's on-disk shader cache may still hold the compiled shaders: see --help).
+Timing time(const tp3::ContextOptions& o, tp3::Shading shading, const tp3::State& s, int frames) {
+    tp3::Headless h;
+    tp3::RendererOptions ro;
+    ro.shading = shading;
+    tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    tp3::renderFrame(h, withKeys("x"));  // device, target and overlays warmed on another frame
+    Timing t;
+    auto start = Clock::now();
+    tp3::renderFrame(h, s);
+    t.first = msSince(start);
+    std::vector<double> steady;
+    for (int i = 0; i < frames; ++i) {
+        start = Clock::now();
+        tp3::renderFrame(h, s);
+        steady.push_back(msSince(start));
+    }
+    t.steady = median(steady);
+    tp3::destroyHeadless(h);
+    return t;
+}
+
+// Frames drawn back to back; key i pressed before frame 10 (a variant not built yet). The
+// worst frame from the key press on, and the median before it.
+std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading shading) {
+    tp3::Headless h;
+    tp3::RendererOptions ro;
+    ro.shading = shading;
+    tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    tp3::State s;
+    std::vector<double> before, after;
+    for (int i = 0; i < 40; ++i) {
+        if (i == 10) s = tp3::applyInput(tp3::applyInput(s, "i").state, "i").state;  // Gouraud
+        const auto start = Clock::now();
+        tp3::renderFrame(h, s);
+        (i < 10 ? before : after).push_back(msSince(start));
+    }
+    tp3::destroyHeadless(h);
+    return {median(before), *std::max_element(after.begin(), after.end())};
+}
+
+}  // namespace
+
+int runShadingBench(const tp3::ContextOptions& o, int frames) {
+    tp3::Headless probe;
+    tp3::createHeadless(probe, o);
+    std::printf("device: %s; 900x600; median of %d frames (wall time of record + submit + wait)\n\n",
+                probe.ctx.properties.deviceName, frames);
+    tp3::destroyHeadless(probe);
+    std::printf("| effect set | uber first frame | specialized first frame | uber frame | specialized frame |\n");
+    std::printf("|---|---:|---:|---:|---:|\n");
+    for (const Scene& scene : kScenes) {
+        const tp3::State s = withKeys(scene.keys);
+        const Timing u = time(o, tp3::Shading::Uber, s, frames);
+        const Timing p = time(o, tp3::Shading::Specialized, s, frames);
+        std::printf("| %s | %.1f ms | %.1f ms | %.2f ms | %.2f ms |\n", scene.name, u.first, p.first,
+                    u.steady, p.steady);
+        std::fflush(stdout);
+    }
+    std::printf("\nMode change (Phong -> Gouraud before frame 10 of 40):\n\n");
+    std::printf("| shading | median frame before | worst frame from the key on |\n|---|---:|---:|\n");
+    for (tp3::Shading sh : {tp3::Shading::Specialized, tp3::Shading::Hybrid, tp3::Shading::Uber}) {
+        auto [median, worst] = modeChange(o, sh);
+        std::printf("| %s | %.2f ms | %.1f ms |\n", tp3::shadingName(sh), median, worst);
+    }
+    return 0;
+}
+
+}  // namespace tp3cli
