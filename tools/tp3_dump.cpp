@@ -183,12 +183,7 @@ int run(const Options& o) {
     if (!o.stateOut.empty()) tp3::saveStateFile(o.stateOut, s);
     std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms, PNG in %.1f ms)\n", o.out.c_str(),
                 frame.width, frame.height, o.frames, o.frames > 1 ? "s" : "", ms, pngMs);
-    if (co.validate && (log->warnings > 0 || log->errors > 0)) {
-        std::fprintf(stderr, "tp3-dump: the validation layer reported %d error(s) and %d warning(s)\n",
-                     log->errors.load(), log->warnings.load());
-        return 3;
-    }
-    return 0;
+    return tp3::validationExitCode(*log, co.validate, "tp3-dump");
 }
 
 }  // namespace

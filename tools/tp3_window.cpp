@@ -160,12 +160,7 @@ int run(const Options& o) {
         say(std::string("device: ") + app.ctx.properties.deviceName);
         runWindow(app, o, s);
     }  // everything destroyed here: the layer reports leaks now, before the count is read
-    if (co.validate && (log->warnings > 0 || log->errors > 0)) {
-        std::fprintf(stderr, "tp3: the validation layer reported %d error(s) and %d warning(s)\n",
-                     log->errors.load(), log->warnings.load());
-        return 3;
-    }
-    return 0;
+    return tp3::validationExitCode(*log, co.validate, "tp3");
 }
 
 }  // namespace

@@ -230,6 +230,13 @@ void createDevice(Context& ctx, const ContextOptions& o) {
 
 }  // namespace
 
+int validationExitCode(const ValidationLog& log, bool validated, const char* program) {
+    if (!validated || (log.warnings == 0 && log.errors == 0)) return 0;
+    std::fprintf(stderr, "%s: the validation layer reported %d error(s) and %d warning(s)\n", program,
+                 log.errors.load(), log.warnings.load());
+    return 3;
+}
+
 ContextOptions contextOptionsFromEnvironment(ContextOptions o) {
     if (const char* v = std::getenv("TP3_VALIDATE"); v && *v && std::strcmp(v, "0") != 0)
         o.validate = true;

@@ -35,6 +35,10 @@ struct Context {
     std::shared_ptr<ValidationLog> log;  // outlives the device: leaks are reported at destruction
 };
 
+// After the context is destroyed (leaks are reported then): when validation was on and the
+// layer said anything, prints a one-line summary naming the program and returns 3; else 0.
+int validationExitCode(const ValidationLog& log, bool validated, const char* program);
+
 // Honours TP3_VALIDATE=1 and TP3_DEVICE=<index|name> in the environment.
 ContextOptions contextOptionsFromEnvironment(ContextOptions base);
 void createContext(Context& ctx, const ContextOptions& options);

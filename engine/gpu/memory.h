@@ -37,4 +37,7 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
                      VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
                      uint32_t mipLevels = 1);
 
+// Makes a transfer's writes to the buffer visible to the host (before mapping it to read).
+void hostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);
+
 }  // namespace tp3

@@ -46,19 +46,7 @@ void recordReadback(VkCommandBuffer cmd, const OffscreenTarget& t) {
     region.imageExtent = {t.colour.extent.width, t.colour.extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, t.colour.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            t.readback.buffer, 1, &region);
-    VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-    b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    b.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    b.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.buffer = t.readback.buffer;
-    b.size = VK_WHOLE_SIZE;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.bufferMemoryBarrierCount = 1;
-    dep.pBufferMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    hostReadBarrier(cmd, t.readback.buffer);
 }
 
 }  // namespace tp3
