@@ -12,10 +12,10 @@ layout(location = 0) out vec4 outColour;
 void main() {
     vec4 colour;
     if (illuminationModel() == 1) {
-        colour = gouraudColour;
+        colour = clamp(gouraudColour, 0.0, 1.0);  // interpolation overshoots [0,1] by ~1e-4
     } else {
         // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
-        colour = surfaceColour(eyePosition, normalize(eyeNormal));
+        colour = surfaceColour(eyePosition, normalizeOr(eyeNormal, vec3(0.0, 0.0, 1.0)));
     }
     // No texture fetch when there is no texture (nor when showing normals).
     if (textured() && !normalsAsColour()) colour = textureColour(colour, texture(laTexture, texCoord));

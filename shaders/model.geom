@@ -1,6 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-#include "blocks.glsl"
+#include "lighting.glsl"
 // Lambert (E3): one normal per triangle, the normalised cross product of two edges,
 // given to all three vertices.
 
@@ -18,12 +18,15 @@ layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 gouraudColour;
 
 void main() {
-    vec3 faceNormal = cross(inEyePosition[1] - inEyePosition[0], inEyePosition[2] - inEyePosition[0]);
-    float len = length(faceNormal);
+    // A zero-area triangle (a repeated or collinear corner) has no face normal (0 marks it):
+    // each vertex keeps its own. normalizeOr scales first, so a small triangle, whose
+    // |cross|^2 underflows, keeps its face normal.
+    vec3 edge1 = inEyePosition[1] - inEyePosition[0], edge2 = inEyePosition[2] - inEyePosition[0];
+    vec3 face = normalizeOr(cross(edge1, edge2), vec3(0.0));
+    bool hasFace = face != vec3(0.0);
     for (int i = 0; i < 3; ++i) {
         eyePosition = inEyePosition[i];
-        // A degenerate triangle has no face normal: keep the vertex one rather than a NaN.
-        eyeNormal = len > 0.0 ? faceNormal / len : inEyeNormal[i];
+        eyeNormal = hasFace ? face : inEyeNormal[i];
         texCoord = inTexCoord[i];
         gouraudColour = inGouraudColour[i];
         gl_Position = gl_in[i].gl_Position;

@@ -14,7 +14,7 @@ layout(location = 3) out vec4 gouraudColour;
 void main() {
     vec4 P = draw.matrVisuModel * vec4(inPosition, 1.0);
     mat3 matrNormale = transpose(inverse(mat3(draw.matrVisuModel)));
-    vec3 N = normalize(matrNormale * inNormal);
+    vec3 N = normalizeOr(matrNormale * inNormal, vec3(0.0, 0.0, 1.0));  // zero mesh normals
     eyePosition = P.xyz;
     eyeNormal = N;
     texCoord = inTexCoord + varsUnif.decalageTexture;  // REPEAT wrapping keeps it seamless

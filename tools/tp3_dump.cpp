@@ -15,6 +15,9 @@
 #include "scene/image_io.h"
 #include "scene/state_json.h"
 #include "scene/texture_io.h"
+#ifdef TP3_HAVE_TINYEXR
+#include <tinyexr.h>
+#endif
 
 namespace {
 
@@ -22,12 +25,14 @@ const char* kUsage =
     "usage: tp3-dump [--out FILE.png] [--size WxH] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
     "                [--state FILE.json] [--state-out FILE.json] [--frames N] [--validate]\n"
     "                [--shading uber|specialized|hybrid] [--no-pipeline-cache] [--list-pipelines]\n"
-    "                [--bench]\n"
+    "                [--bench] [--exr FILE.exr]\n"
     "                [--device INDEX|NAME] [--list-devices] [--help]\n";
 
 const char* kHelp =
     "Renders the INF2705 TP3 scene offscreen (no window, no display) and writes a PNG.\n\n"
     "  --out FILE.png        where to write the frame (default tp3-dump.png)\n"
+    "  --exr FILE.exr        render into a 32-bit float target instead and write it as\n"
+    "                        OpenEXR (float RGBA, unclamped, NaN and Inf kept), no PNG\n"
     "  --size WxH            frame size in pixels (default 900x600, or the state file's)\n"
     "  --keys \"...\"          inputs applied in order through the controls table; keys as in\n"
     "                        the window (i r s a z ... SPACE ESC LEFT), drags LMB:dx,dy\n"
@@ -58,6 +63,7 @@ using tp3cli::UsageError;
 
 struct Options {
     std::string out = "tp3-dump.png";
+    std::string exr;  // when set: a float frame written as OpenEXR, no PNG
     std::optional<std::pair<int, int>> size;
     std::string keys;
     std::string stateIn, stateOut;
@@ -84,6 +90,7 @@ Options parseOptions(int argc, char** argv) {
             std::printf("%s\n%s\nKeys and mouse:\n%s", kUsage, kHelp, tp3::controlsHelp().c_str());
             std::exit(0);
         } else if (a == "--out") o.out = value();
+        else if (a == "--exr") o.exr = value();
         else if (a == "--size") o.size = tp3cli::parseSize(value(), a);
         else if (a == "--keys") o.keys += " " + value();
         else if (a == "--state") o.stateIn = value();
@@ -131,8 +138,30 @@ void checkWritable(const std::string& path, const char* option) {
         throw UsageError(std::string(option) + ": the folder of '" + path + "' does not exist");
 }
 
+#ifdef TP3_HAVE_TINYEXR
+constexpr bool kHaveExr = true;
+// The float frame as a 32-bit float RGBA OpenEXR file (row 0 at the top, as in the frame).
+void writeExr(const std::string& path, const tp3::FrameRGBA32F& frame) {
+    const char* err = nullptr;
+    const int saved =
+        SaveEXR(frame.rgba.data(), frame.width, frame.height, 4, /*fp16=*/0, path.c_str(), &err);
+    if (saved != TINYEXR_SUCCESS) {
+        const std::string why = err ? err : "unknown error";
+        if (err) FreeEXRErrorMessage(err);
+        throw std::runtime_error("cannot write " + path + ": " + why);
+    }
+}
+#else
+constexpr bool kHaveExr = false;  // built without cmake/exr.cmake
+void writeExr(const std::string&, const tp3::FrameRGBA32F&) {}
+#endif
+
 int run(const Options& o) {
-    checkWritable(o.out, "--out");
+    if (!o.exr.empty() && !kHaveExr)
+        throw UsageError("--exr: this tp3-dump was built without OpenEXR support (cmake/exr.cmake, "
+                         "libtinyexr-dev)");
+    if (!o.exr.empty()) checkWritable(o.exr, "--exr");
+    else checkWritable(o.out, "--out");
     if (!o.stateOut.empty()) checkWritable(o.stateOut, "--state-out");
     if (o.listDevices) {
         for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
@@ -149,10 +178,12 @@ int run(const Options& o) {
     tp3::RendererOptions ro;
     ro.shading = o.shading;
     if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
-    tp3::createHeadless(h, co, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    const bool exr = !o.exr.empty();
+    tp3::createHeadless(h, co, exr ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM, ro);
     std::shared_ptr<tp3::ValidationLog> log = h.ctx.log;
     const auto start = std::chrono::steady_clock::now();
     tp3::FrameRGBA8 frame;
+    tp3::FrameRGBA32F frameFloat;
     try {
         if (uint32_t(s.width) > h.ctx.properties.limits.maxImageDimension2D ||
             uint32_t(s.height) > h.ctx.properties.limits.maxImageDimension2D)
@@ -161,7 +192,8 @@ int run(const Options& o) {
                              " pixels a side");
         for (int i = 0; i < o.frames; ++i) {
             if (i > 0) s = tp3::advanceAnimation(s);
-            frame = tp3::renderFrame(h, s);
+            if (exr) frameFloat = tp3::renderFrameFloat(h, s);
+            else frame = tp3::renderFrame(h, s);
         }
     } catch (...) {
         tp3::destroyHeadless(h);
@@ -177,12 +209,16 @@ int run(const Options& o) {
     tp3::destroyHeadless(h);
 
     const auto pngStart = std::chrono::steady_clock::now();
-    tp3::writePng(o.out, frame.width, frame.height, frame.rgba);
+    if (exr) writeExr(o.exr, frameFloat);
+    else tp3::writePng(o.out, frame.width, frame.height, frame.rgba);
     const double pngMs = std::chrono::duration<double, std::milli>(
                              std::chrono::steady_clock::now() - pngStart).count();
     if (!o.stateOut.empty()) tp3::saveStateFile(o.stateOut, s);
-    std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms, PNG in %.1f ms)\n", o.out.c_str(),
-                frame.width, frame.height, o.frames, o.frames > 1 ? "s" : "", ms, pngMs);
+    const int width = exr ? frameFloat.width : frame.width;
+    const int height = exr ? frameFloat.height : frame.height;
+    std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms, %s in %.1f ms)\n",
+                (exr ? o.exr : o.out).c_str(), width, height, o.frames, o.frames > 1 ? "s" : "", ms,
+                exr ? "EXR" : "PNG", pngMs);
     return tp3::validationExitCode(*log, co.validate, "tp3-dump");
 }
 

@@ -7,45 +7,59 @@
 namespace tp3 {
 namespace {
 
-glm::dvec3 rgb(const glm::vec4& c) { return glm::dvec3(c.r, c.g, c.b); }
+// Guards for the singular points (issue 7), the same as shaders/lighting.glsl's, so the GPU and
+// the oracle agree on every limit; each says which hard case it serves.
 
-// GLSL pow is undefined for pow(0, 0); the oracle defines it as the limit 1.
-double safePow(double base, double exponent) {
-    if (exponent == 0.0) return 1.0;
-    if (base <= 0.0) return 0.0;
-    return std::pow(base, exponent);
+// A state's colour is any finite number: saturated at +-1e9 as the shaders do (they must keep
+// light x material x attenuation finite in float).
+glm::dvec3 rgb(const glm::vec4& c) { return glm::clamp(glm::dvec3(c.r, c.g, c.b), -1e9, 1e9); }
+
+// v / |v|, or `fallback` where v is zero (a zero spot direction, L = 0 or -O, a point at the eye).
+glm::dvec3 normalizeOr(const glm::dvec3& v, const glm::dvec3& fallback) {
+    const double len = glm::length(v);
+    return len > 0.0 ? v / len : fallback;
+}
+
+// x^e for the clamped cosines of the highlight and the spot: 0 where x <= 0 for every e
+// (0^0 := 0, the limit of 0^e as e -> 0: shininess 0 is the limit of shininess -> 0), 1 where
+// x > 0 and e = 0, and a cosine rounded above 1 counts as 1.
+double lobe(double x, double e) {
+    if (!(x > 0.0)) return 0.0;
+    return e > 0.0 ? std::pow(std::min(x, 1.0), e) : 1.0;
 }
 
 // OpenGL style (E5): (cos gamma)^c strictly inside the cone, 0 outside.
 double spotOpenGL(double cosGamma, double cosDelta, double exponent) {
-    return cosGamma > cosDelta ? safePow(cosGamma, exponent) : 0.0;
+    return cosGamma > cosDelta ? lobe(cosGamma, exponent) : 0.0;
 }
 
 // Direct3D style (E6): linear ramp from the outer cone (0) to the inner one (1), clamped.
 double spotDirect3D(double cosGamma, double cosDelta, double exponent) {
     const double cosInner = cosDelta;
-    // cutoff is at most 90 degrees, so cosDelta >= 0; the max keeps pow real if it is not.
-    const double cosOuter = std::pow(std::max(cosDelta, 0.0), 1.01 + exponent / 2.0);
+    const double cosOuter = lobe(cosDelta, 1.01 + exponent / 2.0);
     const double width = cosInner - cosOuter;
-    // Equal edges (cutoff 0 or 90): the quotient is 0/0, use its step limit.
-    if (width <= 1e-12) return cosGamma >= cosInner ? 1.0 : 0.0;
+    // Edges that meet (90 degrees) or closer than float resolution (the shaders' threshold):
+    // the 0/0 quotient's limit, a step at delta.
+    if (width <= 1e-6) return cosGamma > cosInner ? 1.0 : 0.0;
     return std::clamp((cosGamma - cosOuter) / width, 0.0, 1.0);
 }
 
-// Attenuation with distance, fixed-function style.
+// Attenuation with distance, fixed-function style. Past 1e15 the distance attenuates as 1e15,
+// and a zero denominator (all coefficients 0) is an infinitely bright light, 1e10, as in the
+// shaders (where an infinite distance, d^2 and 1/0 must stay finite).
 double attenuation(const LightSourceParameters& l, double dist) {
-    return 1.0 / (double(l.constantAttenuation) + double(l.linearAttenuation) * dist +
-                  double(l.quadraticAttenuation) * dist * dist);
+    const double d = std::min(dist, 1e15);
+    return 1.0 / std::max(double(l.constantAttenuation) + double(l.linearAttenuation) * d +
+                              double(l.quadraticAttenuation) * d * d,
+                          1e-10);
 }
 
-// The specular dot product of E4: Phong R.O or Blinn B.N, clamped at 0.
+// The specular dot product of E4: Phong R.O or Blinn B.N (lobe() ignores it where <= 0).
 double specularDot(bool blinn, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& o) {
-    if (blinn) {
-        const glm::dvec3 b = glm::normalize(l + o);
-        return std::max(glm::dot(b, n), 0.0);
-    }
+    // L = -O: no half vector, no highlight.
+    if (blinn) return glm::dot(normalizeOr(l + o, glm::dvec3(0.0)), n);
     const glm::dvec3 r = -l - 2.0 * glm::dot(n, -l) * n;  // reflect(-L, N)
-    return std::max(glm::dot(r, o), 0.0);
+    return glm::dot(r, o);
 }
 
 }  // namespace
@@ -53,7 +67,10 @@ double specularDot(bool blinn, const glm::dvec3& n, const glm::dvec3& l, const g
 double oracleSpotFactor(const State& s, double cosGamma) {
     const LightSourceParameters& l = s.LightSource;
     if (l.spotCutoff >= 180.0f) return 1.0;
-    const double cosDelta = std::cos(glm::radians(double(l.spotCutoff)));
+    if (l.spotCutoff <= 0.0f) return 0.0;  // cutoff 0: an empty cone
+    // Cutoff 90: exactly 0, as in the shaders (std::cos gives 6e-17, float cos -4e-8).
+    const double cosDelta =
+        l.spotCutoff == 90.0f ? 0.0 : std::cos(glm::radians(double(l.spotCutoff)));
     return s.varsUnif.utiliseDirect ? spotDirect3D(cosGamma, cosDelta, l.spotExponent)
                                     : spotOpenGL(cosGamma, cosDelta, l.spotExponent);
 }
@@ -64,7 +81,9 @@ namespace oracle_detail {
 LightFrame lightFrame(const State& s, const glm::dmat4& view) {
     LightFrame f;
     f.position = glm::dvec3(view * glm::dvec4(s.LightSource.position));
-    f.spotDirection = glm::normalize(glm::dmat3(view) * glm::dvec3(s.LightSource.spotDirection));
+    // A zero spot direction has no axis: 0, so that every point is 90 degrees off it.
+    f.spotDirection =
+        normalizeOr(glm::dmat3(view) * glm::dvec3(s.LightSource.spotDirection), glm::dvec3(0.0));
     return f;
 }
 
@@ -78,14 +97,18 @@ glm::dvec4 lightPoint(const State& s, const LightFrame& frame, const glm::dvec3&
 
     const glm::dvec3 toLight = frame.position - pos;
     const double dist = glm::length(toLight);
-    const glm::dvec3 l = toLight / dist;
-    const glm::dvec3 o = s.LightModel.localViewer ? glm::normalize(-pos) : glm::dvec3(0, 0, 1);
+    // The light exactly at the point: no direction, L := 0 (no diffuse, no highlight, 90
+    // degrees off the spot axis).
+    const glm::dvec3 l = normalizeOr(toLight, glm::dvec3(0.0));
+    // A point at the eye: the non-local direction.
+    const glm::dvec3 o =
+        s.LightModel.localViewer ? normalizeOr(-pos, glm::dvec3(0, 0, 1)) : glm::dvec3(0, 0, 1);
 
     const double nDotL = glm::dot(n, l);
     const double diffuse = std::max(nDotL, 0.0);
     // No highlight on a surface facing away from the light (fixed-function convention).
     const double specular =
-        nDotL > 0.0 ? safePow(specularDot(s.varsUnif.utiliseBlinn, n, l, o), mat.shininess) : 0.0;
+        nDotL > 0.0 ? lobe(specularDot(s.varsUnif.utiliseBlinn, n, l, o), mat.shininess) : 0.0;
     const double spot = oracleSpotFactor(s, glm::dot(-l, frame.spotDirection));
 
     // The spot factor scales the whole light contribution, its ambient part included.

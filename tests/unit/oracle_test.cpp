@@ -114,7 +114,7 @@ TEST(OracleLight, Direct3DSpotWithEqualEdgesIsAStep) {
     State s = lightingState();
     s.varsUnif.utiliseDirect = true;
     s.LightSource.spotCutoff = 0;  // cos inner = cos outer = 1: the quotient is 0/0
-    EXPECT_EQ(oracleSpotFactor(s, 1.0), 1.0);
+    EXPECT_EQ(oracleSpotFactor(s, 1.0), 0.0);  // a 0 degree cone is empty, even on its axis
     EXPECT_EQ(oracleSpotFactor(s, 0.999), 0.0);
     s.LightSource.spotCutoff = 90;  // both cosines are 0
     EXPECT_EQ(oracleSpotFactor(s, 0.2), 1.0);
@@ -184,17 +184,24 @@ TEST(OracleLight, LocalViewerUsesTheDirectionToTheEye) {
     expectColor(oracleLight(s, p, n), {v, v, v, 1}, 1e-9);
 }
 
-TEST(OracleLight, PowZeroZeroIsOne) {
+// Shininess 0 is the limit of shininess -> 0: the lobe is 1 wherever the specular dot product
+// is positive and 0 where it clamps to 0 (0^0 := 0 there, so no white ring appears).
+TEST(OracleLight, ShininessZeroIsTheLimit) {
     State s = lightingState();
-    s.FrontMaterial.specular = glm::vec4(1, 1, 1, 1);
-    s.FrontMaterial.shininess = 0;
+    s.FrontMaterial.specular = glm::vec4(0.25, 0.25, 0.25, 1);
     // N 60 degrees from O, L 45 degrees on the other side of N: R is 105 degrees from O, so
     // R.O clamps to exactly 0 while N.L > 0.
     const glm::dvec3 p(0, 0, -25), n = inPlaneXZ(60);
     setLightEye(s, p + 5.0 * inPlaneXZ(15));
-    expectColor(oracleLight(s, p, n), {1, 1, 1, 1});
-    s.FrontMaterial.shininess = 2;
-    expectColor(oracleLight(s, p, n), {0, 0, 0, 1});
+    State noSpecular = s;
+    noSpecular.FrontMaterial.specular = glm::vec4(0, 0, 0, 1);
+    s.FrontMaterial.shininess = 0;
+    expectColor(oracleLight(s, p, n), oracleLight(noSpecular, p, n));
+    // L along N: R = N, R.O = cos 60 > 0, so the lobe is 1 and adds the whole specular colour.
+    setLightEye(s, p + 5.0 * n);
+    setLightEye(noSpecular, p + 5.0 * n);
+    const glm::dvec4 with = oracleLight(s, p, n), without = oracleLight(noSpecular, p, n);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(with[k] - without[k], 0.25, 1e-9) << k;
 }
 
 // ---------------------------------------------------------------- raster fixtures ----
