@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <vector>
 #include <GLFW/glfw3.h>
@@ -29,6 +30,21 @@ constexpr int kMemoryFrame = 500;  // the reference point: pipelines, meshes, te
 constexpr int kMinWidth = 240, kMaxWidth = 400, kMinHeight = 180, kMaxHeight = 300;
 constexpr int kMaxDrag = 30;   // pixels per drag event, each way
 constexpr int kMaxWheel = 3;   // wheel steps per event, each way
+constexpr int kMemoryEvery = 1000;  // --report-memory also prints every this many frames
+
+// The warm-up tour, frames 1 to kTourFrames: every combination of the keys that change what the
+// renderer caches (meshes, textures) or the driver compiles (lavapipe builds shader variants
+// lazily, per pipeline and bound state), one frame each, in odometer order: the first dial turns
+// every frame, the next one when the first comes round, and so on. Without it, combinations seen
+// for the first time late in a random run grow the memory like a leak would, and the memory
+// after frame 500 would not be a steady state to compare the end with.
+struct Dial {
+    const char* key;
+    int positions;  // presses that bring it back where it was
+};
+constexpr Dial kTour[] = {{"g", 2}, {"i", 3}, {"o", 3}, {"t", 3}, {"m", 7}};
+constexpr int kTourFrames = 2 * 3 * 3 * 3 * 7;  // 378, within the first 500 frames
+static_assert(std::size(kTour) == 5, "soak.h: Soak::tour_ has one counter a dial");
 
 void say(const std::string& line) {
     std::printf("%s\n", line.c_str());
@@ -106,6 +122,15 @@ int Soak::between(int lo, int hi) { return lo + int(draw(uint32_t(hi - lo + 1)))
 void Soak::beforeFrame(App& app, int presented) {
     if (options_.frames == 0 || presented == lastFrame_) return;
     lastFrame_ = presented;
+    if (presented > 0 && presented < kTourFrames) {
+        for (size_t d = 0; d < std::size(kTour); ++d) {
+            app.input.tokens.push_back(kTour[d].key);
+            ++keys_;
+            if (++tour_[d] < kTour[d].positions) break;
+            tour_[d] = 0;  // came round: turn the next dial too
+        }
+        return;
+    }
     const uint32_t r = draw(100);
     if (r < 35) {
         const auto& keys = soakKeys();
@@ -136,6 +161,8 @@ void Soak::afterFrame(int presented) {
     if (presented == kMemoryFrame) {
         rssAt500_ = residentKiB();
         say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAt500_));
+    } else if (presented % kMemoryEvery == 0 && presented != frames_) {
+        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(residentKiB()));
     }
     if (presented == frames_) {
         rssAtEnd_ = residentKiB();

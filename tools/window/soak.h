@@ -6,8 +6,11 @@
 // The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
 // the controls table by the main loop, exactly as the GLFW callbacks' tokens), the resizes
 // through glfwSetWindowSize (so the X server's ConfigureNotify, GLFW's framebuffer callback and
-// the presenter's swapchain recreation all run). The sequence depends only on the seed and the
-// frame number, so a run is reproducible.
+// the presenter's swapchain recreation all run). The first 378 frames are a warm-up tour of every
+// combination of model, texture, black-texel mode, illumination and wireframe (so the caches of
+// the renderer and of the driver are full by frame 500, where the memory is first read); after
+// it, each frame draws one event at random. The sequence depends only on the seed and the frame
+// number, so a run is reproducible.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -60,6 +63,7 @@ private:
     int frames_;
     std::mt19937_64 rng_;
     int lastFrame_ = -1;
+    int tour_[5] = {};  // the warm-up tour's dials (soak.cpp)
     long rssAt500_ = -1, rssAtEnd_ = -1;
     int endFrame_ = 0;
     int keys_ = 0, drags_ = 0, wheels_ = 0, resizes_ = 0;
