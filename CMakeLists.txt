@@ -88,6 +88,7 @@ include(cmake/exr.cmake)               # OpenEXR output of float frames (tinyexr
 include(cmake/figures.cmake OPTIONAL)  # the statement's figures, rendered
 include(cmake/bench.cmake OPTIONAL)    # tp3-bench: accuracy against time
 include(cmake/fuzz.cmake OPTIONAL)     # libFuzzer targets for the loaders
+include(cmake/remise.cmake)            # remise.zip, the course's hand-in
 
 if(TP3_BUILD_TESTS)
   enable_testing()
