@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 #include "render/headless.h"
+#include "render/warmup.h"
 #include "scene/controls.h"
 
 namespace tp3cli {
@@ -70,11 +71,12 @@ Timing time(const tp3::ContextOptions& o, tp3::Shading shading, const tp3::State
 
 // Frames drawn back to back; key i pressed before frame 10 (a variant not built yet). The
 // worst frame from the key press on, and the median before it.
-std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading shading) {
+std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading shading, bool warm) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = shading;
     tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    if (warm) h.renderer.modelPipelines.warm = tp3::makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
     tp3::State s;
     std::vector<double> before, after;
     for (int i = 0; i < 40; ++i) {
@@ -107,9 +109,17 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
     }
     std::printf("\nMode change (Phong -> Gouraud before frame 10 of 40):\n\n");
     std::printf("| shading | median frame before | worst frame from the key on |\n|---|---:|---:|\n");
-    for (tp3::Shading sh : {tp3::Shading::Specialized, tp3::Shading::Hybrid, tp3::Shading::Uber}) {
-        auto [median, worst] = modeChange(o, sh);
-        std::printf("| %s | %.2f ms | %.1f ms |\n", tp3::shadingName(sh), median, worst);
+    struct Mode {
+        tp3::Shading shading;
+        bool warm;
+        const char* name;
+    };
+    for (const Mode& m : {Mode{tp3::Shading::Specialized, false, "specialized"},
+                          Mode{tp3::Shading::Hybrid, false, "hybrid, no warm-up device"},
+                          Mode{tp3::Shading::Hybrid, true, "hybrid (warm-up device)"},
+                          Mode{tp3::Shading::Uber, false, "uber"}}) {
+        auto [median, worst] = modeChange(o, m.shading, m.warm);
+        std::printf("| %s | %.2f ms | %.1f ms |\n", m.name, median, worst);
     }
     return 0;
 }

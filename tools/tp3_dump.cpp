@@ -11,6 +11,7 @@
 #include "dump_bench.h"
 #include "gpu/check.h"
 #include "render/headless.h"
+#include "render/warmup.h"
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/state_json.h"

@@ -5,10 +5,11 @@
 namespace tp3 {
 
 OffscreenTarget createOffscreenTarget(Context& ctx, VkExtent2D extent, VkFormat colourFormat) {
-    if (colourFormat != VK_FORMAT_R8G8B8A8_UNORM && colourFormat != VK_FORMAT_R32G32B32A32_SFLOAT)
+    const bool eightBit = colourFormat == VK_FORMAT_R8G8B8A8_UNORM || colourFormat == VK_FORMAT_B8G8R8A8_UNORM;
+    if (!eightBit && colourFormat != VK_FORMAT_R32G32B32A32_SFLOAT)
         throw std::runtime_error("offscreen target: unsupported colour format");
     OffscreenTarget t;
-    t.bytesPerPixel = colourFormat == VK_FORMAT_R8G8B8A8_UNORM ? 4 : 16;
+    t.bytesPerPixel = eightBit ? 4 : 16;
     try {
         t.colour = createImage(ctx, extent, colourFormat,
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,

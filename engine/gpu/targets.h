@@ -27,7 +27,8 @@ struct OffscreenTarget {
     uint32_t bytesPerPixel = 4;
 };
 
-// colourFormat: VK_FORMAT_R8G8B8A8_UNORM (PNG) or VK_FORMAT_R32G32B32A32_SFLOAT (exact values).
+// colourFormat: VK_FORMAT_R8G8B8A8_UNORM (PNG), VK_FORMAT_B8G8R8A8_UNORM (a swapchain's, for
+// warming pipelines) or VK_FORMAT_R32G32B32A32_SFLOAT (exact values).
 OffscreenTarget createOffscreenTarget(Context& ctx, VkExtent2D extent, VkFormat colourFormat);
 void destroyOffscreenTarget(Context& ctx, OffscreenTarget& t);
 RenderTarget renderTargetOf(const OffscreenTarget& t);

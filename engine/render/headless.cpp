@@ -45,6 +45,8 @@ void destroyHeadless(Headless& h) {
     destroyContext(h.ctx);
 }
 
+void drawFrame(Headless& h, const State& s) { render(h, s); }
+
 FrameRGBA8 renderFrame(Headless& h, const State& s) {
     if (h.format != VK_FORMAT_R8G8B8A8_UNORM) throw std::logic_error("renderFrame needs an RGBA8 target");
     const void* data = render(h, s);

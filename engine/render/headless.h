@@ -31,6 +31,8 @@ void createHeadless(Headless& h, const ContextOptions& options,
 void destroyHeadless(Headless& h);
 // Renders one frame of s (the target follows s.width x s.height) and reads it back.
 FrameRGBA8 renderFrame(Headless& h, const State& s);
+// Renders without reading back (any colour format): for warming pipelines.
+void drawFrame(Headless& h, const State& s);
 FrameRGBA32F renderFrameFloat(Headless& h, const State& s);
 
 }  // namespace tp3

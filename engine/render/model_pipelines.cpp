@@ -63,7 +63,8 @@ void collect(ModelPipelines& m, bool wait) {
 
 }  // namespace
 
-VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass) {
+VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass,
+                       const State* state) {
     pass.constants = kUberSpecialization;
     if (m.shading == Shading::Uber) return pipelineForKey(ctx, m, pass);
     PipelineKey variant = pass;
@@ -74,8 +75,12 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
     if (auto it = m.ready.find(variant); it != m.ready.end()) return it->second;
     if (!m.building.count(variant)) {
         const PipelineSources sources = m.sources;  // by value: the worker owns its copy
-        m.building[variant] = std::async(std::launch::async, [&ctx, sources, variant] {
-            return build(ctx, sources, variant);
+        std::function<void()> warm;
+        if (m.warm && state) warm = [w = m.warm, s = *state] { w(s); };
+        m.building[variant] = std::async(std::launch::async, [&ctx, sources, variant, warm] {
+            VkPipeline p = build(ctx, sources, variant);
+            if (warm) warm();
+            return p;
         });
     }
     ++m.fallbackDraws;

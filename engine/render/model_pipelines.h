@@ -1,6 +1,7 @@
 // The model's pipelines: made lazily per key and kept; über or specialized by the effect set;
 // in hybrid mode a missing variant is built on a worker thread while the über one draws.
 #pragma once
+#include <functional>
 #include <future>
 #include <map>
 #include <string>
@@ -8,6 +9,7 @@
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 #include "render/effects.h"
+#include "scene/state.h"
 
 namespace tp3 {
 
@@ -38,11 +40,16 @@ struct ModelPipelines {
     std::map<PipelineKey, std::future<VkPipeline>> building;  // hybrid only
     std::vector<PipelineKey> built;  // every pipeline made, in order (for reports and tests)
     int fallbackDraws = 0;           // hybrid: draws that used the über pipeline meanwhile
+    // Hybrid: run on the worker after the variant is created and before it is used. llvmpipe
+    // compiles a pipeline at its first draw, not at creation, so the renderer draws the frame
+    // once on a device of its own: Mesa's shader cache then holds the compiled variant.
+    std::function<void(const State&)> warm;
 };
 
 // The pipeline for the frame's effects and pass; never blocks in hybrid mode once the über
 // pipeline of that pass exists.
-VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass);
+VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass,
+                       const State* state = nullptr);
 // Exactly this pipeline, built now if it is not ready.
 VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& key);
 // Waits for the workers (hybrid) and moves what they made into ready.

@@ -363,10 +363,10 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderT
     if (transparent) {
         for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
             modelPasses.push_back(pipelineFor(*r.ctx, r.modelPipelines, effects,
-                                              {kUberSpecialization, lambert, s.wireframe, cull, true}));
+                                              {kUberSpecialization, lambert, s.wireframe, cull, true}, &s));
     } else {
         modelPasses.push_back(pipelineFor(*r.ctx, r.modelPipelines, effects,
-                                          {kUberSpecialization, lambert, s.wireframe}));
+                                          {kUberSpecialization, lambert, s.wireframe}, &s));
     }
 
     beginRendering(cmd, s, target);

@@ -1,4 +1,5 @@
 #include "window/app.h"
+#include "render/warmup.h"
 #include <cstdio>
 #include <stdexcept>
 #define GLFW_INCLUDE_VULKAN
@@ -50,6 +51,8 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     VK_CHECK(glfwCreateWindowSurface(app.ctx.instance, app.window, nullptr, &app.surface));
     const VkFormat format = tp3::chooseSwapchainFormat(app.ctx, app.surface);
     tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
+    if (rendererOptions.shading == tp3::Shading::Hybrid)
+        app.renderer.modelPipelines.warm = tp3::makeWarmup(options, format, app.ctx.log);
     createPresenter(app.presenter, app.ctx, app.surface, format);
 }
 
