@@ -1,10 +1,12 @@
 // Issue "effects": the specialized pipelines draw exactly what the über shader draws, and a
 // run builds only the variants its frames need.
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include "gpu_fixture.h"
 #include "gpu/pipeline_cache.h"
 #include "render/effects.h"
+#include "render/warmup.h"
 #include "scene/controls.h"
 
 namespace tp3::test {
@@ -101,6 +103,32 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
         "specialized[2,0,0,0,1,1,2]+blend/front-faces",
     };
     EXPECT_EQ(built, expected);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Hybrid: the first frame of a new effect set draws with the über pipeline while the worker
+// builds (and warms, on its own device) the variant; later frames use the variant.
+TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
+    Headless h;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    h.renderer.modelPipelines.warm = makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
+    State s;
+    s.width = 96;
+    s.height = 64;
+    s.varsUnif.typeIllumination = Gouraud;
+    const FrameRGBA8 first = renderFrame(h, s);
+    EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, 1);
+    finishBuilding(h.ctx, h.renderer.modelPipelines);
+    const FrameRGBA8 second = renderFrame(h, s);
+    EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, 1) << "the variant is used once ready";
+    const std::vector<std::string> built = builtPipelines(h.renderer);
+    destroyHeadless(h);
+    EXPECT_EQ(first.rgba, second.rgba) << "über and specialized draw the same image";
+    EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,1,0]"), built.end());
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
