@@ -146,6 +146,11 @@ std::string floatText(float v) {
 // The offending JSON value as written, shortened so one error stays one line.
 std::string shown(const json& v) {
     if (v.is_number_float() && !std::isfinite(v.get<double>())) return "a non-finite number";
+    // dump() recurses once per level: a hostile nested value would overflow the stack.
+    if (v.is_object()) return "an object of " + std::to_string(v.size()) + " fields";
+    if (v.is_array())
+        for (const json& e : v)
+            if (e.is_structured()) return "an array of " + std::to_string(v.size()) + " values";
     const std::string t = v.dump();
     return t.size() > 40 ? t.substr(0, 37) + "..." : t;
 }

@@ -35,6 +35,11 @@ std::string stbReason() {
 
 // From the header only: a corrupt or hostile header must not make stb_image allocate gigabytes.
 void checkHeader(const std::string& path, const std::vector<unsigned char>& bytes) {
+    // The textures are PNG; stb_image's other decoders are not trusted with arbitrary files
+    // (a 16-bit PGM reads past its buffer in stb_image 2.27, a truncated TGA "decodes").
+    static const unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes.size() < 8 || !std::equal(kPngSignature, kPngSignature + 8, bytes.begin()))
+        fail(path, "not a readable image (not a PNG file)");
     int w = 0, h = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels))
         fail(path, "not a readable image (unknown format or damaged header): " + stbReason());
