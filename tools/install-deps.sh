@@ -8,6 +8,7 @@ packages=(
   glslang-tools glslang-dev
   libglfw3-dev libglm-dev libstb-dev nlohmann-json3-dev libspng-dev libtinyexr-dev
   libgtest-dev xvfb xdotool python3-matplotlib
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

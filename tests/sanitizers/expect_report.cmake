@@ -1,0 +1,16 @@
+# A sanitizer canary, with cmake -P: CMD must fail (exit code not 0) with PATTERN in its output,
+# or, when PATTERN is empty, succeed with no sanitizer output at all.
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(PATTERN)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "exit code 0: the sanitizers did not stop the mistake")
+  endif()
+  if(NOT "${out}${err}" MATCHES "${PATTERN}")
+    message(FATAL_ERROR "no '${PATTERN}' report")
+  endif()
+else()
+  if(NOT rc EQUAL 0 OR "${out}${err}" MATCHES "Sanitizer|runtime error")
+    message(FATAL_ERROR "exit code ${rc}, or sanitizer output, on a clean run")
+  endif()
+endif()
