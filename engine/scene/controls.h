@@ -32,7 +32,7 @@ enum class KeyAction { None, Quit, ReloadShaders };
 struct KeyEntry {
     std::vector<std::string> tokens;  // the key and its aliases, e.g. {"a", "=", "+"}
     std::string help;                 // English, one line
-    bool available;                   // false: the feature is not implemented yet
+    bool available;                   // false: the key is refused with a message naming it
     State (*apply)(const State&);
     std::string (*message)(const State& after);  // the console line, from the new state
     KeyAction action = KeyAction::None;
