@@ -33,6 +33,28 @@ std::string stbReason() {
     return reason ? reason : "unknown reason";
 }
 
+uint32_t bigEndian32(const unsigned char* p) {
+    return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
+}
+
+// Every chunk's length must fit in the file: stb_image grows its IDAT buffer to the length a
+// chunk claims before reading it, so one forged length made it allocate gigabytes. (The PNG
+// specification caps a chunk at 2^31-1 bytes; a file that ends early is truncated.)
+void checkChunks(const std::string& path, const std::vector<unsigned char>& bytes) {
+    size_t at = 8;  // past the signature
+    while (at + 12 <= bytes.size()) {
+        const uint32_t length = bigEndian32(&bytes[at]);
+        const std::string type(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
+        if (length > 0x7fffffffu || length > bytes.size() - at - 12)
+            fail(path, "cannot decode (truncated or corrupt data): chunk '" + type + "' at byte " +
+                           std::to_string(at) + " claims " + std::to_string(length) + " bytes, the file has " +
+                           std::to_string(bytes.size() - at - 12) + " left");
+        if (type == "IEND") return;
+        at += 12 + size_t(length);
+    }
+    fail(path, "cannot decode (truncated or corrupt data): the file ends before its IEND chunk");
+}
+
 // From the header only: a corrupt or hostile header must not make stb_image allocate gigabytes.
 void checkHeader(const std::string& path, const std::vector<unsigned char>& bytes) {
     // The textures are PNG; stb_image's other decoders are not trusted with arbitrary files
@@ -46,6 +68,7 @@ void checkHeader(const std::string& path, const std::vector<unsigned char>& byte
     if (w <= 0 || h <= 0 || w > kMaxTextureSide || h > kMaxTextureSide)
         fail(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + ", each side must be in 1.." +
                        std::to_string(kMaxTextureSide));
+    checkChunks(path, bytes);
 }
 
 // 2x2 box filter of one channel, clamping at the last row or column of an odd side.

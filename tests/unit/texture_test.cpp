@@ -403,6 +403,20 @@ TEST(TextureLoader, ZeroSide) {
     expectError(tempPath("zero.png"), "not a readable image");
 }
 
+// Found by fuzz_texture: an IDAT that claims 2.3 GB made stb_image allocate it before reading.
+TEST(TextureLoader, ChunkLongerThanTheFile) {
+    const std::string idat = "IDAT" + std::string(16, '\0');
+    writeBytes(tempPath("forged.png"), pngHeader(64, 64, 6) + bigEndian(2300000000u) + idat);
+    expectError(tempPath("forged.png"), "chunk 'IDAT' at byte 33 claims 2300000000 bytes");
+}
+
+TEST(TextureLoader, NoEndChunk) {
+    std::string dice = readBytes(kDicePng);
+    dice.resize(dice.size() - 12);  // IEND is the last 12 bytes
+    writeBytes(tempPath("no_iend.png"), dice);
+    expectError(tempPath("no_iend.png"), "ends before its IEND chunk");
+}
+
 TEST(TextureLoader, NonPowerOfTwoRoundTrips) {
     ImageRGBA8 image{3, 5, {}};
     for (int i = 0; i < 3 * 5 * 4; ++i) image.rgba.push_back(uint8_t(i * 17));
