@@ -38,13 +38,15 @@ bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) 
 // why and leaves the state as it was.
 bool drainInput(App& app, const Options& o, tp3::State& s) {
     tp3w::InputQueue& q = app.input;
-    for (const std::string& note : q.notes) say(note);
-    q.notes.clear();
-    std::vector<std::string> tokens;
-    tokens.swap(q.tokens);  // leaves the queue empty for the next glfwPollEvents
-    for (const std::string& token : tokens) {
+    std::vector<tp3w::InputEvent> events;
+    events.swap(q.events);  // leaves the queue empty for the next glfwPollEvents
+    for (const tp3w::InputEvent& event : events) {
+        if (event.note) {
+            say(event.text);
+            continue;
+        }
         try {
-            if (!apply(app, o, s, token)) return false;
+            if (!apply(app, o, s, event.text)) return false;
         } catch (const tp3::InputError& e) {
             say(e.what());
         }

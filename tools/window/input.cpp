@@ -41,14 +41,14 @@ void onKey(GLFWwindow* w, int key, int scancode, int action, int) {
     if (const auto token = specialKeyToken(key)) {
         // Holding an arrow keeps moving the light; SPACE and ESC act once per press.
         const bool repeats = key != GLFW_KEY_SPACE && key != GLFW_KEY_ESCAPE;
-        if (action == GLFW_PRESS || repeats) q.tokens.push_back(*token);
+        if (action == GLFW_PRESS || repeats) q.token(*token);
         return;
     }
     if (action != GLFW_PRESS || isModifierKey(key)) return;
     // A key with a name on this layout is printable: the char callback gives its token, so
     // '+' or '/' work wherever the layout puts them.
     if (glfwGetKeyName(key, scancode)) return;
-    q.notes.push_back("unknown key (" + keyLabel(key) + ")");
+    q.note("unknown key (" + keyLabel(key) + ")");
 }
 
 void onChar(GLFWwindow* w, unsigned codepoint) {
@@ -58,15 +58,15 @@ void onChar(GLFWwindow* w, unsigned codepoint) {
         if (codepoint != ' ') {
             char buf[32];
             std::snprintf(buf, sizeof buf, "unknown key (U+%04X)", codepoint);
-            q.notes.push_back(buf);
+            q.note(buf);
         }
         return;
     }
     if (!isKnownKey(*token)) {
-        q.notes.push_back("unknown key '" + *token + "'");
+        q.note("unknown key '" + *token + "'");
         return;
     }
-    q.tokens.push_back(*token);
+    q.token(*token);
 }
 
 void onMouseButton(GLFWwindow* w, int, int action, int) {
@@ -87,11 +87,11 @@ void onCursor(GLFWwindow* w, double x, double y) {
     q.haveCursor = true;
     if (!moved) return;
     for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE, GLFW_MOUSE_BUTTON_RIGHT})
-        if (glfwGetMouseButton(w, button) == GLFW_PRESS) q.tokens.push_back(*dragToken(button, dx, dy));
+        if (glfwGetMouseButton(w, button) == GLFW_PRESS) q.token(*dragToken(button, dx, dy));
 }
 
 void onScroll(GLFWwindow* w, double, double yoffset) {
-    if (yoffset != 0) queueOf(w).tokens.push_back(wheelToken(yoffset));
+    if (yoffset != 0) queueOf(w).token(wheelToken(yoffset));
 }
 
 void onFramebufferSize(GLFWwindow* w, int, int) { queueOf(w).framebufferResized = true; }

@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct GLFWwindow;
@@ -10,9 +11,17 @@ struct GLFWwindow;
 namespace tp3w {
 
 // What the callbacks collected since the main loop last drained it.
+// A token for the controls table, or a console line for input that maps to no token. Both go
+// in one list so a slow frame's many events are answered in the order they came.
+struct InputEvent {
+    std::string text;
+    bool note = false;
+};
+
 struct InputQueue {
-    std::vector<std::string> tokens;  // in the order the events came
-    std::vector<std::string> notes;   // console lines for input that maps to no token
+    std::vector<InputEvent> events;  // in the order the events came
+    void token(std::string t) { events.push_back({std::move(t), false}); }
+    void note(std::string line) { events.push_back({std::move(line), true}); }
     bool framebufferResized = false;
     double cursorX = 0, cursorY = 0;  // last cursor position, window coordinates
     bool haveCursor = false;
