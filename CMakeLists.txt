@@ -84,6 +84,7 @@ target_link_libraries(tp3-dump PRIVATE tp3_engine)
 
 include(cmake/textures.cmake)
 include(cmake/window.cmake)
+include(cmake/badinput.cmake OPTIONAL)  # bad-input, display-loss and soak tests
 include(cmake/exr.cmake)               # OpenEXR output of float frames (tinyexr)
 include(cmake/figures.cmake OPTIONAL)  # the statement's figures, rendered
 include(cmake/bench.cmake OPTIONAL)    # tp3-bench: accuracy against time

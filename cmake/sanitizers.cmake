@@ -13,8 +13,11 @@ if(TP3_SANITIZE)
   set(TP3_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer)
   add_compile_options(${TP3_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
-  # The sanitizers' own run-time checks (e.g. -fsanitize=vptr on a type from an uninstrumented
-  # library) must not turn a warning into a build failure: no -Werror here, and none elsewhere.
+  # GCC 12 under -fsanitize=address sees "maybe uninitialized" std::function members inside
+  # libstdc++'s std::regex (engine/gpu/shader_compiler.cpp), a false positive of the
+  # instrumentation that the normal build does not have (GCC's manual warns that sanitizers can
+  # cause such warnings). The normal build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
 
   set(TP3_SANITIZER_DIR ${CMAKE_SOURCE_DIR}/tests/sanitizers)
   # dlclose kept from unloading the Vulkan driver and layer (tests/sanitizers/keep_loaded.c says

@@ -9,7 +9,7 @@ target_link_libraries(tp3_engine PUBLIC
 find_package(glfw3 REQUIRED)
 set(TP3_WINDOW_SOURCES
   tools/window/app.cpp tools/window/input.cpp tools/window/options.cpp
-  tools/window/presenter.cpp tools/window/title.cpp)
+  tools/window/presenter.cpp tools/window/soak.cpp tools/window/title.cpp)
 add_executable(tp3 tools/tp3_window.cpp tools/cli_args.cpp ${TP3_WINDOW_SOURCES})
 target_include_directories(tp3 PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})

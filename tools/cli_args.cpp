@@ -1,17 +1,34 @@
 #include "cli_args.h"
 #include <cstdio>
 #include <cstdlib>
+#include <charconv>
+#include <limits>
+#include <string_view>
 
 namespace tp3cli {
 
+namespace {
+
+// One side of WxH: digits only (no sign, no space). sscanf's %d wrapped 4294967297 to 1, so an
+// absurd size passed for 1x1; a number too long for any side now reads as just too large.
+bool parseSide(std::string_view t, long long& side) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string_view::npos) return false;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), side);
+    if (ec == std::errc::result_out_of_range) side = std::numeric_limits<long long>::max();
+    return true;
+}
+
+}  // namespace
+
 std::pair<int, int> parseSize(const std::string& v, const std::string& option) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    const std::size_t x = v.find_first_of("xX");
+    long long w = 0, h = 0;
+    if (x == std::string::npos || !parseSide(std::string_view(v).substr(0, x), w) ||
+        !parseSide(std::string_view(v).substr(x + 1), h))
         throw UsageError(option + ": expected WxH, e.g. 900x600, got '" + v + "'");
     if (w < 1 || h < 1 || w > 16384 || h > 16384)
         throw UsageError(option + ": each side must be in 1..16384, got '" + v + "'");
-    return {w, h};
+    return {int(w), int(h)};
 }
 
 int parseCount(const std::string& v, const std::string& option, long min) {

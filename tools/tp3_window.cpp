@@ -2,6 +2,7 @@
 // only the target differs (a swapchain instead of memory).
 #include <cstdio>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 #include <GLFW/glfw3.h>
@@ -9,8 +10,10 @@
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/state_json.h"
+#include "scene/texture_io.h"
 #include "window/app.h"
 #include "window/options.h"
+#include "window/soak.h"
 #include "window/title.h"
 
 namespace {
@@ -25,9 +28,22 @@ void say(const std::string& line) {
     std::fflush(stdout);
 }
 
+// The renderer loads a texture on first use, in the middle of a frame, where a TextureError
+// could only end the program: a state that shows a texture not shown yet is first checked here,
+// so an unusable file is refused (TextureError) before the state is taken. Once a texture has
+// loaded, the renderer keeps it: it is not read again.
+void checkTexture(const tp3::State& before, const tp3::State& after) {
+    static std::set<int> loaded;
+    const int t = after.varsUnif.texnumero;
+    if (t == tp3::TextureNone || t == before.varsUnif.texnumero || loaded.count(t)) return;
+    (void)tp3::loadTexture(tp3::texturePath(t));
+    loaded.insert(t);
+}
+
 // Applies one token; returns false if it asks to quit.
 bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) {
     const tp3::InputResult r = tp3::applyInput(s, token);
+    checkTexture(s, r.state);
     s = r.state;
     say(r.message);
     if (r.reloadShaders) tp3w::reloadShaders(app, o.shaderDir);
@@ -49,6 +65,8 @@ bool drainInput(App& app, const Options& o, tp3::State& s) {
             if (!apply(app, o, s, event.text)) return false;
         } catch (const tp3::InputError& e) {
             say(e.what());
+        } catch (const tp3::TextureError& e) {
+            say(std::string(e.what()) + "; the texture stays as it was");
         }
     }
     return true;
@@ -82,8 +100,10 @@ void runWindow(App& app, const Options& o, tp3::State s) {
     double titleStart = glfwGetTime();
     tp3w::setTitle(app, tp3w::windowTitle(s, 0.0));
     bool resized = false;
+    tp3w::Soak soak(o.soak, o.frames);
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
         glfwPollEvents();
+        soak.beforeFrame(app, presented);
         if (!drainInput(app, o, s)) return;
         if (o.resizeAt && !resized && presented == o.resizeAt->frame) {
             resizeWindow(app, o.resizeAt->width, o.resizeAt->height);
@@ -113,6 +133,7 @@ void runWindow(App& app, const Options& o, tp3::State s) {
         s = next;
         ++presented;
         ++titleFrames;
+        soak.afterFrame(presented);
         if (capture) saveScreenshot(o, shot);
         const double now = glfwGetTime();
         if (now - titleStart >= kTitleInterval) {
@@ -125,8 +146,8 @@ void runWindow(App& app, const Options& o, tp3::State s) {
 
 int run(const Options& o) {
     if (o.help) {
-        std::printf("%s\n%s\nKeys and mouse:\n%s", tp3w::kUsage, tp3w::kHelp,
-                    tp3::controlsHelp().c_str());
+        std::printf("%s\n%s\nTest aids: %s\n%s\nKeys and mouse:\n%s", tp3w::kUsage, tp3w::kHelp,
+                    tp3w::kSoakUsage, tp3w::kSoakHelp, tp3::controlsHelp().c_str());
         return 0;
     }
     if (o.listDevices) {
@@ -141,8 +162,10 @@ int run(const Options& o) {
     }
     // The inputs are tried on a copy first, so a typo is a usage error before any window opens.
     tp3::State probe = s;
+    checkTexture(tp3::State{}, probe);  // a --state file's texture
     for (const std::string& token : tp3::splitInputs(o.keys)) {
         const tp3::InputResult r = tp3::applyInput(probe, token);
+        checkTexture(probe, r.state);
         probe = r.state;
         if (r.quit) break;
     }
@@ -175,6 +198,8 @@ int main(int argc, char** argv) {
     } catch (const tp3::InputError& e) {
         std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
     } catch (const tp3::StateError& e) {
+        std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
+    } catch (const tp3::TextureError& e) {
         std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "tp3: %s\n", e.what());

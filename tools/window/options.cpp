@@ -74,6 +74,7 @@ Options parseOptions(int argc, char** argv) {
         else if (a == "--no-pipeline-cache") o.pipelineCache = false;
         else if (a == "--list-devices") o.listDevices = true;
         else if (a == "--resize-at") o.resizeAt = parseResizeAt(value());
+        else if (parseSoakOption(a, value, o.soak, &o.frames)) {}
         else throw UsageError("unknown option '" + a + "'");
     }
     if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 #include "cli_args.h"
+#include "window/soak.h"
 
 namespace tp3w {
 
@@ -30,6 +31,7 @@ struct Options {
     bool listDevices = false;
     bool help = false;
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
+    SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/soak.h)
 };
 
 extern const char* const kUsage;

@@ -1,0 +1,187 @@
+# Bad input, each with a test: state files, textures, options, keys and mouse tokens, sizes, the
+# display going away; and the soak (tp3 --soak under xvfb-run, label soak).
+#
+# Each bad input must give one clear message naming the problem; a command-line run exits 2 with
+# the usage line and leaves every file the user gave as it was (tests/badinput/expect.cmake checks
+# inputs and pre-existing outputs byte for byte); the window keeps running with its previous good
+# state where it can. Cases tested elsewhere are not repeated here: tests/CMakeLists.txt (dump_*),
+# cmake/window.cmake (window_*), tests/unit/state_json_test.cpp, tests/unit/texture_test.cpp,
+# tests/unit/controls_test.cpp.
+# Included by CMakeLists.txt after cmake/window.cmake (it needs the tp3 and tp3-dump targets).
+if(NOT TP3_BUILD_TESTS)
+  return()
+endif()
+if(NOT DEFINED TP3_TEST_ENV)  # defined by the top level or tests/CMakeLists.txt, same values
+  set(TP3_TEST_ENV
+    VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
+    VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
+    TP3_VALIDATE=1 LP_NUM_THREADS=2)
+endif()
+
+set(bi ${CMAKE_SOURCE_DIR}/tests/badinput)
+set(biw ${CMAKE_BINARY_DIR}/badinput)  # the runs' output files (sentinels)
+file(MAKE_DIRECTORY ${biw})
+set(dump $<TARGET_FILE:tp3-dump>)
+set(tp3 $<TARGET_FILE:tp3>)
+
+# tp3_bad_input(name EXPECT code PATTERN regex PREFIX "tp3: " LABEL cli|window CMD cmd...
+#               [UNCHANGED files...] [SENTINELS files...] [ENV VAR=value...])
+function(tp3_bad_input name)
+  cmake_parse_arguments(PARSE_ARGV 1 B "" "EXPECT;PATTERN;PREFIX;LABEL;TIMEOUT"
+                        "CMD;UNCHANGED;SENTINELS;ENV")
+  if(NOT B_TIMEOUT)
+    set(B_TIMEOUT 120)
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${B_CMD}" -DEXPECT=${B_EXPECT} "-DPATTERN=${B_PATTERN}" "-DPREFIX=${B_PREFIX}"
+    "-DUNCHANGED=${B_UNCHANGED}" "-DSENTINELS=${B_SENTINELS}" -P ${bi}/expect.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS "badinput;${B_LABEL}"
+                       ENVIRONMENT "${TP3_TEST_ENV};${B_ENV}" TIMEOUT ${B_TIMEOUT})
+endfunction()
+
+# ---- tp3-dump: state files (each a copy of the default state with one fault) ----
+# The input must stay as it was, and so must the outputs named on the command line, which
+# already exist: nothing is written before the state has been read.
+foreach(case
+    "syntax_error|syntax_error.json: invalid JSON \\(byte [0-9]+\\): .*line [0-9]+"
+    "truncated|truncated.json: invalid JSON \\(byte [0-9]+\\)"
+    "empty|empty.json: invalid JSON \\(byte [0-9]+\\)"
+    "wrong_type|wrong_type.json: LightSource.spotCutoff: expected a number in \\[0,90\\] or 180, got \"17\""
+    "unknown_field|unknown_field.json: scene.frobnicate: unknown field"
+    "out_of_range|out_of_range.json: scene.model: expected an integer in 0..6 .*got 9"
+    "non_finite|non_finite.json: invalid JSON.*1e999"
+    "beyond_float|beyond_float.json: view.cameraDistance: expected a number > 0, got 1e\\+300 \\(beyond float range\\)")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 file)
+  list(GET case 1 pattern)
+  tp3_bad_input(badinput_dump_state_${file} EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+    PATTERN "${pattern}.*usage: tp3-dump"
+    CMD ${dump} --state ${bi}/${file}.json --out ${biw}/${file}.png --state-out ${biw}/${file}.out.json
+    UNCHANGED ${bi}/${file}.json
+    SENTINELS ${biw}/${file}.png ${biw}/${file}.out.json)
+endforeach()
+
+# ---- tp3-dump: textures (TP3_TEXTURE_DIR holds a bad de.png; key t selects it) ----
+foreach(case
+    "empty|empty file"
+    "truncated|cannot decode \\(truncated or corrupt data\\)"
+    "huge|image is 20000x20000, each side must be in 1..16384"
+    # the fuzz_texture crash (a 16-bit PNM read past its buffer): needs texture_io's PNG check
+    "not_png|not a readable image")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 dir)
+  list(GET case 1 pattern)
+  tp3_bad_input(badinput_dump_texture_${dir} EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+    PATTERN "textures_${dir}/de.png: ${pattern}.*usage: tp3-dump"
+    CMD ${dump} --keys t --out ${biw}/texture_${dir}.png
+    UNCHANGED ${bi}/textures_${dir}/de.png
+    SENTINELS ${biw}/texture_${dir}.png
+    ENV TP3_TEXTURE_DIR=${bi}/textures_${dir})
+endforeach()
+# A state file that shows a texture, with no texture there.
+tp3_bad_input(badinput_dump_state_texture_missing EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "no_textures_here/de.png: cannot open: No such file or directory.*usage: tp3-dump"
+  CMD ${dump} --state ${bi}/dice_texture.json --out ${biw}/state_texture.png
+  UNCHANGED ${bi}/dice_texture.json SENTINELS ${biw}/state_texture.png
+  ENV TP3_TEXTURE_DIR=${biw}/no_textures_here)
+
+# ---- tp3-dump: mouse tokens and sizes (unknown options and keys, 0x0: tests/CMakeLists.txt) ----
+tp3_bad_input(badinput_dump_mouse_not_a_number EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "input 'LMB:x,y': 'x' is not a number.*usage: tp3-dump"
+  CMD ${dump} --keys "i LMB:x,y" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
+tp3_bad_input(badinput_dump_mouse_malformed EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "malformed input 'RMB:3': expected RMB:dx,dy.*usage: tp3-dump"
+  CMD ${dump} --keys "RMB:3" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
+tp3_bad_input(badinput_dump_mouse_unknown EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "unknown input 'XMB:1,2'.*usage: tp3-dump"
+  CMD ${dump} --keys "XMB:1,2" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
+tp3_bad_input(badinput_dump_wheel_out_of_range EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "input 'WHEEL:1e999': number '1e999' is out of range.*usage: tp3-dump"
+  CMD ${dump} --keys "WHEEL:1e999" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
+tp3_bad_input(badinput_dump_size_huge EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "--size: each side must be in 1..16384, got '100000x100000'.*usage: tp3-dump"
+  CMD ${dump} --size 100000x100000 --out ${biw}/size.png SENTINELS ${biw}/size.png)
+# 2^32 + 1 wraps to 1 in sscanf's %d: refused only with the digit-by-digit parse (cli_args.cpp).
+tp3_bad_input(badinput_dump_size_overflow EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+  PATTERN "--size: each side must be in 1..16384, got '4294967297x1'.*usage: tp3-dump"
+  CMD ${dump} --size 4294967297x1 --out ${biw}/size.png SENTINELS ${biw}/size.png)
+
+# ---- tp3: what fails before a window opens (no display needed) ----
+tp3_bad_input(badinput_window_size_zero EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "--size: each side must be in 1..16384, got '0x0'.*usage: tp3"
+  CMD ${tp3} --size 0x0 --frames 1)
+tp3_bad_input(badinput_window_size_huge EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "--size: each side must be in 1..16384, got '100000x100000'.*usage: tp3"
+  CMD ${tp3} --size 100000x100000 --frames 1)
+tp3_bad_input(badinput_window_mouse_token EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "input 'LMB:x,y': 'x' is not a number.*usage: tp3"
+  CMD ${tp3} --keys "i LMB:x,y" --frames 1)
+tp3_bad_input(badinput_window_soak_count EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "--soak: expected an integer in 1..1000000, got '0'.*usage: tp3"
+  CMD ${tp3} --soak 0)
+tp3_bad_input(badinput_window_soak_seed EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "--seed: expected an integer in 0..18446744073709551615, got '-1'.*usage: tp3"
+  CMD ${tp3} --soak 10 --seed -1)
+foreach(file syntax_error wrong_type out_of_range)
+  tp3_bad_input(badinput_window_state_${file} EXPECT 2 LABEL window PREFIX "tp3: "
+    PATTERN "${file}.json: .*usage: tp3"
+    CMD ${tp3} --state ${bi}/${file}.json --screenshot ${biw}/window_${file}.png
+    UNCHANGED ${bi}/${file}.json SENTINELS ${biw}/window_${file}.png)
+endforeach()
+# Needs tp3_window.cpp's texture check (a texture is otherwise first read mid-frame).
+tp3_bad_input(badinput_window_texture_missing EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "no_textures_here/de.png: cannot open: No such file or directory.*usage: tp3"
+  CMD ${tp3} --keys t --screenshot ${biw}/window_texture.png
+  SENTINELS ${biw}/window_texture.png
+  ENV TP3_TEXTURE_DIR=${biw}/no_textures_here)
+tp3_bad_input(badinput_window_state_texture_truncated EXPECT 2 LABEL window PREFIX "tp3: "
+  PATTERN "textures_truncated/de.png: cannot decode.*usage: tp3"
+  CMD ${tp3} --state ${bi}/dice_texture.json --frames 1
+  UNCHANGED ${bi}/dice_texture.json ${bi}/textures_truncated/de.png
+  ENV TP3_TEXTURE_DIR=${bi}/textures_truncated)
+
+find_program(TP3_XVFB_RUN xvfb-run)
+find_program(TP3_XVFB Xvfb)
+if(NOT TP3_XVFB_RUN OR NOT TP3_XVFB)
+  message(STATUS "xvfb-run or Xvfb not found: the display-loss and soak tests are left out")
+  return()
+endif()
+set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+
+# ---- tp3 in a window ----
+# Key t pressed (by the soak's input sequence, through the controls table) while the texture file
+# is unusable: one message each time, the texture stays as it was, the window goes on.
+tp3_bad_input(badinput_window_texture_while_running EXPECT 0 LABEL window
+  PATTERN "textures_truncated/de.png: cannot decode.*the texture stays as it was.*soak: 400 frames presented"
+  CMD ${x} ${tp3} --validate --size 320x240 --soak 400 --seed 3
+  ENV TP3_TEXTURE_DIR=${bi}/textures_truncated TIMEOUT 180)
+set_tests_properties(badinput_window_texture_while_running PROPERTIES RESOURCE_LOCK tp3_xvfb)
+# The X server killed under a running tp3: GLFW 3.3 leaves a lost connection to Xlib, whose
+# handler prints "X connection to :N broken" and exits 1; no crash, no hang.
+tp3_bad_input(badinput_display_lost EXPECT 0 LABEL window
+  PATTERN "X connection to :[0-9]+ broken.*tp3 exit code: 1[^0-9]"
+  CMD bash ${bi}/display_lost.sh ${tp3} --validate --size 320x240 TIMEOUT 180)
+
+# ---- soak (label soak) ----
+# 10,000 frames of seeded random keys, drags, wheel steps and resizes at 320x240, validation on;
+# the resident memory at the end within 5% of the memory after 500 frames. Under the sanitizers
+# the memory check is off (their allocator holds freed memory back on purpose) and the run
+# shorter (each frame is several times slower).
+# --shading uber: in hybrid mode (the default) every effect set the random sequence meets for the
+# first time adds a specialized pipeline (up to one per effect set and fill mode), a cache that
+# grows by design for thousands of frames (+141% between frames 500 and 3,000, seed 1), which
+# would hide a leak rather than show one; with the über pipelines the set of pipelines is fixed
+# after the warm-up tour (tools/window/soak.cpp), so what grows after frame 500 is a leak.
+if(TP3_SANITIZE)
+  set(TP3_SOAK_FRAMES 2000 CACHE STRING "Frames of the soak test")
+  set(check OFF)
+else()
+  set(TP3_SOAK_FRAMES 10000 CACHE STRING "Frames of the soak test")
+  set(check ON)
+endif()
+add_test(NAME soak COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${x};${tp3};--validate;--shading;uber;--size;320x240;--soak;${TP3_SOAK_FRAMES};--seed;1"
+  -DFRAMES=${TP3_SOAK_FRAMES} -DCHECK_MEMORY=${check} -DTOLERANCE=5
+  -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
+set_tests_properties(soak PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
+                     RESOURCE_LOCK tp3_xvfb TIMEOUT 900)

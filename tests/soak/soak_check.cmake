@@ -1,0 +1,65 @@
+# The soak test, with cmake -P (cmake/badinput.cmake): runs CMD (tp3 --soak N ... under
+# xvfb-run, validation on) and checks that
+#   - it exits 0 (no crash, and --validate's exit 3 means a validation message) having presented
+#     all FRAMES frames, with no validation or sanitizer message in its output, each press of v
+#     having reloaded the shaders;
+#   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
+#     percent of its resident memory after frame 500 (both printed).
+# Under AddressSanitizer CHECK_MEMORY is off: the allocator's quarantine (freed memory held back
+# to catch use-after-free) grows the RSS by design.
+list(REMOVE_ITEM CMD "")
+string(TIMESTAMP start "%s")
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(TIMESTAMP end "%s")
+math(EXPR seconds "${end} - ${start}")
+set(all "${out}${err}")
+# The inputs' console lines are thousands: show the soak's own lines, and any problem.
+string(REGEX MATCHALL "(soak|memory|device|tp3)[^\n]*" summary "${all}")
+string(REPLACE ";" "\n" summary "${summary}")
+message("${summary}\n(${seconds} s)")
+if(NOT rc EQUAL 0)
+  string(LENGTH "${all}" length)
+  if(length GREATER 20000)
+    math(EXPR from "${length} - 20000")
+    string(SUBSTRING "${all}" ${from} -1 all)
+  endif()
+  message("${all}")
+  message(FATAL_ERROR "tp3 --soak exited ${rc}")
+endif()
+foreach(bad "\\[validation " "AddressSanitizer" "LeakSanitizer" "runtime error:")
+  string(REGEX MATCH "[^\n]*${bad}[^\n]*" line "${all}")
+  if(line)
+    message(FATAL_ERROR "the output has a message: ${line}")
+  endif()
+endforeach()
+if(NOT all MATCHES "soak: ${FRAMES} frames presented")
+  message(FATAL_ERROR "tp3 did not present ${FRAMES} frames")
+endif()
+# Key v is pressed on fixed frames (tools/window/soak.cpp): each press must have reloaded.
+if(all MATCHES "shader reload failed")
+  message(FATAL_ERROR "a shader reload failed during the soak")
+endif()
+string(REGEX MATCHALL "shaders reloaded from" reloads "${all}")
+list(LENGTH reloads reloaded)
+if(NOT all MATCHES " ${reloaded} shader reloads")
+  message(FATAL_ERROR "the soak pressed v and ${reloaded} reloads were reported")
+endif()
+if(NOT all MATCHES "memory: VmRSS after 500 frames = ([0-9]+) kB")
+  message(FATAL_ERROR "no memory reading at frame 500")
+endif()
+set(at500 ${CMAKE_MATCH_1})
+if(NOT all MATCHES "memory: VmRSS after ${FRAMES} frames = ([0-9]+) kB")
+  message(FATAL_ERROR "no memory reading at frame ${FRAMES}")
+endif()
+set(atEnd ${CMAKE_MATCH_1})
+math(EXPR growth "${atEnd} - ${at500}")
+math(EXPR permille "1000 * ${growth} / ${at500}")
+message("soak: resident memory ${at500} kB after 500 frames, ${atEnd} kB after ${FRAMES} "
+        "(${growth} kB, ${permille} per mille)")
+if(CHECK_MEMORY)
+  math(EXPR limit "${TOLERANCE} * 10")
+  if(permille GREATER limit OR permille LESS -${limit})
+    message(FATAL_ERROR "the resident memory moved by more than ${TOLERANCE}% between frame 500 "
+                        "and frame ${FRAMES}")
+  endif()
+endif()

@@ -1,0 +1,213 @@
+#include "window/soak.h"
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <malloc.h>
+#include <vector>
+#include <GLFW/glfw3.h>
+#include "scene/controls.h"
+#include "window/app.h"
+#include "window/input.h"
+#include "window/options.h"
+
+namespace tp3w {
+
+const char* const kSoakUsage = "[--soak N [--seed S]] [--report-memory]";
+
+const char* const kSoakHelp =
+    "  --soak N              N frames of seeded random input (every key but q and ESC, drags,\n"
+    "                        wheel steps, window resizes; v on frames 1, 64 and every 2500th),\n"
+    "                        then exit; implies --report-memory\n"
+    "  --seed S              the soak's random seed (default 1)\n"
+    "  --report-memory       print the resident memory after 500 frames and after the last\n";
+
+namespace {
+
+constexpr int kMemoryFrame = 500;  // the reference point: pipelines, meshes, textures all made
+// The resizes stay within a small range (the soak test opens 320x240): each one recreates the
+// swapchain, which is the path under test, not the cost of large frames.
+constexpr int kMinWidth = 240, kMaxWidth = 400, kMinHeight = 180, kMaxHeight = 300;
+constexpr int kMaxDrag = 30;   // pixels per drag event, each way
+constexpr int kMaxWheel = 3;   // wheel steps per event, each way
+constexpr int kMemoryEvery = 1000;  // --report-memory also prints every this many frames
+// Key v (recompile the GLSL, swap the pipelines) costs about a second on lavapipe, so it is
+// pressed on fixed frames rather than drawn at random, each press followed by the warm-up tour
+// (the new pipelines' driver variants are compiled anew). Twice before the memory reference:
+// measured (seed 1), the second generation of pipelines and variants costs about 5-8 MB more than
+// the first (the heap's high-water mark: the new variants do not all fit where the old ones
+// were), and from then on every reload comes back to that level; the reference must be taken
+// on it. Then every kReloadEvery frames.
+constexpr int kReloads[] = {1, 1 + 63};
+constexpr int kReloadEvery = 2500;
+
+// The warm-up tour, after each press of v: every combination of the keys that change what the
+// driver compiles (lavapipe builds shader variants lazily, per pipeline and bound state), one
+// frame each, in odometer order (the first dial turns every frame, the next one when the first
+// comes round, and so on), then every model once (the renderer caches their meshes). Without it,
+// combinations seen for the first time late in a random run grow the memory like a leak would,
+// and the memory after frame 500 would not be a steady state to compare the end with.
+struct Dial {
+    const char* key;
+    int positions;  // presses that bring it back where it was
+};
+constexpr Dial kTour[] = {{"g", 2}, {"i", 3}, {"o", 3}, {"t", 3}};
+constexpr int kCombinations = 2 * 3 * 3 * 3;
+constexpr int kModels = 7;
+constexpr int kTourFrames = kCombinations + kModels;  // 61, after the frame of the v
+static_assert(std::size(kTour) == 4, "soak.h: Soak::tour_ has one counter a dial");
+static_assert(kReloads[1] > kReloads[0] + kTourFrames, "a tour ends before the next v");
+static_assert(kReloads[1] + kTourFrames < 500, "the warm-up ends before the memory reference");
+
+void say(const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+}
+
+// The keys a soak presses at random: every token (aliases too) of the keys that neither quit nor
+// reload the shaders (v has its own frames: kFirstReload, kReloadEvery).
+const std::vector<std::string>& soakKeys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const tp3::KeyEntry& e : tp3::controlsTable())
+            if (e.action == tp3::KeyAction::None) k.insert(k.end(), e.tokens.begin(), e.tokens.end());
+        return k;
+    }();
+    return keys;
+}
+
+template <class T>
+T parseNumber(const std::string& v, const std::string& option, T min, T max) {
+    T n{};
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || n < min || n > max)
+        throw UsageError(option + ": expected an integer in " + std::to_string(min) + ".." +
+                         std::to_string(max) + ", got '" + v + "'");
+    return n;
+}
+
+std::string kib(long v) { return v < 0 ? std::string("unknown") : std::to_string(v) + " kB"; }
+
+}  // namespace
+
+bool parseSoakOption(const std::string& arg, const std::function<std::string()>& value,
+                     SoakOptions& o, int* frames) {
+    if (arg == "--soak") {
+        o.frames = parseNumber<int>(value(), arg, 1, 1000000);
+        o.reportMemory = true;
+        if (frames && *frames == 0) *frames = o.frames;
+    } else if (arg == "--seed") {
+        o.seed = parseNumber<uint64_t>(value(), arg, 0, std::numeric_limits<uint64_t>::max());
+    } else if (arg == "--report-memory") {
+        o.reportMemory = true;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+long residentKiB() {
+#ifdef __GLIBC__
+    // Freed memory the allocator still holds (a decoded texture, a swapchain of another size)
+    // goes back to the system first, so the figure is memory in use, not malloc's slack: a leak
+    // still shows, a fragmented heap does not pass for one.
+    malloc_trim(0);
+#endif
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+    return -1;
+}
+
+Soak::Soak(const SoakOptions& options, int frames)
+    : options_(options), frames_(frames), rng_(options.seed) {
+    if (options_.frames > 0)
+        say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed));
+}
+
+Soak::~Soak() {
+    if (options_.frames == 0) return;
+    say("soak: " + std::to_string(endFrame_) + " frames presented, seed " +
+        std::to_string(options_.seed) + ": " + std::to_string(keys_) + " keys, " +
+        std::to_string(drags_) + " drags, " + std::to_string(wheels_) + " wheel steps, " +
+        std::to_string(resizes_) + " resizes, " + std::to_string(reloads_) + " shader reloads");
+}
+
+uint32_t Soak::draw(uint32_t n) { return uint32_t(rng_() % n); }
+
+int Soak::between(int lo, int hi) { return lo + int(draw(uint32_t(hi - lo + 1))); }
+
+void Soak::beforeFrame(App& app, int presented) {
+    if (options_.frames == 0 || presented == lastFrame_) return;
+    lastFrame_ = presented;
+    if (presented == kReloads[0] || presented == kReloads[1] ||
+        (presented > kMemoryFrame && presented % kReloadEvery == 0)) {
+        app.input.token("v");
+        ++reloads_;
+        tourStart_ = presented;  // new pipelines: the driver's variants are compiled again
+        return;
+    }
+    const int step = presented - tourStart_ - 1;
+    if (tourStart_ >= 0 && step < kTourFrames) {
+        ++keys_;
+        if (step >= kCombinations) {
+            app.input.token("m");
+            return;
+        }
+        for (size_t d = 0; d < std::size(kTour); ++d) {
+            app.input.token(kTour[d].key);
+            if (++tour_[d] < kTour[d].positions) break;
+            tour_[d] = 0;  // came round: turn the next dial too
+        }
+        return;
+    }
+    const uint32_t r = draw(100);
+    if (r < 35) {
+        const auto& keys = soakKeys();
+        app.input.token(keys[draw(uint32_t(keys.size()))]);
+        ++keys_;
+    } else if (r < 47) {
+        static const int buttons[] = {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE,
+                                      GLFW_MOUSE_BUTTON_RIGHT};
+        const int button = buttons[draw(3)];
+        const int dx = between(-kMaxDrag, kMaxDrag), dy = between(-kMaxDrag, kMaxDrag);
+        app.input.token(*dragToken(button, dx, dy));
+        ++drags_;
+    } else if (r < 53) {
+        int steps = between(-kMaxWheel, kMaxWheel - 1);
+        if (steps >= 0) ++steps;  // never 0: a wheel event always turns
+        app.input.token(wheelToken(steps));
+        ++wheels_;
+    } else if (r < 56) {
+        const int w = between(kMinWidth, kMaxWidth), h = between(kMinHeight, kMaxHeight);
+        glfwSetWindowSize(app.window, w, h);
+        ++resizes_;
+    }
+}
+
+void Soak::afterFrame(int presented) {
+    endFrame_ = presented;
+    if (!options_.reportMemory) return;
+    if (presented == kMemoryFrame) {
+        rssAt500_ = residentKiB();
+        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAt500_));
+    } else if (presented % kMemoryEvery == 0 && presented != frames_) {
+        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(residentKiB()));
+    }
+    if (presented == frames_) {
+        rssAtEnd_ = residentKiB();
+        std::string line =
+            "memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAtEnd_);
+        if (rssAt500_ > 0 && rssAtEnd_ > 0) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, " (%+.2f%% from frame %d)",
+                          100.0 * double(rssAtEnd_ - rssAt500_) / double(rssAt500_), kMemoryFrame);
+            line += buf;
+        }
+        say(line);
+    }
+}
+
+}  // namespace tp3w

@@ -1,0 +1,75 @@
+// tp3's soak mode, a test aid: --soak N drives the window for N frames with a seeded random
+// sequence of inputs (every key of the controls table except those that quit, the three drags,
+// wheel steps, and window resizes; v, which recompiles the shaders, on fixed frames);
+// --report-memory prints the resident memory (VmRSS) after 500 frames and after the last one.
+//
+// The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
+// the controls table by the main loop, exactly as the GLFW callbacks' tokens), the resizes
+// through glfwSetWindowSize (so the X server's ConfigureNotify, GLFW's framebuffer callback and
+// the presenter's swapchain recreation all run). Frames 1 and 64 press v, each followed by a
+// warm-up tour of every combination of texture, black-texel mode, illumination and wireframe,
+// then of every model (so the caches of the renderer and of the driver are full by frame 500,
+// where the memory is first read); after it, each frame draws one event at random, except every
+// 2500th, which presses v again and is followed by the tour again. The sequence depends only on the seed and the frame
+// number, so a run is reproducible.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+
+namespace tp3w {
+
+struct App;
+
+struct SoakOptions {
+    int frames = 0;            // --soak N: 0 is off
+    uint64_t seed = 1;         // --seed S
+    bool reportMemory = false;  // --report-memory (implied by --soak)
+};
+
+// The usage line fragment and the --help lines of the three options.
+extern const char* const kSoakUsage;
+extern const char* const kSoakHelp;
+
+// Recognises --soak N, --seed S and --report-memory; value() returns the option's value (and
+// throws UsageError when there is none). Returns false for any other argument. Throws
+// UsageError for a malformed or out-of-range value. --soak N also sets *frames to N when it is 0.
+bool parseSoakOption(const std::string& arg, const std::function<std::string()>& value,
+                     SoakOptions& options, int* frames);
+
+// The resident set size of this process, in kB, from /proc/self/status (-1 if unreadable),
+// after malloc_trim (glibc) has handed the allocator's free pages back.
+long residentKiB();
+
+class Soak {
+public:
+    // frames: the run's --frames (the last frame, where the final memory is read).
+    Soak(const SoakOptions& options, int frames);
+    Soak(const Soak&) = delete;
+    Soak& operator=(const Soak&) = delete;
+    ~Soak();  // prints the summary, however the loop ended
+
+    // Before the window's input is drained, once per loop turn with the frames presented so
+    // far: queues this frame's inputs and may resize the window (once per frame number, so a
+    // frame that is skipped and retried does not get a second helping).
+    void beforeFrame(App& app, int presented);
+    // After each presented frame: reads the memory at frame 500 and at the last frame.
+    void afterFrame(int presented);
+
+private:
+    uint32_t draw(uint32_t n);  // uniform in [0, n), platform independent
+    int between(int lo, int hi);
+
+    SoakOptions options_;
+    int frames_;
+    std::mt19937_64 rng_;
+    int lastFrame_ = -1;
+    int tour_[4] = {};  // the warm-up tour's dials (soak.cpp)
+    int tourStart_ = -1;  // the frame of the last v, which starts a tour
+    long rssAt500_ = -1, rssAtEnd_ = -1;
+    int endFrame_ = 0;
+    int keys_ = 0, drags_ = 0, wheels_ = 0, resizes_ = 0, reloads_ = 0;
+};
+
+}  // namespace tp3w
