@@ -86,18 +86,20 @@ tp3_bad_input(badinput_dump_state_texture_missing EXPECT 2 LABEL cli PREFIX "tp3
   ENV TP3_TEXTURE_DIR=${biw}/no_textures_here)
 
 # ---- tp3-dump: mouse tokens and sizes (unknown options and keys, 0x0: tests/CMakeLists.txt) ----
-tp3_bad_input(badinput_dump_mouse_not_a_number EXPECT 2 LABEL cli PREFIX "tp3-dump: "
-  PATTERN "input 'LMB:x,y': 'x' is not a number.*usage: tp3-dump"
-  CMD ${dump} --keys "i LMB:x,y" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
-tp3_bad_input(badinput_dump_mouse_malformed EXPECT 2 LABEL cli PREFIX "tp3-dump: "
-  PATTERN "malformed input 'RMB:3': expected RMB:dx,dy.*usage: tp3-dump"
-  CMD ${dump} --keys "RMB:3" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
-tp3_bad_input(badinput_dump_mouse_unknown EXPECT 2 LABEL cli PREFIX "tp3-dump: "
-  PATTERN "unknown input 'XMB:1,2'.*usage: tp3-dump"
-  CMD ${dump} --keys "XMB:1,2" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
-tp3_bad_input(badinput_dump_wheel_out_of_range EXPECT 2 LABEL cli PREFIX "tp3-dump: "
-  PATTERN "input 'WHEEL:1e999': number '1e999' is out of range.*usage: tp3-dump"
-  CMD ${dump} --keys "WHEEL:1e999" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
+# name|keys|message (the keys are joined with spaces)
+foreach(case
+    "mouse_not_a_number|i LMB:x,y|input 'LMB:x,y': 'x' is not a number"
+    "mouse_malformed|RMB:3|malformed input 'RMB:3': expected RMB:dx,dy"
+    "mouse_unknown|XMB:1,2|unknown input 'XMB:1,2'"
+    "wheel_out_of_range|WHEEL:1e999|input 'WHEEL:1e999': number '1e999' is out of range")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 name)
+  list(GET case 1 keys)
+  list(GET case 2 pattern)
+  tp3_bad_input(badinput_dump_${name} EXPECT 2 LABEL cli PREFIX "tp3-dump: "
+    PATTERN "${pattern}.*usage: tp3-dump"
+    CMD ${dump} --keys "${keys}" --out ${biw}/mouse.png SENTINELS ${biw}/mouse.png)
+endforeach()
 tp3_bad_input(badinput_dump_size_huge EXPECT 2 LABEL cli PREFIX "tp3-dump: "
   PATTERN "--size: each side must be in 1..16384, got '100000x100000'.*usage: tp3-dump"
   CMD ${dump} --size 100000x100000 --out ${biw}/size.png SENTINELS ${biw}/size.png)
