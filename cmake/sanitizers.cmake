@@ -9,6 +9,21 @@
 # at exit: tests/sanitizers/lsan.supp names those libraries, and only those.
 option(TP3_SANITIZE "Build with -fsanitize=address,undefined and run the tests under them" OFF)
 
+# In the sanitizer build every test also has the label asan (`ctest -L asan` there is the whole
+# suite under the sanitizers): TP3_ASAN_LABEL goes into gtest_discover_tests' LABELS, whose tests
+# exist only at ctest time, and tp3_label_sanitized_tests() labels the add_test() tests of the
+# directory it is called from, at its end (CMake 3.25 sets test properties per directory).
+set(TP3_ASAN_LABEL "")
+if(TP3_SANITIZE)
+  set(TP3_ASAN_LABEL asan)
+endif()
+function(tp3_label_sanitized_tests)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  if(TP3_SANITIZE AND tests)
+    set_property(TEST ${tests} APPEND PROPERTY LABELS asan)
+  endif()
+endfunction()
+
 if(TP3_SANITIZE)
   set(TP3_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer)
   add_compile_options(${TP3_SANITIZE_FLAGS})

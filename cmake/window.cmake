@@ -28,7 +28,8 @@ if(TP3_BUILD_TESTS)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_window_input_tests PRIVATE tp3_engine glfw GTest::gtest_main)
-  gtest_discover_tests(tp3_window_input_tests PROPERTIES LABELS window DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(tp3_window_input_tests PROPERTIES LABELS "window;${TP3_ASAN_LABEL}"
+                       DISCOVERY_TIMEOUT 60)
 
   add_executable(tp3_png_compare tests/window/png_compare.cpp)
   target_compile_options(tp3_png_compare PRIVATE ${TP3_WARNINGS})

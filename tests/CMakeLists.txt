@@ -7,7 +7,7 @@ file(GLOB TP3_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cp
 add_executable(tp3_unit_tests ${TP3_UNIT_TESTS})
 target_compile_options(tp3_unit_tests PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3_unit_tests PRIVATE tp3_engine GTest::gtest_main)
-gtest_discover_tests(tp3_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tp3_unit_tests PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
 
 file(GLOB TP3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_executable(tp3_render_tests ${TP3_RENDER_TESTS})
@@ -15,7 +15,7 @@ target_compile_options(tp3_render_tests PRIVATE ${TP3_WARNINGS})
 target_include_directories(tp3_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp3_render_tests PRIVATE tp3_engine GTest::gtest_main)
 gtest_discover_tests(tp3_render_tests
-  PROPERTIES LABELS render ENVIRONMENT "${TP3_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+  PROPERTIES LABELS "render;${TP3_ASAN_LABEL}" ENVIRONMENT "${TP3_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
 # The command-line contract of tp3-dump: misuse exits 2 with a message and the usage line.
 function(tp3_cli_test name expect pattern)
@@ -45,3 +45,7 @@ set_tests_properties(dump_state_roundtrip PROPERTIES LABELS cli ENVIRONMENT "${T
 add_test(NAME dump_pipeline_cache COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.cmake)
 set_tests_properties(dump_pipeline_cache PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+
+if(COMMAND tp3_label_sanitized_tests)
+  tp3_label_sanitized_tests()
+endif()
