@@ -6,16 +6,22 @@ layout(location = 0) in vec3 eyePosition;
 layout(location = 1) in vec3 eyeNormal;
 layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 gouraudColour;
+layout(location = 4) in vec4 gouraudBack;
 
 layout(location = 0) out vec4 outColour;
 
 void main() {
+    // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
+    // side of the surface; one-sided, it is lit like the front.
+    bool back = LightModel.twoSide && !gl_FrontFacing;
     vec4 colour;
     if (illuminationModel() == 1) {
-        colour = clamp(gouraudColour, 0.0, 1.0);  // interpolation overshoots [0,1] by ~1e-4
+        // interpolation overshoots [0,1] by ~1e-4
+        colour = clamp(back ? gouraudBack : gouraudColour, 0.0, 1.0);
     } else {
         // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
-        colour = surfaceColour(eyePosition, normalizeOr(eyeNormal, vec3(0.0, 0.0, 1.0)));
+        vec3 N = normalizeOr(eyeNormal, vec3(0.0, 0.0, 1.0));
+        colour = surfaceColour(eyePosition, back ? -N : N);
     }
     // No texture fetch when there is no texture (nor when showing normals).
     if (textured() && !normalsAsColour()) colour = textureColour(colour, texture(laTexture, texCoord));

@@ -11,11 +11,13 @@ layout(location = 0) in vec3 inEyePosition[];
 layout(location = 1) in vec3 inEyeNormal[];
 layout(location = 2) in vec2 inTexCoord[];
 layout(location = 3) in vec4 inGouraudColour[];
+layout(location = 4) in vec4 inGouraudBack[];
 
 layout(location = 0) out vec3 eyePosition;
 layout(location = 1) out vec3 eyeNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 gouraudColour;
+layout(location = 4) out vec4 gouraudBack;
 
 void main() {
     // A zero-area triangle (a repeated or collinear corner) has no face normal (0 marks it):
@@ -29,6 +31,7 @@ void main() {
         eyeNormal = hasFace ? face : inEyeNormal[i];
         texCoord = inTexCoord[i];
         gouraudColour = inGouraudColour[i];
+        gouraudBack = inGouraudBack[i];
         gl_Position = gl_in[i].gl_Position;
         EmitVertex();
     }

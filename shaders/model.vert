@@ -10,6 +10,7 @@ layout(location = 0) out vec3 eyePosition;
 layout(location = 1) out vec3 eyeNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 gouraudColour;
+layout(location = 4) out vec4 gouraudBack;  // two-sided: the back side, lit with -N
 
 void main() {
     vec4 P = draw.matrVisuModel * vec4(inPosition, 1.0);
@@ -19,6 +20,8 @@ void main() {
     eyeNormal = N;
     texCoord = inTexCoord + varsUnif.decalageTexture;  // REPEAT wrapping keeps it seamless
     // Gouraud (E2) lights here, spot included; the other models light per fragment.
-    gouraudColour = illuminationModel() == 1 ? surfaceColour(P.xyz, N) : vec4(0.0);
+    bool gouraud = illuminationModel() == 1;
+    gouraudColour = gouraud ? surfaceColour(P.xyz, N) : vec4(0.0);
+    gouraudBack = gouraud && LightModel.twoSide ? surfaceColour(P.xyz, -N) : vec4(0.0);
     gl_Position = draw.matrProj * P;
 }

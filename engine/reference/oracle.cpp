@@ -57,8 +57,12 @@ std::vector<ClipVertex> transformVertices(const State& s, const DoubleFrame& f, 
         c.eyeNormal = safeNormalize(f.normal * glm::dvec3(v.normal), glm::dvec3(0, 0, 1));
         c.clip = f.projection * glm::dvec4(c.eyePosition, 1.0);
         c.texCoord = glm::dvec2(v.texCoord) + slide;
-        // The vertex shader's colour is clamped before the GPU interpolates it.
+        // The vertex shader's colour is clamped before the GPU interpolates it; two-sided, it
+        // also lights the back side (the normal reversed) for the back faces.
         c.color = gouraud ? glm::clamp(shadePoint(s, f, c.eyePosition, c.eyeNormal), 0.0, 1.0)
+                          : glm::dvec4(0.0);
+        c.backColor = gouraud && s.LightModel.twoSide
+                          ? glm::clamp(shadePoint(s, f, c.eyePosition, -c.eyeNormal), 0.0, 1.0)
                           : glm::dvec4(0.0);
     }
     return out;
@@ -82,16 +86,19 @@ struct Assembly {
 // Vulkan's facing: the signed area in framebuffer coordinates (y down), positive when the
 // triangle turns counter-clockwise on screen, which with our negative-height viewport is the
 // mesh's counter-clockwise front.
-bool culled(const RasterTriangle& t, OracleCull cull) {
-    if (cull == OracleCull::None) return false;
+bool frontFacing(const RasterTriangle& t) {
     double a = 0;
     for (int i = 0; i < 3; ++i) {
         const glm::dvec3& p = t.window[i];
         const glm::dvec3& q = t.window[(i + 1) % 3];
         a -= p.x * q.y - q.x * p.y;
     }
-    const bool front = a > 0;
-    return cull == OracleCull::Back ? !front : front;
+    return a > 0;
+}
+
+bool culled(const RasterTriangle& t, OracleCull cull) {
+    if (cull == OracleCull::None) return false;
+    return cull == OracleCull::Back ? !t.front : t.front;
 }
 
 void assembleTriangle(const std::array<ClipVertex, 3>& corners, int source, int width, int height,
@@ -107,7 +114,9 @@ void assembleTriangle(const std::array<ClipVertex, 3>& corners, int source, int 
             valid = valid && t.v[k].clip.w > 0.0;
             t.window[k] = toWindow(t.v[k].clip, width, height);
         }
-        if (!valid || culled(t, cull)) continue;
+        if (!valid) continue;
+        t.front = frontFacing(t);
+        if (culled(t, cull)) continue;
         prepare(t, width, height);
         out.push_back(t);
     }
@@ -164,16 +173,23 @@ Surface shadeFragment(const State& s, const DoubleFrame& f, const Assembly& a,
         w[0] * t.v[0].eyeNormal + w[1] * t.v[1].eyeNormal + w[2] * t.v[2].eyeNormal;
     const glm::dvec3 face = a.faceNormals[size_t(t.source)];
     out.normal = safeNormalize(interpolated, face);
+    // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
+    // side of the surface, its normal reversed; one-sided, it is lit like the front.
+    const bool back = s.LightModel.twoSide && !t.front;
 
     switch (s.varsUnif.typeIllumination) {
         case Gouraud:
-            out.color = w[0] * t.v[0].color + w[1] * t.v[1].color + w[2] * t.v[2].color;
+            out.color = back ? w[0] * t.v[0].backColor + w[1] * t.v[1].backColor + w[2] * t.v[2].backColor
+                             : w[0] * t.v[0].color + w[1] * t.v[1].color + w[2] * t.v[2].color;
+            if (back) out.normal = -out.normal;
             break;
         case Lambert:
             if (face != glm::dvec3(0.0)) out.normal = face;
+            if (back) out.normal = -out.normal;
             out.color = shadePoint(s, f, out.position, out.normal);
             break;
         default:  // Phong, and any unknown value
+            if (back) out.normal = -out.normal;
             out.color = shadePoint(s, f, out.position, out.normal);
             break;
     }

@@ -39,6 +39,7 @@ struct ClipVertex {
     glm::dvec3 eyePosition;
     glm::dvec3 eyeNormal;  // interpolated vertex normal (not renormalised)
     glm::dvec4 color;      // Gouraud: the clamped per-vertex colour
+    glm::dvec4 backColor;  // Gouraud with LightModel.twoSide: the colour lit with -N
     glm::dvec2 texCoord;
 };
 
@@ -72,6 +73,7 @@ struct RasterTriangle {
     std::array<ClipVertex, 3> v;
     std::array<glm::dvec3, 3> window;  // x, y in pixels (y down, row 0 at the top), depth
     int source = -1;                   // mesh triangle index
+    bool front = true;                 // Vulkan's facing (gl_FrontFacing)
 
     // Coverage setup (prepare): snapped edges, edges[k] opposite vertex opposite[k].
     std::array<FixedEdge, 3> edges;

@@ -80,6 +80,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
     r.eyePosition = glm::mix(a.eyePosition, b.eyePosition, t);
     r.eyeNormal = glm::mix(a.eyeNormal, b.eyeNormal, t);
     r.color = glm::mix(a.color, b.color, t);
+    r.backColor = glm::mix(a.backColor, b.backColor, t);
     r.texCoord = glm::mix(a.texCoord, b.texCoord, t);
     return r;
 }

@@ -81,6 +81,14 @@ INSTANTIATE_TEST_SUITE_P(AllModels, OracleMatch,
                                             ::testing::Bool()),
                          paramName);
 
+// The camera at 0.5 from the centre of the unit sphere, the light near the centre, no cone.
+void insideTheSphere(State& s) {
+    s.perspective = true;
+    s.cameraDistance = 0.5f;
+    s.LightSource.position = {0.2f, 0.3f, 0.1f, 1};
+    s.LightSource.spotCutoff = 180;
+}
+
 // The inputs the default scene leaves at zero or off: each one changes the image, and the GPU
 // still matches the oracle with it, under every illumination model.
 struct LightingInput {
@@ -100,6 +108,10 @@ const LightingInput kInputs[] = {
          s.FrontMaterial.shininess = 1;
          s.varsUnif.utiliseBlinn = true;
      }},
+    // Two-sided lighting: the camera and the light inside the sphere, whose inner wall is all
+    // back faces. One-sided, they are lit with the outward normal (ambient only, the light
+    // behind them); two-sided, with the inward one.
+    {"twoSide", [](State& s) { insideTheSphere(s); s.LightModel.twoSide = true; }},
 };
 
 class LightingInputs : public GpuTest, public ::testing::WithParamInterface<int> {};
@@ -182,6 +194,27 @@ TEST_F(ModelsDiffer, E5_E6_Direct3DSpotIsSofterAndWider) {
     EXPECT_GT(litCount(b), litCount(a) + 1000);
     EXPECT_GT(steepest(a), 100) << "the OpenGL edge is hard";
     EXPECT_LT(steepest(b), 20) << "the Direct3D edge is soft";
+}
+
+// Two-sided lighting lights the back faces with the normal reversed, and only them: seen from
+// inside, the sphere's wall is lit by the light inside it; seen from outside, nothing changes.
+TEST_F(ModelsDiffer, TwoSideLightsBackFacesOnly) {
+    for (int illumination : {Lambert, Gouraud, Phong}) {
+        State outside = litScene(Sphere, illumination, false, false, true), outsideTwo = outside;
+        outsideTwo.LightModel.twoSide = true;
+        EXPECT_TRUE(renderFrame(gpu8(), outside).rgba == renderFrame(gpu8(), outsideTwo).rgba)
+            << illumination << ": the front faces changed";
+        State inside = outside;
+        insideTheSphere(inside);
+        State insideTwo = inside;
+        insideTwo.LightModel.twoSide = true;
+        const FrameRGBA8 one = renderFrame(gpu8(), inside), two = renderFrame(gpu8(), insideTwo);
+        const Rgb centreOne = pixel(one, one.width / 2, one.height / 2);
+        const Rgb centreTwo = pixel(two, two.width / 2, two.height / 2);
+        // The default material is magenta: lit, its red gains at least a quarter.
+        EXPECT_GT(centreTwo.r, centreOne.r + 0.25)
+            << illumination << ": the inside is not lit (red " << centreOne.r << " -> " << centreTwo.r << ")";
+    }
 }
 
 // E7: the spot's position, direction and cone size change the image, which stays exact.
