@@ -2,7 +2,8 @@
 # tp3-dump once per panel and assembles docs/figures/contact-sheet.png. The build does not run
 # it: docs/figures/ is its committed output (regenerate with
 # `build/tp3-make-figures --dump build/tp3-dump --out docs/figures`).
-add_executable(tp3-make-figures tools/make_figures.cpp)
+add_executable(tp3-make-figures tools/make_figures.cpp tools/cli_args.cpp)
+target_include_directories(tp3-make-figures PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3-make-figures PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-make-figures PRIVATE tp3_engine)
 # It finds tp3-dump next to itself, so building it builds tp3-dump too.

@@ -4,6 +4,9 @@
 #include <charconv>
 #include <limits>
 #include <string_view>
+#include "scene/controls.h"
+#include "scene/state_json.h"
+#include "scene/texture_io.h"
 
 namespace tp3cli {
 
@@ -31,12 +34,12 @@ std::pair<int, int> parseSize(const std::string& v, const std::string& option) {
     return {int(w), int(h)};
 }
 
-int parseCount(const std::string& v, const std::string& option, long min) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || n < min || n > 1000000)
-        throw UsageError(option + ": expected a count in " + std::to_string(min) +
-                         "..1000000, got '" + v + "'");
+int parseCount(const std::string& v, const std::string& option, long min, long max) {
+    long long n = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || n < min || n > max)
+        throw UsageError(option + ": expected a count in " + std::to_string(min) + ".." +
+                         std::to_string(max) + ", got '" + v + "'");
     return int(n);
 }
 
@@ -45,6 +48,18 @@ tp3::Shading parseShadingOption(const std::string& v) {
         return tp3::parseShading(v);
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
+    }
+}
+
+int runReportingErrors(const char* program, const char* usage, const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const std::exception& e) {
+        const bool badInput = dynamic_cast<const UsageError*>(&e) || dynamic_cast<const tp3::InputError*>(&e) ||
+                              dynamic_cast<const tp3::StateError*>(&e) ||
+                              dynamic_cast<const tp3::TextureError*>(&e);
+        std::fprintf(stderr, "%s: %s\n%s", program, e.what(), badInput ? usage : "");
+        return badInput ? 2 : 1;
     }
 }
 

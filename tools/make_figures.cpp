@@ -17,6 +17,7 @@
 #include <vector>
 #include <stb_image.h>
 #include <stb_image_resize.h>
+#include "cli_args.h"
 #include "scene/image_io.h"
 
 // stb_easy_font is header-only with static functions; not all of them are used here.
@@ -130,9 +131,7 @@ std::vector<Figure> figures() {
 
 // ---- options ----
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using tp3cli::UsageError;
 
 struct Options {
     std::string dump;
@@ -390,13 +389,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(parseOptions(argc, argv));
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "tp3-make-figures: %s\n%s", e.what(), kUsage);
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "tp3-make-figures: %s\n", e.what());
-        return 1;
-    }
+    return tp3cli::runReportingErrors("tp3-make-figures", kUsage, [&] { return run(parseOptions(argc, argv)); });
 }

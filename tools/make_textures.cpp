@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include "cli_args.h"
 #include "scene/image_io.h"
 #include "scene/texture_art.h"
 
@@ -21,9 +22,7 @@ const char* kHelp =
     "  --help      this text\n\n"
     "Exit status: 0 done, 1 writing failed, 2 bad usage.\n";
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using tp3cli::UsageError;
 
 std::string parseOutDir(int argc, char** argv) {
     std::string out = TP3_SOURCE_DIR "/textures";
@@ -50,20 +49,11 @@ void write(const std::string& path, const tp3::ImageRGBA8& image) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out;
-    try {
-        out = parseOutDir(argc, argv);
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "tp3-make-textures: %s\n%s", e.what(), kUsage);
-        return 2;
-    }
-    try {
+    return tp3cli::runReportingErrors("tp3-make-textures", kUsage, [&] {
+        const std::string out = parseOutDir(argc, argv);
         std::filesystem::create_directories(out);
         write(out + "/de.png", tp3::makeDiceAtlas());
         write(out + "/echiquier.png", tp3::makeCheckerboard());
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "tp3-make-textures: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

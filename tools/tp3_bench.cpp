@@ -13,6 +13,7 @@
 #include <thread>
 #include <tuple>
 #include "bench/counts.h"
+#include "cli_args.h"
 #include "bench/error.h"
 #include "bench/plan.h"
 #include "bench/progress.h"
@@ -64,9 +65,7 @@ const char* kHelp =
     "TP3_PYTHON if set, else the first of /usr/bin/python3 and python3 that has it.\n"
     "Exit status: 0 done, 1 failed, 2 bad usage, 3 validation messages.\n";
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using tp3cli::UsageError;
 
 struct Options {
     std::string out = "bench-out";
@@ -93,31 +92,12 @@ std::vector<std::string> splitCommas(const std::string& v) {
     return parts;
 }
 
-int parseCount(const std::string& option, const std::string& v, int lo, int hi) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || n < lo || n > hi)
-        throw UsageError(option + ": expected a whole number in " + std::to_string(lo) + ".." +
-                         std::to_string(hi) + ", got '" + v + "'");
-    return int(n);
-}
-
 int parseModel(const std::string& option, const std::string& v) {
     const int m = modelFromSlug(v);
     if (m < 0)
         throw UsageError(option + ": unknown model '" + v +
                          "' (cube torus sphere teapot second-cube cylinder cone)");
     return m;
-}
-
-Size parseSize(const std::string& v) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-        throw UsageError("--size: expected WxH, e.g. 900x600, got '" + v + "'");
-    if (w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw UsageError("--size: each side must be in 1..16384, got '" + v + "'");
-    return {w, h};
 }
 
 Options parseOptions(int argc, char** argv) {
@@ -135,10 +115,13 @@ Options parseOptions(int argc, char** argv) {
         } else if (a == "--out") o.out = value();
         else if (a == "--quick") o.plan.quick = true;
         else if (a == "--only") for (const std::string& m : splitCommas(value())) o.plan.models.push_back(parseModel(a, m));
-        else if (a == "--tess") for (const std::string& n : splitCommas(value())) o.plan.segments.push_back(parseCount(a, n, 1, 1024));
-        else if (a == "--size") for (const std::string& s : splitCommas(value())) o.plan.sizes.push_back(parseSize(s));
-        else if (a == "--frames") o.frames = parseCount(a, value(), 1, 100000);
-        else if (a == "--warmup") o.warmup = parseCount(a, value(), 0, 100000);
+        else if (a == "--tess") for (const std::string& n : splitCommas(value())) o.plan.segments.push_back(tp3cli::parseCount(n, a, 1, 1024));
+        else if (a == "--size") for (const std::string& s : splitCommas(value())) {
+            const auto [w, h] = tp3cli::parseSize(s, a);
+            o.plan.sizes.push_back({w, h});
+        }
+        else if (a == "--frames") o.frames = tp3cli::parseCount(value(), a, 1, 100000);
+        else if (a == "--warmup") o.warmup = tp3cli::parseCount(value(), a, 0, 100000);
         else if (a == "--maps") o.mapsModel = parseModel(a, value());
         else if (a == "--no-plots") o.plots = false;
         else if (a == "--validate") o.validate = true;
@@ -409,13 +392,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(parseOptions(argc, argv));
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "tp3-bench: %s\n%s", e.what(), kUsage);
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "tp3-bench: %s\n", e.what());
-        return 1;
-    }
+    return tp3cli::runReportingErrors("tp3-bench", kUsage, [&] { return run(parseOptions(argc, argv)); });
 }

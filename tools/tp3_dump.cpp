@@ -226,16 +226,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(parseOptions(argc, argv));
-    } catch (const std::exception& e) {
-        // Bad input of any kind (options, keys, state file, texture): message, usage, exit 2.
-        if (dynamic_cast<const UsageError*>(&e) || dynamic_cast<const tp3::InputError*>(&e) ||
-            dynamic_cast<const tp3::StateError*>(&e) || dynamic_cast<const tp3::TextureError*>(&e)) {
-            std::fprintf(stderr, "tp3-dump: %s\n%s", e.what(), kUsage);
-            return 2;
-        }
-        std::fprintf(stderr, "tp3-dump: %s\n", e.what());
-        return 1;
-    }
+    return tp3cli::runReportingErrors("tp3-dump", kUsage, [&] { return run(parseOptions(argc, argv)); });
 }

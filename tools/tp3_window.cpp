@@ -191,19 +191,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(tp3w::parseOptions(argc, argv));
-    } catch (const tp3w::UsageError& e) {
-        std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
-    } catch (const tp3::InputError& e) {
-        std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
-    } catch (const tp3::StateError& e) {
-        std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
-    } catch (const tp3::TextureError& e) {
-        std::fprintf(stderr, "tp3: %s\n%s", e.what(), tp3w::kUsage);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "tp3: %s\n", e.what());
-        return 1;
-    }
-    return 2;
+    return tp3cli::runReportingErrors("tp3", tp3w::kUsage, [&] { return run(tp3w::parseOptions(argc, argv)); });
 }
