@@ -87,5 +87,7 @@ if(TP3_BUILD_TESTS)
   tp3_bench_cli_test(bench_missing_value 2 "--out needs a value.*usage: tp3-bench" ${bench} --out)
   tp3_bench_cli_test(bench_bad_model 2 "unknown model 'dodecahedron'.*usage: tp3-bench" ${bench} --only dodecahedron)
   tp3_bench_cli_test(bench_bad_size 2 "--size.*usage: tp3-bench" ${bench} --size 0x0)
+  tp3_bench_cli_test(bench_bad_size_overflow 2 "--size: each side must be in 1..16384, got .4294967297x1..*usage: tp3-bench"
+                     ${bench} --size 4294967297x1)
   tp3_bench_cli_test(bench_bad_tess 2 "--tess: expected a count in 1..1024, got .x..*usage: tp3-bench" ${bench} --tess 8,x)
 endif()
