@@ -4,9 +4,7 @@
 #include <sstream>
 
 namespace tp3::test {
-namespace {
-
-double oracleJump(const OracleImage& o, int x, int y) {
+double oracleJump(const OracleImage& o, int x, int y, int channels) {
     const glm::dvec4 c = o.color[size_t(y) * o.width + x];
     double jump = 0;
     for (int dy = -1; dy <= 1; ++dy)
@@ -14,10 +12,12 @@ double oracleJump(const OracleImage& o, int x, int y) {
             const int nx = x + dx, ny = y + dy;
             if (nx < 0 || ny < 0 || nx >= o.width || ny >= o.height) continue;
             const glm::dvec4 d = glm::abs(o.color[size_t(ny) * o.width + nx] - c);
-            jump = std::max({jump, d.r, d.g, d.b});
+            for (int k = 0; k < channels; ++k) jump = std::max(jump, d[k]);
         }
     return jump;
 }
+
+namespace {
 
 // How far (0..1) the GPU pixel lies outside the range of the oracle's 3x3 neighbourhood.
 double outsideNeighbourhood(const FrameRGBA8& gpu, const OracleImage& o, int x, int y) {

@@ -17,6 +17,10 @@ struct Comparison {
     std::string summary() const;
 };
 
+// The largest difference (0..1) between the oracle's pixel (x, y) and its 3x3 neighbours, over
+// the first channels channels (3: colour; 4: alpha too, for float targets).
+double oracleJump(const OracleImage& o, int x, int y, int channels = 3);
+
 // rgba8: the GPU frame. The max check skips pixels where the oracle image itself jumps by more
 // than 8/255 to a neighbour (the OpenGL spot's hard edge): there float rounding decides a side.
 Comparison compareToOracle(const FrameRGBA8& gpu, const OracleImage& oracle);

@@ -193,19 +193,6 @@ struct FloatComparison {
     }
 };
 
-double oracleJump(const OracleImage& o, int x, int y) {
-    const glm::dvec4 c = o.color[size_t(y) * o.width + x];
-    double jump = 0;
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = x + dx, ny = y + dy;
-            if (nx < 0 || ny < 0 || nx >= o.width || ny >= o.height) continue;
-            const glm::dvec4 d = glm::abs(o.color[size_t(ny) * o.width + nx] - c);
-            jump = std::max({jump, d.r, d.g, d.b, d.a});
-        }
-    return jump;
-}
-
 // Non-finite or out-of-range values anywhere in a frame.
 void scanValues(const FrameRGBA32F& f, FloatComparison& c) {
     for (size_t i = 0; i < f.rgba.size(); i += 4) {
@@ -249,7 +236,7 @@ FloatComparison compareFloat(const FrameRGBA32F& gpu, const OracleImage& o) {
                 diff = std::isfinite(g[k]) ? std::max(diff, std::abs(g[k] - o.color[i][k]))
                                            : std::numeric_limits<double>::infinity();
             if (diff > kTolerance) ++c.beyond;
-            if (std::isfinite(diff) && oracleJump(o, x, y) > kJump) {
+            if (std::isfinite(diff) && oracleJump(o, x, y, 4) > kJump) {
                 ++c.jumps;
                 continue;
             }
