@@ -37,18 +37,20 @@ uint32_t bigEndian32(const unsigned char* p) {
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
 }
 
-// Every chunk's length must fit in the file: stb_image grows its IDAT buffer to the length a
-// chunk claims before reading it, so one forged length made it allocate gigabytes. (The PNG
-// specification caps a chunk at 2^31-1 bytes; a file that ends early is truncated.)
+// Every chunk (8-byte header, data, 4-byte CRC) must fit in the file: stb_image grows its IDAT
+// buffer to the length a chunk claims before reading it, so one forged length (it takes up to
+// 2^31-1, the PNG specification's limit) made it allocate up to 2 GiB.
 void checkChunks(const std::string& path, const std::vector<unsigned char>& bytes) {
     size_t at = 8;  // past the signature
-    while (at + 12 <= bytes.size()) {
+    while (at + 8 <= bytes.size()) {
         const uint32_t length = bigEndian32(&bytes[at]);
         const std::string type(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
-        if (length > 0x7fffffffu || length > bytes.size() - at - 12)
+        const size_t after = bytes.size() - at - 8;  // what follows the chunk's header
+        if (length > 0x7fffffffu || size_t(length) + 4 > after)
             fail(path, "cannot decode (truncated or corrupt data): chunk '" + type + "' at byte " +
-                           std::to_string(at) + " claims " + std::to_string(length) + " bytes, the file has " +
-                           std::to_string(bytes.size() - at - 12) + " left");
+                           std::to_string(at) + " claims " + std::to_string(length) +
+                           " bytes and a 4-byte CRC, " + std::to_string(after) +
+                           " bytes follow its header");
         if (type == "IEND") return;
         at += 12 + size_t(length);
     }

@@ -403,11 +403,21 @@ TEST(TextureLoader, ZeroSide) {
     expectError(tempPath("zero.png"), "not a readable image");
 }
 
-// Found by fuzz_texture: an IDAT that claims 2.3 GB made stb_image allocate it before reading.
+// Found by fuzz_texture: an IDAT that claims up to 2^31-1 bytes made stb_image allocate that
+// much before reading it (it refuses longer ones itself; so does the loader, with a message).
 TEST(TextureLoader, ChunkLongerThanTheFile) {
     const std::string idat = "IDAT" + std::string(16, '\0');
+    writeBytes(tempPath("forged.png"), pngHeader(64, 64, 6) + bigEndian(0x7fff0000u) + idat);
+    expectError(tempPath("forged.png"),
+                "chunk 'IDAT' at byte 33 claims 2147418112 bytes and a 4-byte CRC, 16 bytes follow its header");
     writeBytes(tempPath("forged.png"), pngHeader(64, 64, 6) + bigEndian(2300000000u) + idat);
     expectError(tempPath("forged.png"), "chunk 'IDAT' at byte 33 claims 2300000000 bytes");
+}
+
+// A chunk header at the very end, with neither data nor CRC: named, not just "no IEND".
+TEST(TextureLoader, ChunkHeaderAtTheEnd) {
+    writeBytes(tempPath("cut.png"), pngHeader(64, 64, 6) + bigEndian(100) + "IDAT");
+    expectError(tempPath("cut.png"), "chunk 'IDAT' at byte 33 claims 100 bytes and a 4-byte CRC, 0 bytes follow");
 }
 
 TEST(TextureLoader, NoEndChunk) {
