@@ -2,7 +2,6 @@
 // only the target differs (a swapchain instead of memory).
 #include <cstdio>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 #include <GLFW/glfw3.h>
@@ -28,22 +27,19 @@ void say(const std::string& line) {
     std::fflush(stdout);
 }
 
-// The renderer loads a texture on first use, in the middle of a frame, where a TextureError
-// could only end the program: a state that shows a texture not shown yet is first checked here,
-// so an unusable file is refused (TextureError) before the state is taken. Once a texture has
-// loaded, the renderer keeps it: it is not read again.
-void checkTexture(const tp3::State& before, const tp3::State& after) {
-    static std::set<int> loaded;
+// Before a window opens: a texture the state or the --keys would show must decode, so an
+// unusable file is a usage error (TextureError) rather than a window that opens and fails.
+void probeTexture(const tp3::State& before, const tp3::State& after) {
     const int t = after.varsUnif.texnumero;
-    if (t == tp3::TextureNone || t == before.varsUnif.texnumero || loaded.count(t)) return;
-    (void)tp3::loadTexture(tp3::texturePath(t));
-    loaded.insert(t);
+    if (t != tp3::TextureNone && t != before.varsUnif.texnumero) (void)tp3::loadTexture(tp3::texturePath(t));
 }
 
-// Applies one token; returns false if it asks to quit.
+// Applies one token; returns false if it asks to quit. A texture the new state shows is
+// uploaded before the state is taken (the renderer would load it mid-frame, where a TextureError
+// could only end the program): if its file is unusable, this throws and the state stays.
 bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) {
     const tp3::InputResult r = tp3::applyInput(s, token);
-    checkTexture(s, r.state);
+    tp3::preloadTexture(app.renderer, r.state.varsUnif.texnumero);
     s = r.state;
     say(r.message);
     if (r.reloadShaders) tp3w::reloadShaders(app, o.shaderDir);
@@ -94,6 +90,7 @@ void saveScreenshot(const Options& o, const tp3w::Capture& c) {
 }
 
 void runWindow(App& app, const Options& o, tp3::State s) {
+    tp3::preloadTexture(app.renderer, s.varsUnif.texnumero);
     for (const std::string& token : tp3::splitInputs(o.keys))
         if (!apply(app, o, s, token)) return;
     int presented = 0, titleFrames = 0;
@@ -162,10 +159,10 @@ int run(const Options& o) {
     }
     // The inputs are tried on a copy first, so a typo is a usage error before any window opens.
     tp3::State probe = s;
-    checkTexture(tp3::State{}, probe);  // a --state file's texture
+    probeTexture(tp3::State{}, probe);  // a --state file's texture
     for (const std::string& token : tp3::splitInputs(o.keys)) {
         const tp3::InputResult r = tp3::applyInput(probe, token);
-        checkTexture(probe, r.state);
+        probeTexture(probe, r.state);
         probe = r.state;
         if (r.quit) break;
     }

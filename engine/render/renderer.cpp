@@ -53,6 +53,12 @@ const Image& textureFor(Renderer& r, int texnumero) {
     return r.textures[texnumero] = createTexture(*r.ctx, buildMipChain(image));
 }
 
+}  // namespace
+
+void preloadTexture(Renderer& r, int texnumero) { (void)textureFor(r, texnumero); }
+
+namespace {
+
 void bindTexture(Renderer& r, FrameSlot& slot, int texnumero, bool anisotropic) {
     if (slot.boundTexture == texnumero && slot.boundAnisotropic == anisotropic) return;
     const Image& texture = textureFor(r, texnumero);

@@ -71,6 +71,10 @@ const std::vector<std::string>& shaderStageNames();
 // failure leaves the previous shaders and pipelines in use; throws with the reason.
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv);
 void destroyRenderer(Renderer& r);
+// Loads, mipmaps and uploads texture texnumero now unless it already is (recordFrame would do it
+// on first use, in the middle of a frame); throws TextureError for an unusable file, and then
+// nothing changes. Once uploaded, a texture is kept: its file is not read again.
+void preloadTexture(Renderer& r, int texnumero);
 // Writes the slot's uniforms (the slot must not be in flight) and records the frame.
 // The colour image ends in COLOR_ATTACHMENT_OPTIMAL.
 void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderTarget& target,
