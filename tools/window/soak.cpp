@@ -18,7 +18,7 @@ const char* const kSoakUsage = "[--soak N [--seed S]] [--report-memory]";
 
 const char* const kSoakHelp =
     "  --soak N              N frames of seeded random input (every key but q and ESC, drags,\n"
-    "                        wheel steps, window resizes; v on frames 1, 64 and every 2500th),\n"
+    "                        wheel steps, window resizes; v after frames 1, 64 and every 2500th),\n"
     "                        then exit; implies --report-memory\n"
     "  --seed S              the soak's random seed (default 1)\n"
     "  --report-memory       print the resident memory after 500 frames and after the last\n";
@@ -128,6 +128,9 @@ Soak::Soak(const SoakOptions& options, int frames)
 }
 
 Soak::~Soak() {
+    // --report-memory without --frames: the last reading is where the window closed.
+    if (options_.reportMemory && rssAtEnd_ < 0 && endFrame_ > 0)
+        say("memory: VmRSS after " + std::to_string(endFrame_) + " frames = " + kib(residentKiB()));
     if (options_.frames == 0) return;
     say("soak: " + std::to_string(endFrame_) + " frames presented, seed " +
         std::to_string(options_.seed) + ": " + std::to_string(keys_) + " keys, " +
@@ -151,13 +154,14 @@ void Soak::beforeFrame(App& app, int presented) {
     }
     const int step = presented - tourStart_ - 1;
     if (tourStart_ >= 0 && step < kTourFrames) {
-        ++keys_;
         if (step >= kCombinations) {
             app.input.token("m");
+            ++keys_;
             return;
         }
         for (size_t d = 0; d < std::size(kTour); ++d) {
             app.input.token(kTour[d].key);
+            ++keys_;
             if (++tour_[d] < kTour[d].positions) break;
             tour_[d] = 0;  // came round: turn the next dial too
         }

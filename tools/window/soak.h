@@ -6,12 +6,12 @@
 // The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
 // the controls table by the main loop, exactly as the GLFW callbacks' tokens), the resizes
 // through glfwSetWindowSize (so the X server's ConfigureNotify, GLFW's framebuffer callback and
-// the presenter's swapchain recreation all run). Frames 1 and 64 press v, each followed by a
-// warm-up tour of every combination of texture, black-texel mode, illumination and wireframe,
-// then of every model (so the caches of the renderer and of the driver are full by frame 500,
-// where the memory is first read); after it, each frame draws one event at random, except every
-// 2500th, which presses v again and is followed by the tour again. The sequence depends only on the seed and the frame
-// number, so a run is reproducible.
+// the presenter's swapchain recreation all run). After frames 1 and 64 it presses v, each
+// followed by a warm-up tour of every combination of texture, black-texel mode, illumination
+// and wireframe, then of every model (so the caches of the renderer and of the driver are full
+// by frame 500, where the memory is first read); after that, each frame draws one event at
+// random, except after every 2500th, which presses v again and is followed by the tour again.
+// The sequence depends only on the seed and the frame number, so a run is reproducible.
 #pragma once
 #include <cstdint>
 #include <functional>
