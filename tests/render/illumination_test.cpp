@@ -94,9 +94,10 @@ void insideTheSphere(State& s) {
 struct LightingInput {
     const char* name;
     void (*set)(State&);
+    void (*scene)(State&) = nullptr;  // where the input shows, before and after alike
 };
 const LightingInput kInputs[] = {
-    {"localViewer", [](State& s) { s.LightModel.localViewer = true; s.perspective = true; }},
+    {"localViewer", [](State& s) { s.LightModel.localViewer = true; }, [](State& s) { s.perspective = true; }},
     {"attenuation", [](State& s) { s.LightSource.linearAttenuation = 0.02f; s.LightSource.quadraticAttenuation = 0.002f; }},
     {"emission", [](State& s) { s.FrontMaterial.emission = {0.1f, 0.2f, 0.0f, 1}; }},
     {"lightModelAmbient", [](State& s) { s.LightModel.ambient = {0.5f, 0.5f, 0.5f, 1}; }},
@@ -111,7 +112,7 @@ const LightingInput kInputs[] = {
     // Two-sided lighting: the camera and the light inside the sphere, whose inner wall is all
     // back faces. One-sided, they are lit with the outward normal (ambient only, the light
     // behind them); two-sided, with the inward one.
-    {"twoSide", [](State& s) { insideTheSphere(s); s.LightModel.twoSide = true; }},
+    {"twoSide", [](State& s) { s.LightModel.twoSide = true; }, insideTheSphere},
 };
 
 class LightingInputs : public GpuTest, public ::testing::WithParamInterface<int> {};
@@ -120,6 +121,7 @@ TEST_P(LightingInputs, ChangeTheImageAndMatchTheOracle) {
     const LightingInput& input = kInputs[GetParam()];
     for (int illumination : {Lambert, Gouraud, Phong}) {
         State before = litScene(Sphere, illumination, false, false, false);
+        if (input.scene) input.scene(before);
         State after = before;
         input.set(after);
         const Comparison c = gpuAgainstOracle(after, after);
