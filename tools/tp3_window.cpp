@@ -100,7 +100,7 @@ void runWindow(App& app, const Options& o, tp3::State s) {
     tp3w::Soak soak(o.soak, o.frames);
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
         glfwPollEvents();
-        soak.beforeFrame(app, presented);
+        soak.beforeFrame(app, s, presented);
         if (!drainInput(app, o, s)) return;
         if (o.resizeAt && !resized && presented == o.resizeAt->frame) {
             resizeWindow(app, o.resizeAt->width, o.resizeAt->height);

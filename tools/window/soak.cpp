@@ -18,7 +18,7 @@ const char* const kSoakUsage = "[--soak N [--seed S]] [--report-memory]";
 
 const char* const kSoakHelp =
     "  --soak N              N frames of seeded random input (every key but q and ESC, drags,\n"
-    "                        wheel steps, window resizes; v after frames 1, 64 and every 2500th),\n"
+    "                        wheel steps, window resizes; v after frames 1, 77 and every 2500th),\n"
     "                        then exit; implies --report-memory\n"
     "  --seed S              the soak's random seed (default 1)\n"
     "  --report-memory       print the resident memory after 500 frames and after the last\n";
@@ -32,6 +32,11 @@ constexpr int kMinWidth = 240, kMaxWidth = 400, kMinHeight = 180, kMaxHeight = 3
 constexpr int kMaxDrag = 30;   // pixels per drag event, each way
 constexpr int kMaxWheel = 3;   // wheel steps per event, each way
 constexpr int kMemoryEvery = 1000;  // --report-memory also prints every this many frames
+// The frames before each of the two readings with no input: the second starts from the state
+// and window size the first had. What the driver holds depends on the scene drawn (e.g.
+// llvmpipe's geometry-shader output for the teapot in Lambert: ~10 MB, measured), so only
+// readings of the same scene compare; the difference between them is then what leaked.
+constexpr int kStill = 10;
 // Key v (recompile the GLSL, swap the pipelines) costs about a second on lavapipe, so it is
 // pressed on fixed frames rather than drawn at random, each press followed by the warm-up tour
 // (the new pipelines' driver variants are compiled anew). Twice before the memory reference:
@@ -39,26 +44,45 @@ constexpr int kMemoryEvery = 1000;  // --report-memory also prints every this ma
 // the first (the heap's high-water mark: the new variants do not all fit where the old ones
 // were), and from then on every reload comes back to that level; the reference must be taken
 // on it. Then every kReloadEvery frames.
-constexpr int kReloads[] = {1, 1 + 63};
 constexpr int kReloadEvery = 2500;
 
-// The warm-up tour, after each press of v: every combination of the keys that change what the
-// driver compiles (lavapipe builds shader variants lazily, per pipeline and bound state), one
-// frame each, in odometer order (the first dial turns every frame, the next one when the first
-// comes round, and so on), then every model once (the renderer caches their meshes). Without it,
-// combinations seen for the first time late in a random run grow the memory like a leak would,
-// and the memory after frame 500 would not be a steady state to compare the end with.
+// The warm-up tour, after each press of v, in two parts, one frame a step, each an odometer
+// (the first dial turns every step, the next one each time the first comes round, and so on,
+// until every dial is back where it was): every combination of the keys that change what the
+// driver compiles (lavapipe builds shader variants lazily, per pipeline and bound state), then
+// every model with every texture (the renderer keeps one mesh per model and texture). Without
+// it, combinations seen for the first time late in a random run grow the memory like a leak
+// would (measured: +3% by frame 3000 with the models toured under one texture only), and the
+// memory after frame 500 would not be a steady state to compare the end with.
 struct Dial {
     const char* key;
     int positions;  // presses that bring it back where it was
 };
-constexpr Dial kTour[] = {{"g", 2}, {"i", 3}, {"o", 3}, {"t", 3}};
-constexpr int kCombinations = 2 * 3 * 3 * 3;
-constexpr int kModels = 7;
-constexpr int kTourFrames = kCombinations + kModels;  // 61, after the frame of the v
-static_assert(std::size(kTour) == 4, "soak.h: Soak::tour_ has one counter a dial");
-static_assert(kReloads[1] > kReloads[0] + kTourFrames, "a tour ends before the next v");
+constexpr Dial kDrawStateDials[] = {{"g", 2}, {"i", 3}, {"o", 3}, {"t", 3}};
+constexpr Dial kMeshDials[] = {{"t", 3}, {"m", 7}};
+template <size_t N>
+constexpr int combinations(const Dial (&dials)[N]) {
+    int n = 1;
+    for (const Dial& d : dials) n *= d.positions;
+    return n;
+}
+constexpr int kDrawStates = combinations(kDrawStateDials);          // 54
+constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 75, after the frame of the v
+constexpr int kReloads[] = {1, 1 + kTourFrames + 1};
 static_assert(kReloads[1] + kTourFrames < 500, "the warm-up ends before the memory reference");
+
+// Step step of an odometer over dials: queues the keys of the dials that turn; returns how many.
+template <size_t N>
+int turnDials(InputQueue& input, const Dial (&dials)[N], int step) {
+    int period = 1, pressed = 0;
+    for (const Dial& d : dials) {
+        input.token(d.key);
+        ++pressed;
+        period *= d.positions;
+        if ((step + 1) % period != 0) break;  // this dial has not come round: the next stays
+    }
+    return pressed;
+}
 
 void say(const std::string& line) {
     std::printf("%s\n", line.c_str());
@@ -142,9 +166,19 @@ uint32_t Soak::draw(uint32_t n) { return uint32_t(rng_() % n); }
 
 int Soak::between(int lo, int hi) { return lo + int(draw(uint32_t(hi - lo + 1))); }
 
-void Soak::beforeFrame(App& app, int presented) {
+void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     if (options_.frames == 0 || presented == lastFrame_) return;
     lastFrame_ = presented;
+    if (presented == kMemoryFrame - kStill) {
+        reference_ = s;
+        glfwGetWindowSize(app.window, &referenceWidth_, &referenceHeight_);
+    }
+    const bool finalStill = frames_ > kMemoryFrame && presented >= frames_ - kStill;
+    if (finalStill && presented == frames_ - kStill) {
+        s = reference_;
+        glfwSetWindowSize(app.window, referenceWidth_, referenceHeight_);
+    }
+    if (finalStill || (presented >= kMemoryFrame - kStill && presented < kMemoryFrame)) return;
     if (presented == kReloads[0] || presented == kReloads[1] ||
         (presented > kMemoryFrame && presented % kReloadEvery == 0)) {
         app.input.token("v");
@@ -154,17 +188,8 @@ void Soak::beforeFrame(App& app, int presented) {
     }
     const int step = presented - tourStart_ - 1;
     if (tourStart_ >= 0 && step < kTourFrames) {
-        if (step >= kCombinations) {
-            app.input.token("m");
-            ++keys_;
-            return;
-        }
-        for (size_t d = 0; d < std::size(kTour); ++d) {
-            app.input.token(kTour[d].key);
-            ++keys_;
-            if (++tour_[d] < kTour[d].positions) break;
-            tour_[d] = 0;  // came round: turn the next dial too
-        }
+        keys_ += step < kDrawStates ? turnDials(app.input, kDrawStateDials, step)
+                                    : turnDials(app.input, kMeshDials, step - kDrawStates);
         return;
     }
     const uint32_t r = draw(100);

@@ -6,10 +6,10 @@
 // The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
 // the controls table by the main loop, exactly as the GLFW callbacks' tokens), the resizes
 // through glfwSetWindowSize (so the X server's ConfigureNotify, GLFW's framebuffer callback and
-// the presenter's swapchain recreation all run). After frames 1 and 64 it presses v, each
+// the presenter's swapchain recreation all run). After frames 1 and 77 it presses v, each
 // followed by a warm-up tour of every combination of texture, black-texel mode, illumination
-// and wireframe, then of every model (so the caches of the renderer and of the driver are full
-// by frame 500, where the memory is first read); after that, each frame draws one event at
+// and wireframe, then of model and texture (so the caches of the renderer and of the driver are
+// full by frame 500, where the memory is first read); after that, each frame draws one event at
 // random, except after every 2500th, which presses v again and is followed by the tour again.
 // The sequence depends only on the seed and the frame number, so a run is reproducible.
 #pragma once
@@ -17,6 +17,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include "scene/state.h"
 
 namespace tp3w {
 
@@ -52,8 +53,10 @@ public:
 
     // Before the window's input is drained, once per loop turn with the frames presented so
     // far: queues this frame's inputs and may resize the window (once per frame number, so a
-    // frame that is skipped and retried does not get a second helping).
-    void beforeFrame(App& app, int presented);
+    // frame that is skipped and retried does not get a second helping). Before the two memory
+    // readings it holds still: it keeps the state (and window size) of frame 490 and, 10 frames
+    // before the end, puts them back (s), so that both readings see the same scene.
+    void beforeFrame(App& app, tp3::State& s, int presented);
     // After each presented frame: reads the memory at frame 500 and at the last frame.
     void afterFrame(int presented);
 
@@ -65,8 +68,9 @@ private:
     int frames_;
     std::mt19937_64 rng_;
     int lastFrame_ = -1;
-    int tour_[4] = {};  // the warm-up tour's dials (soak.cpp)
     int tourStart_ = -1;  // the frame of the last v, which starts a tour
+    tp3::State reference_;  // the state of frame 490 (kMemoryFrame - kStill)
+    int referenceWidth_ = 0, referenceHeight_ = 0;  // and the window's size then
     long rssAt500_ = -1, rssAtEnd_ = -1;
     int endFrame_ = 0;
     int keys_ = 0, drags_ = 0, wheels_ = 0, resizes_ = 0, reloads_ = 0;
