@@ -22,7 +22,13 @@ xdotool mousedown 3 mousemove_relative -- 10 5 mouseup 3
 xdotool mousedown 2 mousemove_relative -- -10 5 mouseup 2
 xdotool click 4  # wheel up
 xdotool key v
-sleep 0.6  # lets the title catch up (it changes at most four times a second)
+# The reload recompiles every shader (seconds under the sanitizers on a loaded machine): wait
+# for its line, then let the title catch up (it changes at most four times a second).
+for _ in $(seq 600); do
+  grep -q "shaders reloaded\|shader reload failed" "$out" && break
+  sleep 0.1
+done
+sleep 1
 title=$(xdotool getwindowname "$win")
 xdotool key Escape
 timeout 20 tail --pid="$pid" -f /dev/null
