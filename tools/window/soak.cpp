@@ -14,12 +14,12 @@
 
 namespace tp3w {
 
-const char* const kSoakUsage = "[--soak N [--seed S]] [--report-memory]";
+const char* const kSoakUsage = "[--soak N [--seed S] [--soak-reloads]] [--report-memory]";
 
 const char* const kSoakHelp =
-    "  --soak N              N frames of seeded random input (every key but q and ESC, drags,\n"
-    "                        wheel steps, window resizes; v after frames 1, 77 and every 2500th),\n"
-    "                        then exit; implies --report-memory\n"
+    "  --soak N              N frames of seeded random input (every key but q, ESC and v, drags,\n"
+    "                        wheel steps, window resizes), then exit; implies --report-memory\n"
+    "  --soak-reloads        the soak also presses v, after frames 1, 77 and every 2500th\n"
     "  --seed S              the soak's random seed (default 1)\n"
     "  --report-memory       print the resident memory after 500 frames and after the last\n";
 
@@ -69,6 +69,7 @@ constexpr int combinations(const Dial (&dials)[N]) {
 constexpr int kDrawStates = combinations(kDrawStateDials);          // 54
 constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 75, after the frame of the v
 constexpr int kReloads[] = {1, 1 + kTourFrames + 1};
+constexpr int kTourStart = 1;  // without --soak-reloads: one tour, from frame 2
 static_assert(kReloads[1] + kTourFrames < 500, "the warm-up ends before the memory reference");
 
 // Step step of an odometer over dials: queues the keys of the dials that turn; returns how many.
@@ -123,6 +124,8 @@ bool parseSoakOption(const std::string& arg, const std::function<std::string()>&
         if (frames && *frames == 0) *frames = o.frames;
     } else if (arg == "--seed") {
         o.seed = parseNumber<uint64_t>(value(), arg, 0, std::numeric_limits<uint64_t>::max());
+    } else if (arg == "--soak-reloads") {
+        o.reloads = true;
     } else if (arg == "--report-memory") {
         o.reportMemory = true;
     } else {
@@ -179,8 +182,9 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         glfwSetWindowSize(app.window, referenceWidth_, referenceHeight_);
     }
     if (finalStill || (presented >= kMemoryFrame - kStill && presented < kMemoryFrame)) return;
-    if (presented == kReloads[0] || presented == kReloads[1] ||
-        (presented > kMemoryFrame && presented % kReloadEvery == 0)) {
+    if (presented == kTourStart) tourStart_ = presented;
+    if (options_.reloads && (presented == kReloads[0] || presented == kReloads[1] ||
+                             (presented > kMemoryFrame && presented % kReloadEvery == 0))) {
         app.input.token("v");
         ++reloads_;
         tourStart_ = presented;  // new pipelines: the driver's variants are compiled again

@@ -1,16 +1,16 @@
 // tp3's soak mode, a test aid: --soak N drives the window for N frames with a seeded random
-// sequence of inputs (every key of the controls table except those that quit, the three drags,
-// wheel steps, and window resizes; v, which recompiles the shaders, on fixed frames);
-// --report-memory prints the resident memory (VmRSS) after 500 frames and after the last one.
+// sequence of inputs (every key of the controls table except those that quit and v, the three
+// drags, wheel steps, and window resizes); --soak-reloads adds v (recompile the shaders) after
+// frames 1 and 77 and every 2500th; --report-memory prints the resident memory (VmRSS) after
+// 500 frames and after the last one.
 //
 // The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
 // the controls table by the main loop, exactly as the GLFW callbacks' tokens), the resizes
 // through glfwSetWindowSize (so the X server's ConfigureNotify, GLFW's framebuffer callback and
-// the presenter's swapchain recreation all run). After frames 1 and 77 it presses v, each
-// followed by a warm-up tour of every combination of texture, black-texel mode, illumination
-// and wireframe, then of model and texture (so the caches of the renderer and of the driver are
-// full by frame 500, where the memory is first read); after that, each frame draws one event at
-// random, except after every 2500th, which presses v again and is followed by the tour again.
+// the presenter's swapchain recreation all run). From frame 2 (and after each v) comes a
+// warm-up tour of every combination of texture, black-texel mode, illumination and wireframe,
+// then of model and texture (so the caches of the renderer and of the driver are full by frame
+// 500, where the memory is first read); after that, each frame draws one event at random.
 // The sequence depends only on the seed and the frame number, so a run is reproducible.
 #pragma once
 #include <cstdint>
@@ -27,6 +27,7 @@ struct SoakOptions {
     int frames = 0;            // --soak N: 0 is off
     uint64_t seed = 1;         // --seed S
     bool reportMemory = false;  // --report-memory (implied by --soak)
+    bool reloads = false;       // --soak-reloads: key v on fixed frames too (soak.cpp)
 };
 
 // The usage line fragment and the --help lines of the three options.
