@@ -22,11 +22,7 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-tp3::State withKeys(const char* keys) {
-    tp3::State s;
-    for (const std::string& t : tp3::splitInputs(keys)) s = tp3::applyInput(s, t).state;
-    return s;
-}
+tp3::State withKeys(const char* keys) { return tp3::withKeys(tp3::State{}, keys); }
 
 struct Scene {
     const char* name;
@@ -76,7 +72,7 @@ std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading 
     tp3::RendererOptions ro;
     ro.shading = shading;
     tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
-    if (warm) h.renderer.modelPipelines.warm = tp3::makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
+    if (warm) tp3::setWarmup(h.renderer, tp3::makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log));
     tp3::State s;
     std::vector<double> before, after;
     for (int i = 0; i < 40; ++i) {

@@ -194,7 +194,7 @@ int run(const Options& o) {
         for (int i = 0; i < o.frames; ++i) {
             if (i > 0) s = tp3::advanceAnimation(s);
             if (exr) frameFloat = tp3::renderFrameFloat(h, s);
-            else frame = tp3::renderFrame(h, s);
+            else tp3::renderFrameInto(h, s, frame);
         }
     } catch (...) {
         tp3::destroyHeadless(h);

@@ -39,7 +39,7 @@ void probeTexture(const tp3::State& before, const tp3::State& after) {
 // could only end the program): if its file is unusable, this throws and the state stays.
 bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) {
     const tp3::InputResult r = tp3::applyInput(s, token);
-    tp3::preloadTexture(app.renderer, r.state.varsUnif.texnumero);
+    tp3::prepareTexture(app.renderer, r.state.varsUnif.texnumero);
     s = r.state;
     say(r.message);
     if (r.reloadShaders) tp3w::reloadShaders(app, o.shaderDir);
@@ -90,7 +90,7 @@ void saveScreenshot(const Options& o, const tp3w::Capture& c) {
 }
 
 void runWindow(App& app, const Options& o, tp3::State s) {
-    tp3::preloadTexture(app.renderer, s.varsUnif.texnumero);
+    tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
     for (const std::string& token : tp3::splitInputs(o.keys))
         if (!apply(app, o, s, token)) return;
     int presented = 0, titleFrames = 0;

@@ -17,10 +17,11 @@ void ensureTarget(Headless& h, const State& s) {
 const void* render(Headless& h, const State& s) {
     if (s.width <= 0 || s.height <= 0) throw std::runtime_error("frame size must be positive");
     ensureTarget(h, s);
-    submitOnce(h.ctx, [&](VkCommandBuffer cmd) {
-        recordFrame(h.renderer, cmd, s, renderTargetOf(h.target), 0);
-        recordReadback(cmd, h.target);
-    });
+    const FramePlan plan = prepareFrame(h.renderer, s);
+    VkCommandBuffer cmd = beginFrameCommands(h.commands);
+    recordFrame(h.renderer, cmd, s, plan, renderTargetOf(h.target), 0);
+    recordReadback(cmd, h.target);
+    submitAndWait(h.ctx, h.commands);
     return h.target.readback.mapped;
 }
 
@@ -31,8 +32,10 @@ void createHeadless(Headless& h, const ContextOptions& options, VkFormat format,
     h.format = format;
     createContext(h.ctx, options);
     try {
+        createFrameCommands(h.ctx, h.commands);
         createRenderer(h.renderer, h.ctx, format, 1, rendererOptions);
     } catch (...) {
+        destroyFrameCommands(h.ctx, h.commands);
         destroyContext(h.ctx);
         throw;
     }
@@ -40,18 +43,26 @@ void createHeadless(Headless& h, const ContextOptions& options, VkFormat format,
 
 void destroyHeadless(Headless& h) {
     if (!h.ctx.device) return;
+    destroyRenderer(h.renderer);  // waits for the device
     destroyOffscreenTarget(h.ctx, h.target);
-    destroyRenderer(h.renderer);
+    destroyFrameCommands(h.ctx, h.commands);
     destroyContext(h.ctx);
 }
 
 void drawFrame(Headless& h, const State& s) { render(h, s); }
 
-FrameRGBA8 renderFrame(Headless& h, const State& s) {
+void renderFrameInto(Headless& h, const State& s, FrameRGBA8& out) {
     if (h.format != VK_FORMAT_R8G8B8A8_UNORM) throw std::logic_error("renderFrame needs an RGBA8 target");
     const void* data = render(h, s);
-    FrameRGBA8 f{s.width, s.height, std::vector<uint8_t>(size_t(s.width) * s.height * 4)};
-    std::memcpy(f.rgba.data(), data, f.rgba.size());
+    out.width = s.width;
+    out.height = s.height;
+    out.rgba.resize(size_t(s.width) * s.height * 4);  // no reallocation while the size stays
+    std::memcpy(out.rgba.data(), data, out.rgba.size());
+}
+
+FrameRGBA8 renderFrame(Headless& h, const State& s) {
+    FrameRGBA8 f;
+    renderFrameInto(h, s, f);
     return f;
 }
 

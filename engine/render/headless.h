@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 #include "gpu/context.h"
+#include "gpu/frame_commands.h"
 #include "gpu/targets.h"
 #include "render/renderer.h"
 #include "scene/state.h"
@@ -13,6 +14,7 @@ struct Headless {
     Context ctx;
     Renderer renderer;
     OffscreenTarget target;
+    FrameCommands commands;  // recorded again every frame
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
 };
 
@@ -31,6 +33,8 @@ void createHeadless(Headless& h, const ContextOptions& options,
 void destroyHeadless(Headless& h);
 // Renders one frame of s (the target follows s.width x s.height) and reads it back.
 FrameRGBA8 renderFrame(Headless& h, const State& s);
+// The same into out, whose storage is reused from frame to frame.
+void renderFrameInto(Headless& h, const State& s, FrameRGBA8& out);
 // Renders without reading back (any colour format): for warming pipelines.
 void drawFrame(Headless& h, const State& s);
 FrameRGBA32F renderFrameFloat(Headless& h, const State& s);

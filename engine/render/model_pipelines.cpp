@@ -1,7 +1,9 @@
 #include "render/model_pipelines.h"
 #include <chrono>
+#include <cstdio>
 #include "gpu/pipelines.h"
 #include "gpu/targets.h"
+#include "render/warmup.h"
 
 namespace tp3 {
 
@@ -34,6 +36,28 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     return createGraphicsPipeline(ctx, s.layout, d);
 }
 
+// Moves finished workers' pipelines into ready; with wait, waits for all of them. Each future
+// leaves the map before its result is read, so a failure cannot leave an empty future behind.
+void collect(ModelPipelines& m, bool wait) {
+    for (auto it = m.building.begin(); it != m.building.end();) {
+        if (!wait && it->second.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+            ++it;
+            continue;
+        }
+        const PipelineKey key = it->first;
+        std::future<VkPipeline> result = std::move(it->second);
+        it = m.building.erase(it);
+        try {
+            m.ready[key] = result.get();
+            m.built.push_back(key);
+        } catch (const std::exception& e) {
+            m.failed.insert(key);
+            std::fprintf(stderr, "tp3: warning: building %s failed (%s); the uber pipeline draws it\n",
+                         describe(key).c_str(), e.what());
+        }
+    }
+}
+
 }  // namespace
 
 VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& key) {
@@ -45,26 +69,9 @@ VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& ke
     return p;
 }
 
-namespace {
-
-// Moves finished workers' pipelines into ready; with wait, waits for all of them.
-void collect(ModelPipelines& m, bool wait) {
-    for (auto it = m.building.begin(); it != m.building.end();) {
-        if (!wait && it->second.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-            ++it;
-            continue;
-        }
-        VkPipeline p = it->second.get();  // rethrows a worker's failure here, on the main thread
-        m.ready[it->first] = p;
-        m.built.push_back(it->first);
-        it = m.building.erase(it);
-    }
-}
-
-}  // namespace
-
 VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass,
-                       const State* state) {
+                       const State* state, bool* fallback) {
+    if (fallback) *fallback = false;
     pass.constants = kUberSpecialization;
     if (m.shading == Shading::Uber) return pipelineForKey(ctx, m, pass);
     PipelineKey variant = pass;
@@ -73,29 +80,31 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
 
     collect(m, false);
     if (auto it = m.ready.find(variant); it != m.ready.end()) return it->second;
-    if (!m.building.count(variant)) {
-        const PipelineSources sources = m.sources;  // by value: the worker owns its copy
-        std::function<void()> warm;
-        if (m.warm && state) warm = [w = m.warm, s = *state] { w(s); };
-        m.building[variant] = std::async(std::launch::async, [&ctx, sources, variant, warm] {
-            VkPipeline p = build(ctx, sources, variant);
-            if (warm) warm();
-            return p;
-        });
+    if (!m.building.count(variant) && !m.failed.count(variant)) {
+        // By value: the worker owns its copies (the renderer may replace its own meanwhile).
+        m.building[variant] = std::async(
+            std::launch::async, [&ctx, sources = m.sources, variant, warm = m.warm,
+                                 before = m.beforeBuild, s = state ? *state : State{}, drawIt = state != nullptr] {
+                if (before) before(variant);
+                VkPipeline p = build(ctx, sources, variant);
+                if (warm && drawIt) warmDraw(*warm, s);
+                return p;
+            });
     }
     ++m.fallbackDraws;
+    if (fallback) *fallback = true;
     return pipelineForKey(ctx, m, pass);
 }
 
 void finishBuilding(Context&, ModelPipelines& m) { collect(m, true); }
 
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
-    try {
-        collect(m, true);
-    } catch (...) {  // a worker's failure was already reported or will not matter now
-    }
+    collect(m, true);  // no worker may still use the modules or the cache below
     for (auto& [key, p] : m.ready) vkDestroyPipeline(ctx.device, p, nullptr);
+    for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment})
+        if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();
+    m.sources.vertex = m.sources.geometry = m.sources.fragment = VK_NULL_HANDLE;
 }
 
 }  // namespace tp3

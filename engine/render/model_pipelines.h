@@ -1,9 +1,12 @@
 // The model's pipelines: made lazily per key and kept; über or specialized by the effect set;
 // in hybrid mode a missing variant is built on a worker thread while the über one draws.
+// ModelPipelines owns the model's shader modules: the one place they are held.
 #pragma once
 #include <functional>
 #include <future>
 #include <map>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -12,6 +15,8 @@
 #include "scene/state.h"
 
 namespace tp3 {
+
+struct Warmup;  // render/warmup.h
 
 struct PipelineKey {
     SpecializationValues constants = kUberSpecialization;
@@ -35,25 +40,31 @@ struct PipelineSources {
 
 struct ModelPipelines {
     Shading shading = Shading::Specialized;
-    PipelineSources sources;
+    PipelineSources sources;  // its three shader modules are owned here
     std::map<PipelineKey, VkPipeline> ready;
     std::map<PipelineKey, std::future<VkPipeline>> building;  // hybrid only
+    std::set<PipelineKey> failed;    // hybrid: variants whose build failed; über draws them
     std::vector<PipelineKey> built;  // every pipeline made, in order (for reports and tests)
     int fallbackDraws = 0;           // hybrid: draws that used the über pipeline meanwhile
-    // Hybrid: run on the worker after the variant is created and before it is used. llvmpipe
-    // compiles a pipeline at its first draw, not at creation, so the renderer draws the frame
-    // once on a device of its own: Mesa's shader cache then holds the compiled variant.
-    std::function<void(const State&)> warm;
+    // Hybrid: drawn by the worker after the variant is created and before it is used. llvmpipe
+    // compiles a pipeline at its first draw, not at creation, so a device of its own draws the
+    // frame once: Mesa's shader cache then holds the compiled variant (render/warmup.h).
+    std::shared_ptr<Warmup> warm;
+    // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
+    std::function<void(const PipelineKey&)> beforeBuild;
 };
 
 // The pipeline for the frame's effects and pass; never blocks in hybrid mode once the über
-// pipeline of that pass exists.
+// pipeline of that pass exists. fallback (optional) says whether the über one was returned
+// in place of a variant that is not ready.
 VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass,
-                       const State* state = nullptr);
+                       const State* state = nullptr, bool* fallback = nullptr);
 // Exactly this pipeline, built now if it is not ready.
 VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& key);
-// Waits for the workers (hybrid) and moves what they made into ready.
+// Waits for every worker (hybrid) and moves what they made into ready; a failed build is
+// reported on stderr and its variant drawn by über from then on. Never throws for a worker.
 void finishBuilding(Context& ctx, ModelPipelines& m);
+// Waits for every worker, then destroys the pipelines and the shader modules.
 void destroyModelPipelines(Context& ctx, ModelPipelines& m);
 
 }  // namespace tp3

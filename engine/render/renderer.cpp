@@ -7,8 +7,8 @@
 #include "gpu/pipelines.h"
 #include "gpu/shaders.h"
 #include "gpu/textures.h"
-#include "render/frame_data.h"
 #include "render/overlays.h"
+#include "render/warmup.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
 #include "scene/texture_io.h"
@@ -53,17 +53,9 @@ const Image& textureFor(Renderer& r, int texnumero) {
     return r.textures[texnumero] = createTexture(*r.ctx, buildMipChain(image));
 }
 
-}  // namespace
-
-void preloadTexture(Renderer& r, int texnumero) { (void)textureFor(r, texnumero); }
-
-namespace {
-
-void bindTexture(Renderer& r, FrameSlot& slot, int texnumero, bool anisotropic) {
-    if (slot.boundTexture == texnumero && slot.boundAnisotropic == anisotropic) return;
-    const Image& texture = textureFor(r, texnumero);
-    VkDescriptorImageInfo info{anisotropic ? r.anisotropicSampler : r.sampler, texture.view,
-                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+void bindTexture(Renderer& r, FrameSlot& slot, VkImageView view, VkSampler sampler) {
+    if (slot.boundView == view && slot.boundSampler == sampler) return;
+    VkDescriptorImageInfo info{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = slot.set;
     w.dstBinding = BindingTexture;
@@ -71,8 +63,8 @@ void bindTexture(Renderer& r, FrameSlot& slot, int texnumero, bool anisotropic) 
     w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     w.pImageInfo = &info;
     vkUpdateDescriptorSets(r.ctx->device, 1, &w, 0, nullptr);
-    slot.boundTexture = texnumero;
-    slot.boundAnisotropic = anisotropic;
+    slot.boundView = view;
+    slot.boundSampler = sampler;
 }
 
 void createSlots(Renderer& r, uint32_t count) {
@@ -96,6 +88,8 @@ void createSlots(Renderer& r, uint32_t count) {
             b.sizes[k] = r.blockSizes[k];
         }
         writeSceneSet(ctx, slot.set, b);
+        slot.boundView = r.whiteTexture.view;
+        slot.boundSampler = r.sampler;
         r.slots.push_back(slot);
     }
 }
@@ -106,11 +100,6 @@ void writeUniforms(Renderer& r, const FrameSlot& slot, const UniformBlocks& u) {
     std::memcpy(base + r.blockOffsets[1], &u.frontMaterial, sizeof u.frontMaterial);
     std::memcpy(base + r.blockOffsets[2], &u.lightModel, sizeof u.lightModel);
     std::memcpy(base + r.blockOffsets[3], &u.varsUnif, sizeof u.varsUnif);
-}
-
-PipelineSources pipelineSources(const Renderer& r) {
-    return {r.layout, r.modelVert, r.modelGeom, r.modelFrag, r.colourFormat, kDepthFormat,
-            bool(r.ctx->features.fillModeNonSolid), r.pipelineCache.cache};
 }
 
 const GpuMesh& modelMesh(Renderer& r, const State& s) {
@@ -188,6 +177,65 @@ glm::mat4 markerLineMatrix(const State& s) {
     return m;
 }
 
+void destroyOverlays(Context& ctx, OverlayPipelines& o) {
+    for (VkPipeline p : {o.lines, o.triangles})
+        if (p) vkDestroyPipeline(ctx.device, p, nullptr);
+    for (VkShaderModule s : {o.vertex, o.fragment})
+        if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
+    o = OverlayPipelines{};
+}
+
+OverlayPipelines buildOverlays(Renderer& r, const std::vector<uint32_t>& vertex,
+                               const std::vector<uint32_t>& fragment) {
+    Context& ctx = *r.ctx;
+    OverlayPipelines o;
+    try {
+        o.vertex = createShaderModule(ctx, vertex);
+        o.fragment = createShaderModule(ctx, fragment);
+        PipelineDesc d;
+        d.vertex = o.vertex;
+        d.fragment = o.fragment;
+        d.vertexLayout = VertexLayout::Coloured;
+        d.colourFormat = r.colourFormat;
+        d.depthFormat = kDepthFormat;
+        d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+        o.lines = createGraphicsPipeline(ctx, r.layout, d);
+        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        o.triangles = createGraphicsPipeline(ctx, r.layout, d);
+    } catch (...) {
+        destroyOverlays(ctx, o);
+        throw;
+    }
+    return o;
+}
+
+// An empty set of model pipelines over new modules, into m (so that the caller can destroy
+// what was made when a later module fails).
+void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv,
+                        const ModelPipelines& like, ModelPipelines& m) {
+    Context& ctx = *r.ctx;
+    m = ModelPipelines{};
+    m.shading = like.shading;
+    m.warm = like.warm;
+    m.beforeBuild = like.beforeBuild;
+    m.sources = {r.layout, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, r.colourFormat,
+                 kDepthFormat, bool(ctx.features.fillModeNonSolid), r.pipelineCache.cache};
+    m.sources.vertex = createShaderModule(ctx, spirv.at(0));
+    m.sources.geometry = createShaderModule(ctx, spirv.at(1));
+    m.sources.fragment = createShaderModule(ctx, spirv.at(2));
+}
+
+// Every über stage layout: the fallbacks hybrid draws with while a variant is built, and what
+// a reload checks links, so a broken geometry or blended variant is found at once.
+void buildUberPipelines(Renderer& r, ModelPipelines& m, bool blended) {
+    for (bool lambert : {false, true}) {
+        pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert});
+        if (!blended) continue;
+        for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
+            pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, cull, true});
+    }
+}
+
 }  // namespace
 
 const std::vector<std::string>& shaderStageNames() {
@@ -196,95 +244,34 @@ const std::vector<std::string>& shaderStageNames() {
     return names;
 }
 
-namespace {
-
-struct ShaderModules {
-    VkShaderModule modelVert = VK_NULL_HANDLE, modelGeom = VK_NULL_HANDLE,
-                   modelFrag = VK_NULL_HANDLE, lineVert = VK_NULL_HANDLE, lineFrag = VK_NULL_HANDLE;
-    VkPipeline linePipeline = VK_NULL_HANDLE, markerPipeline = VK_NULL_HANDLE;
-};
-
-void destroyModules(Context& ctx, ShaderModules& m) {
-    for (VkPipeline p : {m.linePipeline, m.markerPipeline})
-        if (p) vkDestroyPipeline(ctx.device, p, nullptr);
-    for (VkShaderModule s : {m.modelVert, m.modelGeom, m.modelFrag, m.lineVert, m.lineFrag})
-        if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
-    m = ShaderModules{};
-}
-
-// Modules plus the overlay pipelines (the model pipelines are made on first use).
-ShaderModules buildShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
-    Context& ctx = *r.ctx;
-    ShaderModules m;
-    try {
-        m.modelVert = createShaderModule(ctx, spirv.at(0));
-        m.modelGeom = createShaderModule(ctx, spirv.at(1));
-        m.modelFrag = createShaderModule(ctx, spirv.at(2));
-        m.lineVert = createShaderModule(ctx, spirv.at(3));
-        m.lineFrag = createShaderModule(ctx, spirv.at(4));
-        PipelineDesc d;
-        d.vertex = m.lineVert;
-        d.fragment = m.lineFrag;
-        d.vertexLayout = VertexLayout::Coloured;
-        d.colourFormat = r.colourFormat;
-        d.depthFormat = kDepthFormat;
-        d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
-        m.linePipeline = createGraphicsPipeline(ctx, r.layout, d);
-        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-        m.markerPipeline = createGraphicsPipeline(ctx, r.layout, d);
-    } catch (...) {
-        destroyModules(ctx, m);
-        throw;
-    }
-    return m;
-}
-
-ShaderModules currentShaders(const Renderer& r) {
-    return {r.modelVert, r.modelGeom, r.modelFrag, r.lineVert, r.lineFrag, r.linePipeline,
-            r.markerPipeline};
-}
-
-void installShaders(Renderer& r, const ShaderModules& m) {
-    r.modelVert = m.modelVert;
-    r.modelGeom = m.modelGeom;
-    r.modelFrag = m.modelFrag;
-    r.lineVert = m.lineVert;
-    r.lineFrag = m.lineFrag;
-    r.linePipeline = m.linePipeline;
-    r.markerPipeline = m.markerPipeline;
-}
-
-}  // namespace
-
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
     if (spirv.size() != shaderStageNames().size())
         throw std::invalid_argument("replaceShaders: one SPIR-V blob per stage is needed");
-    ShaderModules fresh = buildShaders(r, spirv);
-    // Model pipelines are built on first use; check the new stages link before swapping.
-    finishBuilding(*r.ctx, r.modelPipelines);
-    ModelPipelines fresh_pipelines;
-    fresh_pipelines.shading = r.modelPipelines.shading;
-    ShaderModules old = currentShaders(r);
-    installShaders(r, fresh);
-    fresh_pipelines.sources = pipelineSources(r);
+    Context& ctx = *r.ctx;
+    finishBuilding(ctx, r.modelPipelines);  // no worker still builds from the old modules
+    OverlayPipelines overlays;
+    ModelPipelines fresh;
     try {
-        // What was in use, plus every über stage layout, so a broken geometry or blended
-        // variant is found now rather than at the first frame that needs it.
-        for (auto& [key, p] : r.modelPipelines.ready) pipelineForKey(*r.ctx, fresh_pipelines, key);
-        for (bool lambert : {false, true}) {
-            pipelineForKey(*r.ctx, fresh_pipelines, {kUberSpecialization, lambert});
-            for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
-                pipelineForKey(*r.ctx, fresh_pipelines, {kUberSpecialization, lambert, false, cull, true});
-        }
+        overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
+        initModelPipelines(r, spirv, r.modelPipelines, fresh);
+        // What was in use (now, not in the background), plus every über stage layout.
+        for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
+        buildUberPipelines(r, fresh, true);
     } catch (...) {
-        destroyModelPipelines(*r.ctx, fresh_pipelines);
-        installShaders(r, old);
-        destroyModules(*r.ctx, fresh);
+        destroyModelPipelines(ctx, fresh);
+        destroyOverlays(ctx, overlays);
         throw;
     }
-    destroyModelPipelines(*r.ctx, r.modelPipelines);
-    r.modelPipelines = std::move(fresh_pipelines);
-    destroyModules(*r.ctx, old);
+    destroyModelPipelines(ctx, r.modelPipelines);
+    destroyOverlays(ctx, r.overlays);
+    r.modelPipelines = std::move(fresh);
+    r.overlays = overlays;
+    if (r.modelPipelines.warm) warmShaders(*r.modelPipelines.warm, spirv);
+}
+
+void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup) {
+    finishBuilding(*r.ctx, r.modelPipelines);  // workers copied the previous one
+    r.modelPipelines.warm = std::move(warmup);
 }
 
 std::vector<std::string> builtPipelines(const Renderer& r) {
@@ -306,12 +293,12 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         std::vector<std::vector<uint32_t>> spirv;
         for (const std::string& name : shaderStageNames())
             spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
-        installShaders(r, buildShaders(r, spirv));
-        r.modelPipelines.shading = options.shading;
-        r.modelPipelines.sources = pipelineSources(r);
+        r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
+        ModelPipelines like;
+        like.shading = options.shading;
+        initModelPipelines(r, spirv, like, r.modelPipelines);
         if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
-            for (bool lambert : {false, true})
-                pipelineForKey(ctx, r.modelPipelines, {kUberSpecialization, lambert});
+            buildUberPipelines(r, r.modelPipelines, false);
         r.whiteTexture = createWhiteTexture(ctx);
         r.sampler = createTextureSampler(ctx, false);
         r.anisotropicSampler = createTextureSampler(ctx, true);
@@ -332,6 +319,8 @@ void destroyRenderer(Renderer& r) {
     Context& ctx = *r.ctx;
     VkDevice dev = ctx.device;
     vkDeviceWaitIdle(dev);
+    destroyModelPipelines(ctx, r.modelPipelines);  // waits for the workers first
+    r.modelPipelines.warm.reset();
     for (auto& [key, mesh] : r.meshes) destroyMesh(ctx, mesh);
     destroyMesh(ctx, r.axes);
     destroyMesh(ctx, r.markerSphere);
@@ -341,60 +330,72 @@ void destroyRenderer(Renderer& r) {
         if (sampler) vkDestroySampler(dev, sampler, nullptr);
     destroyImage(ctx, r.whiteTexture);
     for (auto& [n, texture] : r.textures) destroyImage(ctx, texture);
-    destroyModelPipelines(ctx, r.modelPipelines);
     closePipelineCache(ctx, r.pipelineCache);
-    ShaderModules shaders = currentShaders(r);
-    destroyModules(ctx, shaders);
+    destroyOverlays(ctx, r.overlays);
     if (r.pool) vkDestroyDescriptorPool(dev, r.pool, nullptr);
     if (r.layout) vkDestroyPipelineLayout(dev, r.layout, nullptr);
     if (r.setLayout) vkDestroyDescriptorSetLayout(dev, r.setLayout, nullptr);
     r = Renderer{};
 }
 
-void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderTarget& target,
-                 uint32_t slotIndex) {
-    FrameSlot& slot = r.slots.at(slotIndex);
-    // Everything that can fail on bad input (a missing texture) happens before recording.
-    bindTexture(r, slot, s.varsUnif.texnumero, s.anisotropicFiltering);
-    const FrameMatrices m = computeMatrices(s);
-    writeUniforms(r, slot, packUniforms(s, m));
-    const GpuMesh& mesh = modelMesh(r, s);
+void prepareTexture(Renderer& r, int texnumero) { (void)textureFor(r, texnumero); }
+
+FramePlan prepareFrame(Renderer& r, const State& s) {
+    FramePlan plan;
+    // First what can fail on bad input (a texture file), so that nothing changes then.
+    const Image& texture = textureFor(r, s.varsUnif.texnumero);
+    plan.textureView = texture.view;
+    // No texture: the white texel, fetched by the über shader only; anisotropy would cost
+    // llvmpipe up to 16 fetches a fragment for the same white.
+    plan.sampler = s.anisotropicFiltering && s.varsUnif.texnumero != TextureNone ? r.anisotropicSampler
+                                                                                 : r.sampler;
+    plan.mesh = &modelMesh(r, s);
+    plan.matrices = computeMatrices(s);
+    plan.uniforms = packUniforms(s, plan.matrices);
     // Opaque: one pass, both sides. Transparent texels: the inside first (back faces), then
     // the outside blended over it; exact for convex models.
     const Effects effects = effectsOf(s);
     const bool lambert = effects.illumination == Lambert;
     const bool transparent = s.varsUnif.texnumero != TextureNone &&
                              s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
-    std::vector<VkPipeline> modelPasses;
     if (transparent) {
         for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
-            modelPasses.push_back(pipelineFor(*r.ctx, r.modelPipelines, effects,
-                                              {kUberSpecialization, lambert, s.wireframe, cull, true}, &s));
+            plan.passes[plan.passCount++] = pipelineFor(
+                *r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe, cull, true}, &s);
     } else {
-        modelPasses.push_back(pipelineFor(*r.ctx, r.modelPipelines, effects,
-                                          {kUberSpecialization, lambert, s.wireframe}, &s));
+        plan.passes[plan.passCount++] =
+            pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe}, &s);
     }
+    return plan;
+}
+
+void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
+                 const RenderTarget& target, uint32_t slotIndex) {
+    FrameSlot& slot = r.slots.at(slotIndex);
+    bindTexture(r, slot, plan.textureView, plan.sampler);
+    writeUniforms(r, slot, plan.uniforms);
+    const FrameMatrices& m = plan.matrices;
 
     beginRendering(cmd, s, target);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
                             nullptr);
+    if (s.showAxes || s.showLightMarker)
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.overlays.lines);
     if (s.showAxes) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.linePipeline);
         glm::mat4 axes = m.view * glm::scale(rotationMatrix(s), glm::vec3(s.axesLength));
         bindAndDraw(cmd, r.layout, r.axes, {axes, m.projection});
     }
     if (s.showLightMarker) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.linePipeline);
         bindAndDraw(cmd, r.layout, r.markerLine, {m.view * markerLineMatrix(s), m.projection});
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.markerPipeline);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.overlays.triangles);
         glm::mat4 at = glm::translate(glm::mat4(1.0f), glm::vec3(s.LightSource.position) /
                                                            s.LightSource.position.w);
         bindAndDraw(cmd, r.layout, r.markerSphere, {m.view * at, m.projection});
     }
     // The model last, so what shows through its transparent texels is already drawn.
-    for (VkPipeline pass : modelPasses) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass);
-        bindAndDraw(cmd, r.layout, mesh, {m.view * m.model, m.projection});
+    for (uint32_t i = 0; i < plan.passCount; ++i) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
+        bindAndDraw(cmd, r.layout, *plan.mesh, {m.view * m.model, m.projection});
     }
     vkCmdEndRendering(cmd);
 }

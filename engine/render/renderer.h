@@ -1,7 +1,10 @@
 // The frame: a function of (State, RenderTarget). It does not know whether the target is a
-// window or memory.
+// window or memory. Prepare, then record: prepareFrame resolves (loads, decodes, uploads,
+// builds) whatever the state needs; recordFrame only writes the slot's uniforms and commands.
 #pragma once
+#include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -11,6 +14,7 @@
 #include "gpu/pipeline_cache.h"
 #include "gpu/targets.h"
 #include "render/effects.h"
+#include "render/frame_data.h"
 #include "render/model_pipelines.h"
 #include "scene/state.h"
 
@@ -26,8 +30,8 @@ struct GpuMesh {
 struct FrameSlot {
     Buffer uniforms;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    int boundTexture = TextureNone;  // what binding 4 shows
-    bool boundAnisotropic = false;
+    VkImageView boundView = VK_NULL_HANDLE;  // what binding 4 shows
+    VkSampler boundSampler = VK_NULL_HANDLE;
 };
 
 struct RendererOptions {
@@ -36,19 +40,23 @@ struct RendererOptions {
     std::string pipelineCachePath;
 };
 
+// The axes and the light marker: unlit, from line.vert / line.frag.
+struct OverlayPipelines {
+    VkShaderModule vertex = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
+    VkPipeline lines = VK_NULL_HANDLE;      // axes, marker line
+    VkPipeline triangles = VK_NULL_HANDLE;  // marker sphere
+};
+
 struct Renderer {
     Context* ctx = nullptr;
     VkFormat colourFormat = VK_FORMAT_UNDEFINED;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkShaderModule modelVert = VK_NULL_HANDLE, modelGeom = VK_NULL_HANDLE,
-                   modelFrag = VK_NULL_HANDLE, lineVert = VK_NULL_HANDLE, lineFrag = VK_NULL_HANDLE;
     RendererOptions options;
     PipelineCache pipelineCache;
-    ModelPipelines modelPipelines;  // created on first use
-    VkPipeline linePipeline = VK_NULL_HANDLE;    // axes, marker line
-    VkPipeline markerPipeline = VK_NULL_HANDLE;  // marker sphere (unlit triangles)
+    ModelPipelines modelPipelines;  // the model's shaders and pipelines (made on first use)
+    OverlayPipelines overlays;
     std::vector<FrameSlot> slots;
     VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
     Image whiteTexture;  // binding 4 while no texture is chosen
@@ -59,8 +67,21 @@ struct Renderer {
     GpuMesh axes, markerSphere, markerLine;
 };
 
+// Everything one frame draws with, resolved by prepareFrame.
+struct FramePlan {
+    FrameMatrices matrices;
+    UniformBlocks uniforms;
+    const GpuMesh* mesh = nullptr;
+    VkImageView textureView = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    std::array<VkPipeline, 2> passes{};  // the model's: one, or back then front faces
+    uint32_t passCount = 0;
+};
+
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
                     const RendererOptions& options = {});
+// Hybrid shading: the device that compiles each new variant before the renderer uses it.
+void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
@@ -68,16 +89,20 @@ std::vector<std::string> builtPipelines(const Renderer& r);
 const std::vector<std::string>& shaderStageNames();
 // Live reload (key v): new SPIR-V for every stage of shaderStageNames(), in that order. The
 // device must be idle. Builds everything first and swaps only if all of it succeeded, so a
-// failure leaves the previous shaders and pipelines in use; throws with the reason.
+// failure leaves the previous shaders and pipelines in use; throws with the reason. The
+// warm-up device, if any, compiles the new shaders from then on.
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv);
 void destroyRenderer(Renderer& r);
-// Loads, mipmaps and uploads texture texnumero now unless it already is (recordFrame would do it
-// on first use, in the middle of a frame); throws TextureError for an unusable file, and then
-// nothing changes. Once uploaded, a texture is kept: its file is not read again.
-void preloadTexture(Renderer& r, int texnumero);
-// Writes the slot's uniforms (the slot must not be in flight) and records the frame.
-// The colour image ends in COLOR_ATTACHMENT_OPTIMAL.
-void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const RenderTarget& target,
-                 uint32_t slot);
+// Loads, mipmaps and uploads texture texnumero now unless it already is; throws TextureError
+// for an unusable file, and then nothing changes. Once uploaded, a texture is kept: its file
+// is not read again.
+void prepareTexture(Renderer& r, int texnumero);
+// Resolves what s needs: texture, mesh, pipelines, uniform values. May submit uploads and wait
+// for them, so call it outside any command buffer. Throws TextureError (nothing changes).
+FramePlan prepareFrame(Renderer& r, const State& s);
+// Writes the slot's uniforms and texture binding (the slot must not be in flight) and records
+// the frame into cmd. Loads nothing. The colour image ends in COLOR_ATTACHMENT_OPTIMAL.
+void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
+                 const RenderTarget& target, uint32_t slot);
 
 }  // namespace tp3

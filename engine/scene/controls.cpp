@@ -448,6 +448,11 @@ InputResult applyInput(const State& s, std::string_view token) {
     return applyDrag(s, *d, token);
 }
 
+State withKeys(State s, std::string_view keys) {
+    for (const std::string& token : splitInputs(keys)) s = applyInput(s, token).state;
+    return s;
+}
+
 std::vector<std::string> splitInputs(std::string_view keys) {
     std::vector<std::string> tokens;
     std::string current;

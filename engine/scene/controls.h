@@ -56,6 +56,8 @@ const std::vector<DragEntry>& dragTable();
 // ("key 't' (texture) is not available yet").
 InputResult applyInput(const State& s, std::string_view token);
 std::vector<std::string> splitInputs(std::string_view keys);  // whitespace separated
+// Every token of keys applied in order (quit and reload requests ignored); throws InputError.
+State withKeys(State s, std::string_view keys);
 
 // One frame of the SPACE animation (REFERENCE.md): theta += 0.3 (wrapping), phi += animPhiStep
 // bouncing at +-90, spotCutoff += animSpotStep bouncing between 5 and 60; frame += 1 always,

@@ -5,6 +5,7 @@
 #include <set>
 #include "gpu_fixture.h"
 #include "gpu/pipeline_cache.h"
+#include "gpu/shaders.h"
 #include "render/effects.h"
 #include "render/warmup.h"
 #include "scene/controls.h"
@@ -115,7 +116,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     RendererOptions ro;
     ro.shading = Shading::Hybrid;
     createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
-    h.renderer.modelPipelines.warm = makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
+    setWarmup(h.renderer, makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log));
     State s;
     s.width = 96;
     s.height = 64;
@@ -129,6 +130,62 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     destroyHeadless(h);
     EXPECT_EQ(first.rgba, second.rgba) << "über and specialized draw the same image";
     EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,1,0]"), built.end());
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// REVIEW R1: a shader reload keeps the warm-up device, and the warm-up compiles the new shaders.
+TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
+    Headless h;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    std::shared_ptr<Warmup> warmup = makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
+    setWarmup(h.renderer, warmup);
+    std::vector<std::vector<uint32_t>> spirv;
+    for (const std::string& name : shaderStageNames())
+        spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
+    replaceShaders(h.renderer, spirv);
+    EXPECT_EQ(h.renderer.modelPipelines.warm, warmup) << "the reload dropped the warm-up device";
+    State s;
+    s.width = 96;
+    s.height = 64;
+    s.varsUnif.typeIllumination = Gouraud;  // a variant not built yet: the worker warms it
+    renderFrame(h, s);
+    finishBuilding(h.ctx, h.renderer.modelPipelines);
+    EXPECT_EQ(warmShaderGeneration(*warmup), 1) << "the warm-up drew with the build's shaders";
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// REVIEW R2: a variant whose background build fails is drawn by über from then on; later
+// frames, other variants and the teardown are not affected.
+TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
+    Headless h;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    const SpecializationValues doomed = specializationOf(effectsOf(withKeys(State{}, "i i")));
+    h.renderer.modelPipelines.beforeBuild = [doomed](const PipelineKey& key) {
+        if (key.constants == doomed) throw std::runtime_error("injected failure");
+    };
+    State gouraud = withKeys(State{}, "i i");
+    gouraud.width = 96;
+    gouraud.height = 64;
+    State phong = gouraud;
+    phong.varsUnif.typeIllumination = Phong;
+    const FrameRGBA8 first = renderFrame(h, gouraud);
+    finishBuilding(h.ctx, h.renderer.modelPipelines);
+    EXPECT_EQ(h.renderer.modelPipelines.failed.size(), 1u);
+    FrameRGBA8 again;
+    EXPECT_NO_THROW(again = renderFrame(h, gouraud));
+    EXPECT_EQ(again.rgba, first.rgba) << "über keeps drawing the failed variant";
+    EXPECT_NO_THROW(renderFrame(h, phong));  // another variant: built in the background
+    // The teardown waits for that worker before the modules and the cache go.
+    destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 

@@ -224,8 +224,7 @@ class SpotControls : public GpuTest, public ::testing::WithParamInterface<const 
 
 TEST_P(SpotControls, E7_ChangeIsVisibleAndExact) {
     const State before = comparisonState(Cube);
-    State after = before;
-    for (const std::string& token : splitInputs(GetParam())) after = applyInput(after, token).state;
+    const State after = withKeys(before, GetParam());
     const Comparison unchanged = gpuAgainstOracle(after, before);
     EXPECT_FALSE(matchesOracle(unchanged)) << "'" << GetParam() << "' did not change the image: "
                                            << unchanged.summary();

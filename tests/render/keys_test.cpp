@@ -11,11 +11,6 @@ namespace {
 
 const Rgb kBackground{0.4, 0.2, 0.0};
 
-State withKeys(State s, const char* keys) {
-    for (const std::string& token : splitInputs(keys)) s = applyInput(s, token).state;
-    return s;
-}
-
 size_t differingPixels(const FrameRGBA8& a, const FrameRGBA8& b) {
     size_t n = 0;
     for (size_t i = 0; i < a.rgba.size(); i += 4)

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 #include <vulkan/vulkan.h>
+#include "gpu/frame_commands.h"
 #include "render/headless.h"
 #include "scene/state.h"
 
@@ -10,10 +11,8 @@ namespace tp3::bench {
 
 struct FrameTimer {
     Headless* headless = nullptr;
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    FrameCommands commands;
     VkQueryPool queries = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
     double nsPerTick = 1.0;    // timestampPeriod
     bool timestamps = false;   // the queue family has valid timestamp bits
 };

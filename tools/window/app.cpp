@@ -52,7 +52,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     const VkFormat format = tp3::chooseSwapchainFormat(app.ctx, app.surface);
     tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
     if (rendererOptions.shading == tp3::Shading::Hybrid)
-        app.renderer.modelPipelines.warm = tp3::makeWarmup(options, format, app.ctx.log);
+        tp3::setWarmup(app.renderer, tp3::makeWarmup(options, format, app.ctx.log));
     createPresenter(app.presenter, app.ctx, app.surface, format);
 }
 

@@ -117,6 +117,12 @@ FrameResult drawFrame(Presenter& p, tp3::Renderer& r, const tp3::State& s, VkExt
     if (capture && !sc.transferSrc)
         throw std::runtime_error("this surface's images cannot be copied: no screenshot possible");
 
+    tp3::State frame = s;  // the camera's aspect follows the image actually drawn
+    frame.width = int(sc.extent.width);
+    frame.height = int(sc.extent.height);
+    // Uploads and pipeline builds happen here, outside any command buffer.
+    const tp3::FramePlan plan = tp3::prepareFrame(r, frame);
+
     FrameSync& f = p.frames[p.current];
     // The slot's uniforms and command buffer are reused: its previous frame must be done.
     VK_CHECK(vkWaitForFences(ctx.device, 1, &f.done, VK_TRUE, UINT64_MAX));
@@ -134,16 +140,12 @@ FrameResult drawFrame(Presenter& p, tp3::Renderer& r, const tp3::State& s, VkExt
     if (capture)
         readback = tp3::createBuffer(ctx, VkDeviceSize(sc.extent.width) * sc.extent.height * 4,
                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    tp3::State frame = s;  // the camera's aspect follows the image actually drawn
-    frame.width = int(sc.extent.width);
-    frame.height = int(sc.extent.height);
-
     try {
         VK_CHECK(vkResetCommandBuffer(f.cmd, 0));
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         VK_CHECK(vkBeginCommandBuffer(f.cmd, &begin));
-        tp3::recordFrame(r, f.cmd, frame, tp3::renderTargetOf(sc, image), p.current);
+        tp3::recordFrame(r, f.cmd, frame, plan, tp3::renderTargetOf(sc, image), p.current);
         if (capture) recordCapture(f.cmd, sc.images[image], sc.extent, readback);
         else toPresent(f.cmd, sc.images[image]);
         VK_CHECK(vkEndCommandBuffer(f.cmd));
