@@ -1,20 +1,31 @@
 // The lighting equations of the statement (§7), shared by every stage that lights.
-// Everything is in eye space.
+// Everything is in eye space. What depends only on the frame (cosines of the cone, light x
+// material products, the scene colour) comes from the CPU in the blocks' derived fields.
 #ifndef TP3_LIGHTING_GLSL
 #define TP3_LIGHTING_GLSL
 #include "blocks.glsl"
 
 // ---- guards for the singular points (issue 7). Each says which hard case it serves; the CPU
 // oracle (engine/reference/oracle_lighting.cpp) has the same ones, so both agree on the limits.
+// guarded() false (the benchmark's variant only) leaves the textbook expressions.
 
 // v / |v|, or `fallback` where v has no direction. v is divided by its largest component first,
-// so |v|^2 neither underflows (a 1e-30 spot direction) nor overflows (1e30): only 0, inf or a
-// NaN from upstream take the fallback.
-vec3 normalizeOr(vec3 v, vec3 fallback) {
+// so |v|^2 neither underflows (a 1e-25 mesh normal, a tiny triangle's cross product) nor
+// overflows (1e25): only 0, inf or a NaN from upstream take the fallback. For what a vertex or
+// a primitive computes once; a fragment's interpolated unit normal needs only unitOr.
+vec3 normalizeScaled(vec3 v, vec3 fallback) {
+    if (!guarded()) return normalize(v);
     vec3 a = abs(v);
     float m = max(a.x, max(a.y, a.z));
     if (!(m > 0.0) || isinf(m)) return fallback;
     return normalize(v / m);
+}
+
+// v / |v| for a v of moderate length (an interpolated unit normal, L + O), `fallback` at 0.
+vec3 unitOr(vec3 v, vec3 fallback) {
+    float v2 = dot(v, v);
+    if (!guarded()) return v * inversesqrt(v2);
+    return v2 > 0.0 ? v * inversesqrt(v2) : fallback;
 }
 
 // x^e for the clamped cosines of the highlight and the spot, continuous in e down to e = 0:
@@ -23,87 +34,74 @@ vec3 normalizeOr(vec3 v, vec3 fallback) {
 // and e = 0 (pow may compute 0 * log2 x = NaN); a cosine rounded above 1 counts as 1 (an
 // exponent of 1e4 would amplify the excess).
 float lobe(float x, float e) {
+    if (!guarded()) return pow(max(x, 0.0), e);
     if (!(x > 0.0)) return 0.0;
     return e > 0.0 ? pow(min(x, 1.0), e) : 1.0;
 }
 
-// A colour of a state file is any finite number: saturated at +-1e9, so light x material x
-// attenuation stays finite and never meets 0 as inf x 0 (huge colours).
-vec3 colourOf(vec4 c) { return clamp(c.rgb, vec3(-1e9), vec3(1e9)); }
-
 // Factor of the spot for a point whose direction toward the light is L (unit, or 0 when the
 // light is at the point). Where the angle to the axis is undefined (L = 0, or a zero spot
-// direction), it is taken as 90 degrees: cos gamma = 0.
+// direction: spotAxis = 0), cos gamma = 0: 90 degrees, outside any cone under 90 and on the
+// edge of a 90-degree one (which excludes it). Cutoff 0 is an empty cone (spotCosCutoff 2).
 float spotFactor(vec3 L) {
-    float cutoff = LightSource[0].spotCutoff;
-    if (cutoff >= 180.0) return 1.0;  // not a spot: a point light
-    if (cutoff <= 0.0) return 0.0;    // cutoff 0: an empty cone (no pixel on the axis lit)
-    // A zero spot direction (a middle drag through 0) has no axis: D := 0, so cos gamma = 0,
-    // the mean of the two sides it flips between (dark for any cone under 90 degrees).
-    vec3 D = normalizeOr(LightSource[0].spotDirection, vec3(0.0));
-    float cosGamma = dot(-L, D);
-    // Cutoff 90: exactly 0 (float cos gives -4e-8, which would light the points at 90 degrees).
-    float cosDelta = cutoff == 90.0 ? 0.0 : cos(radians(cutoff));
-    float c = LightSource[0].spotExponent;
+    float cosGamma = -dot(L, LightSource[0].spotAxis);
+    float cosCutoff = LightSource[0].spotCosCutoff;
     if (!direct3DSpot())  // OpenGL style: hard edge at delta
-        return cosGamma > cosDelta ? lobe(cosGamma, c) : 0.0;
-    // Direct3D style: linear from the outer cone (cos delta)^(1.01+c/2) up to delta.
-    float cosInner = cosDelta;
-    float cosOuter = lobe(cosDelta, 1.01 + c / 2.0);
-    float width = cosInner - cosOuter;
-    // Edges that meet (90 degrees) or closer than float resolution (c = 0 with a cone under a
-    // degree): the 0/0 quotient's limit, a step at delta.
-    if (width <= 1e-6) return cosGamma > cosInner ? 1.0 : 0.0;
-    return clamp((cosGamma - cosOuter) / width, 0.0, 1.0);
+        return cosGamma > cosCutoff ? lobe(cosGamma, LightSource[0].spotExponent) : 0.0;
+    // Direct3D style: linear from the outer cone up to delta. Edges that meet (90 degrees, or
+    // closer than float resolution: c = 0 with a cone under a degree) have no ramp: the 0/0
+    // quotient's limit, a step at delta (spotInvWidth 0).
+    float ramp = clamp((cosGamma - LightSource[0].spotCosOuter) * LightSource[0].spotInvWidth, 0.0, 1.0);
+    float step = cosGamma > cosCutoff ? 1.0 : 0.0;
+    return LightSource[0].spotInvWidth > 0.0 ? ramp : step;
 }
+
+// The non-local viewer looks along +z; a local one from the eye (a point at the eye, such as a
+// Gouraud vertex there: the non-local direction).
+vec3 viewDirection(vec3 P) { return localViewer() ? unitOr(-P, vec3(0.0, 0.0, 1.0)) : vec3(0.0, 0.0, 1.0); }
 
 // Specular dot product of Phong (R.O) or Blinn (B.N); lobe() ignores it where it is <= 0.
 float specularDot(vec3 N, vec3 L, vec3 O) {
     // L = -O (the light straight behind the point, seen from its other side): no half vector,
     // no highlight (B := 0, the limit there as N turns toward L).
-    if (blinnSpecular()) return dot(normalizeOr(L + O, vec3(0.0)), N);
+    if (blinnSpecular()) return dot(unitOr(L + O, vec3(0.0)), N);
     return dot(reflect(-L, N), O);
 }
 
-vec3 viewDirection(vec3 P) {
-    // A point at the eye (a Gouraud vertex there, the camera inside the object): the
-    // non-local direction.
-    return LightModel.localViewer ? normalizeOr(-P, vec3(0.0, 0.0, 1.0)) : vec3(0.0, 0.0, 1.0);
+// Fixed-function attenuation at distance dist. Past 1e15 the distance attenuates as 1e15 (a
+// light at float max is inf away, and 0 x inf is NaN); a denominator of 0 (all coefficients 0)
+// is an infinitely bright light: 1e10, so that 0 x att stays 0.
+float attenuation(float dist) {
+    float d = guarded() ? min(dist, 1e15) : dist;
+    float q = LightSource[0].constantAttenuation + LightSource[0].linearAttenuation * d +
+              LightSource[0].quadraticAttenuation * d * d;
+    return 1.0 / (guarded() ? max(q, 1e-10) : q);
 }
 
 // The lit colour at eye-space point P with unit normal N, clamped to [0,1].
 vec4 lightColour(vec3 P, vec3 N) {
-    vec3 toLight = LightSource[0].position.xyz - P;
-    vec3 a = abs(toLight);
-    float m = max(a.x, max(a.y, a.z));
-    vec3 u = m > 0.0 ? toLight / m : vec3(0.0);  // scaled: |toLight|^2 overflows past 1e19
-    float lu = length(u);
+    // Toward the light, scaled by the CPU so that |u|^2 stays finite for a light (or a scene)
+    // beyond 1e15; in any other scene positionScale is 1 and u is exactly position - P.
+    vec3 u = LightSource[0].positionScaled - P * LightSource[0].positionScale;
+    float u2 = dot(u, u);
+    float inverseLength = inversesqrt(u2);
     // The light exactly at the point (a vertex under it): no direction, L := 0: no diffuse,
     // no highlight, 90 degrees off the spot axis (the limit along the surface).
-    vec3 L = m > 0.0 ? u / lu : vec3(0.0);
-    float dist = m * lu;
-    vec3 O = viewDirection(P);
-    // Past 1e15 the distance attenuates as 1e15 (a light at float max is inf away, and
-    // 0 x inf is NaN); a denominator of 0 (all coefficients 0) is an infinitely bright light:
-    // 1e10, so that 0 x att stays 0.
-    float d = min(dist, 1e15);
-    float att = 1.0 / max(LightSource[0].constantAttenuation +
-                              LightSource[0].linearAttenuation * d +
-                              LightSource[0].quadraticAttenuation * d * d,
-                          1e-10);
+    bool atLight = guarded() && !(u2 > 0.0);
+    vec3 L = atLight ? vec3(0.0) : u * inverseLength;
     float NdotL = dot(N, L);
-    // No highlight where N.L <= 0 (the light behind the surface: nothing leaks).
-    float spec = NdotL > 0.0 ? lobe(specularDot(N, L, O), FrontMaterial.shininess) : 0.0;
-    // Textured without the material colour (exercise 6): the texel is lit as a white material.
-    vec3 ambient = materialColour() ? colourOf(FrontMaterial.ambient) : vec3(1.0);
-    vec3 diffuse = materialColour() ? colourOf(FrontMaterial.diffuse) : vec3(1.0);
-    vec3 light = colourOf(LightSource[0].ambient) * ambient +
-                 colourOf(LightSource[0].diffuse) * diffuse * max(NdotL, 0.0) +
-                 colourOf(LightSource[0].specular) * colourOf(FrontMaterial.specular) * spec;
-    vec3 colour = colourOf(FrontMaterial.emission) + colourOf(LightModel.ambient) * ambient +
-                  spotFactor(L) * att * light;
-    // Alpha too: a state's diffuse alpha is any number, and a float target keeps it.
-    return clamp(vec4(colour, FrontMaterial.diffuse.a), 0.0, 1.0);
+    vec3 colour = FrontMaterial.ambientProduct.rgb + FrontMaterial.diffuseProduct.rgb * max(NdotL, 0.0);
+    if (specularTerm()) {
+        // No highlight where N.L <= 0 (the light behind the surface: nothing leaks).
+        float spec = NdotL > 0.0 ? lobe(specularDot(N, L, viewDirection(P)), FrontMaterial.shininess) : 0.0;
+        colour += FrontMaterial.specularProduct.rgb * spec;
+    }
+    if (attenuationVaries())
+        colour *= attenuation(atLight ? 0.0 : u2 * inverseLength * LightSource[0].distanceScale);
+    // The spot factor scales the whole light contribution, its ambient part included.
+    if (spotLight()) colour *= spotFactor(L);
+    if (sceneColourTerm()) colour += LightModel.sceneColour.rgb;
+    return vec4(clamp(colour, 0.0, 1.0), FrontMaterial.diffuseProduct.a);
 }
 
 vec4 normalColour(vec3 N) { return vec4(0.5 + 0.5 * N, 1.0); }
@@ -123,11 +121,11 @@ float blackness(vec3 texel) {
 // (colour x texel), half-coloured (half the lit colour on black texels) or transparent
 // (alpha from the blackness, drawn by the blended pipeline).
 vec4 textureColour(vec4 lit, vec4 texel) {
-    float k = blackness(texel.rgb);
     int mode = blackTexelMode();
+    if (mode == 0) return vec4(lit.rgb * texel.rgb, lit.a);
+    float k = blackness(texel.rgb);
     if (mode == 1) return vec4(lit.rgb * mix(texel.rgb, vec3(0.5), k), lit.a);
-    if (mode == 2) return vec4(lit.rgb * texel.rgb, lit.a * (1.0 - k));
-    return vec4(lit.rgb * texel.rgb, lit.a);
+    return vec4(lit.rgb * texel.rgb, lit.a * (1.0 - k));
 }
 
 #endif

@@ -13,14 +13,14 @@ layout(location = 0) out vec4 outColour;
 void main() {
     // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
     // side of the surface; one-sided, it is lit like the front.
-    bool back = LightModel.twoSide && !gl_FrontFacing;
+    bool back = twoSided() && !gl_FrontFacing;
     vec4 colour;
     if (illuminationModel() == 1) {
         // interpolation overshoots [0,1] by ~1e-4
         colour = clamp(back ? gouraudBack : gouraudColour, 0.0, 1.0);
     } else {
         // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
-        vec3 N = normalizeOr(eyeNormal, vec3(0.0, 0.0, 1.0));
+        vec3 N = unitOr(eyeNormal, vec3(0.0, 0.0, 1.0));
         colour = surfaceColour(eyePosition, back ? -N : N);
     }
     // No texture fetch when there is no texture (nor when showing normals).

@@ -21,17 +21,18 @@ layout(location = 4) out vec4 gouraudBack;
 
 void main() {
     // A zero-area triangle (a repeated or collinear corner) has no face normal (0 marks it):
-    // each vertex keeps its own. normalizeOr scales first, so a small triangle, whose
+    // each vertex keeps its own. normalizeScaled scales first, so a small triangle, whose
     // |cross|^2 underflows, keeps its face normal.
     vec3 edge1 = inEyePosition[1] - inEyePosition[0], edge2 = inEyePosition[2] - inEyePosition[0];
-    vec3 face = normalizeOr(cross(edge1, edge2), vec3(0.0));
+    vec3 face = normalizeScaled(cross(edge1, edge2), vec3(0.0));
     bool hasFace = face != vec3(0.0);
     for (int i = 0; i < 3; ++i) {
         eyePosition = inEyePosition[i];
         eyeNormal = hasFace ? face : inEyeNormal[i];
-        texCoord = inTexCoord[i];
-        gouraudColour = inGouraudColour[i];
-        gouraudBack = inGouraudBack[i];
+        if (writesTexCoord()) texCoord = inTexCoord[i];
+        // Lambert draws no Gouraud colour; the über fragment shader still reads one.
+        if (writesGouraud()) gouraudColour = inGouraudColour[i];
+        if (writesGouraudBack()) gouraudBack = inGouraudBack[i];
         gl_Position = gl_in[i].gl_Position;
         EmitVertex();
     }

@@ -14,14 +14,23 @@ layout(location = 4) out vec4 gouraudBack;  // two-sided: the back side, lit wit
 
 void main() {
     vec4 P = draw.matrVisuModel * vec4(inPosition, 1.0);
-    mat3 matrNormale = transpose(inverse(mat3(draw.matrVisuModel)));
-    vec3 N = normalizeOr(matrNormale * inNormal, vec3(0.0, 0.0, 1.0));  // zero mesh normals
-    eyePosition = P.xyz;
-    eyeNormal = N;
-    texCoord = inTexCoord + varsUnif.decalageTexture;  // REPEAT wrapping keeps it seamless
+    // Every placement is a similarity (a rotation times a uniform scale: camera_test pins it),
+    // so the normal matrix, inverse-transpose of mat3(matrVisuModel), is that matrix up to a
+    // positive factor, which normalising removes. Zero mesh normals take +z in eye space.
+    // (An upload of the CPU's normal matrix instead, as a mat3 in varsUnif, made lavapipe 22.3's
+    // vertex stage smash its stack once Gouraud lit with a specular term: avoided.)
+    vec3 N = normalizeScaled(mat3(draw.matrVisuModel) * inNormal, vec3(0.0, 0.0, 1.0));
+    // Only what the fragment shader of this variant reads is written.
+    if (writesSurface()) {
+        eyePosition = P.xyz;
+        eyeNormal = N;
+    }
+    if (writesTexCoord()) texCoord = inTexCoord + varsUnif.decalageTexture;  // REPEAT: seamless
     // Gouraud (E2) lights here, spot included; the other models light per fragment.
-    bool gouraud = illuminationModel() == 1;
-    gouraudColour = gouraud ? surfaceColour(P.xyz, N) : vec4(0.0);
-    gouraudBack = gouraud && LightModel.twoSide ? surfaceColour(P.xyz, -N) : vec4(0.0);
+    if (writesGouraud()) {
+        bool gouraud = illuminationModel() == 1;
+        gouraudColour = gouraud ? surfaceColour(P.xyz, N) : vec4(0.0);
+        if (writesGouraudBack()) gouraudBack = gouraud && twoSided() ? surfaceColour(P.xyz, -N) : vec4(0.0);
+    }
     gl_Position = draw.matrProj * P;
 }

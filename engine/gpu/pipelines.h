@@ -17,6 +17,7 @@ struct PipelineDesc {
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    bool dynamicCull = false;  // set by vkCmdSetCullMode at each draw (cullMode ignored)
     bool blend = false;       // straight alpha blending
     bool depthWrite = true;
     VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;

@@ -1,5 +1,5 @@
 // The effects a frame really needs, derived from its State. Specialized pipelines are keyed by
-// this set; its fields are the shaders' specialization constants.
+// this set; its fields are the shaders' specialization constants (shaders/blocks.glsl).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -18,23 +18,33 @@ Shading parseShading(const std::string& word);
 const char* shadingName(Shading s);
 
 struct Effects {
+    // The statement's switches.
     int illumination = Phong;
     bool blinn = false;
     bool direct3D = false;
     bool normalsAsColour = false;
     bool textured = false;
-    bool materialColour = true;
     int blackTexel = BlackTexelBlack;
+    // What the scene's constants make trivial when false.
+    bool spot = true;               // spotCutoff < 180
+    bool distanceAttenuation = false;  // a linear or quadratic coefficient
+    bool specular = true;           // a non-zero specular product
+    bool localViewer = false;
+    bool twoSide = false;
+    bool sceneColour = false;       // emission or scene ambient x material ambient
     auto operator<=>(const Effects&) const = default;
 };
 
 // Canonical: a switch the frame does not use takes a fixed value, so states that draw the same
-// share one variant (no texture: no black-texel mode; normals as colour: no lighting switches).
+// share one variant (no texture: no black-texel mode; normals as colour: no lighting switches;
+// no spot: no spot style; no specular: neither its model nor the viewer's position). Whether the
+// material colour is used (key c) is not an effect: the CPU folds it into the light products.
 Effects effectsOf(const State& s);
-// The values of constant_id 0..6 (see shaders/blocks.glsl); -1 everywhere for the über path.
-using SpecializationValues = std::array<int32_t, 7>;
-SpecializationValues specializationOf(const Effects& e);
-constexpr SpecializationValues kUberSpecialization{-1, -1, -1, -1, -1, -1, -1};
+// The values of constant_id 0..12 (see shaders/blocks.glsl); -1 everywhere for the über path.
+// guards false: the numerical guards compiled out (constant 12), for the benchmark only.
+using SpecializationValues = std::array<int32_t, 13>;
+SpecializationValues specializationOf(const Effects& e, bool guards = true);
+constexpr SpecializationValues kUberSpecialization{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
 // e.g. "Phong+Blinn+D3D+dice/half" for logs and tests.
 std::string describe(const Effects& e);
 

@@ -14,7 +14,7 @@ std::string describe(const PipelineKey& k) {
     d += "]";
     if (k.lambert) d += "+geometry";
     if (k.wireframe) d += "+wireframe";
-    if (k.blend) d += k.cull == VK_CULL_MODE_FRONT_BIT ? "+blend/back-faces" : "+blend/front-faces";
+    if (k.blend) d += "+blend";
     return d;
 }
 
@@ -26,7 +26,7 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.geometry = key.lambert ? s.geometry : VK_NULL_HANDLE;
     d.fragment = s.fragment;
     d.polygonMode = key.wireframe && s.fillModeNonSolid ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
-    d.cullMode = key.cull;
+    d.dynamicCull = true;
     d.blend = key.blend;
     d.colourFormat = s.colourFormat;
     d.depthFormat = s.depthFormat;
@@ -75,7 +75,7 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
     pass.constants = kUberSpecialization;
     if (m.shading == Shading::Uber) return pipelineForKey(ctx, m, pass);
     PipelineKey variant = pass;
-    variant.constants = specializationOf(effects);
+    variant.constants = specializationOf(effects, m.guards);
     if (m.shading == Shading::Specialized) return pipelineForKey(ctx, m, variant);
 
     collect(m, false);

@@ -22,9 +22,7 @@ struct PipelineKey {
     SpecializationValues constants = kUberSpecialization;
     bool lambert = false;  // the geometry-shader stage
     bool wireframe = false;
-    // Transparent black texels: blended, drawn as back faces then front faces.
-    VkCullModeFlags cull = VK_CULL_MODE_NONE;
-    bool blend = false;
+    bool blend = false;  // transparent black texels (the cull mode is set per draw)
     auto operator<=>(const PipelineKey&) const = default;
 };
 std::string describe(const PipelineKey& k);
@@ -40,6 +38,7 @@ struct PipelineSources {
 
 struct ModelPipelines {
     Shading shading = Shading::Specialized;
+    bool guards = true;       // false: the numerical guards compiled out (benchmark only)
     PipelineSources sources;  // its three shader modules are owned here
     std::map<PipelineKey, VkPipeline> ready;
     std::map<PipelineKey, std::future<VkPipeline>> building;  // hybrid only

@@ -8,6 +8,7 @@
 #include "gpu/shaders.h"
 #include "gpu/textures.h"
 #include "render/overlays.h"
+#include "render/visibility.h"
 #include "render/warmup.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
@@ -109,7 +110,9 @@ const GpuMesh& modelMesh(Renderer& r, const State& s) {
     auto it = r.meshes.find(key);
     if (it != r.meshes.end()) return it->second;
     Mesh mesh = makeModelMesh(s.model, s.tessellation, tex);
-    return r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
+    GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
+    m.bounds = boundsOf(mesh);
+    return m;
 }
 
 void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push) {
@@ -216,6 +219,7 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
     Context& ctx = *r.ctx;
     m = ModelPipelines{};
     m.shading = like.shading;
+    m.guards = like.guards;
     m.warm = like.warm;
     m.beforeBuild = like.beforeBuild;
     m.sources = {r.layout, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, r.colourFormat,
@@ -230,9 +234,7 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
 void buildUberPipelines(Renderer& r, ModelPipelines& m, bool blended) {
     for (bool lambert : {false, true}) {
         pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert});
-        if (!blended) continue;
-        for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
-            pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, cull, true});
+        if (blended) pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, true});
     }
 }
 
@@ -296,6 +298,7 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         ModelPipelines like;
         like.shading = options.shading;
+        like.guards = options.guards;
         initModelPipelines(r, spirv, like, r.modelPipelines);
         if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
             buildUberPipelines(r, r.modelPipelines, false);
@@ -349,22 +352,30 @@ FramePlan prepareFrame(Renderer& r, const State& s) {
     // llvmpipe up to 16 fetches a fragment for the same white.
     plan.sampler = s.anisotropicFiltering && s.varsUnif.texnumero != TextureNone ? r.anisotropicSampler
                                                                                  : r.sampler;
-    plan.mesh = &modelMesh(r, s);
+    const GpuMesh& mesh = modelMesh(r, s);
+    plan.mesh = &mesh;
     plan.matrices = computeMatrices(s);
-    plan.uniforms = packUniforms(s, plan.matrices);
-    // Opaque: one pass, both sides. Transparent texels: the inside first (back faces), then
-    // the outside blended over it; exact for convex models.
+    const glm::mat4 modelView = plan.matrices.view * plan.matrices.model;
+    const ViewOfBounds seen = viewOf(mesh.bounds, modelView, s.nearPlane);
+    plan.uniforms = packUniforms(s, plan.matrices, seen.eyeExtent);
+    // Transparent texels: the inside first (back faces), then the outside blended over it;
+    // exact for convex models. Opaque: one pass; the back faces only where one may show.
     const Effects effects = effectsOf(s);
     const bool lambert = effects.illumination == Lambert;
     const bool transparent = s.varsUnif.texnumero != TextureNone &&
                              s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
+    const PipelineKey pass{kUberSpecialization, lambert, s.wireframe, transparent};
+    const VkPipeline pipeline = pipelineFor(*r.ctx, r.modelPipelines, effects, pass, &s);
     if (transparent) {
-        for (VkCullModeFlags cull : {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT})
-            plan.passes[plan.passCount++] = pipelineFor(
-                *r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe, cull, true}, &s);
+        plan.passes = {pipeline, pipeline};
+        plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT};
+        plan.passCount = 2;
     } else {
-        plan.passes[plan.passCount++] =
-            pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe}, &s);
+        plan.passes[0] = pipeline;
+        // Wireframe shows the back faces' edges; a closed mesh seen from outside hides them.
+        const bool cull = r.options.cullHiddenBackFaces && !s.wireframe && seen.backFacesHidden;
+        plan.culls[0] = cull ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+        plan.passCount = 1;
     }
     return plan;
 }
@@ -394,7 +405,9 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     }
     // The model last, so what shows through its transparent texels is already drawn.
     for (uint32_t i = 0; i < plan.passCount; ++i) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
+        if (i == 0 || plan.passes[i] != plan.passes[i - 1])
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
+        vkCmdSetCullMode(cmd, plan.culls[i]);
         bindAndDraw(cmd, r.layout, *plan.mesh, {m.view * m.model, m.projection});
     }
     vkCmdEndRendering(cmd);

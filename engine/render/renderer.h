@@ -16,6 +16,7 @@
 #include "render/effects.h"
 #include "render/frame_data.h"
 #include "render/model_pipelines.h"
+#include "scene/mesh_bounds.h"
 #include "scene/state.h"
 
 namespace tp3 {
@@ -24,6 +25,7 @@ struct GpuMesh {
     Buffer vertices;
     Buffer indices;     // empty for non-indexed overlays
     uint32_t count = 0;  // indices, or vertices when not indexed
+    MeshBounds bounds;   // the models' (overlays: unused)
 };
 
 // Per frame in flight: its own uniform memory and descriptor set.
@@ -38,6 +40,12 @@ struct RendererOptions {
     Shading shading = Shading::Specialized;
     // Where the VkPipelineCache lives between runs; empty: in memory only.
     std::string pipelineCachePath;
+    // false: specialized variants with the numerical guards compiled out (the benchmark that
+    // prices them; never for display).
+    bool guards = true;
+    // Back faces that cannot show (a closed mesh seen from outside) are culled; false draws
+    // them anyway, for the test that this changes no pixel and for the benchmark.
+    bool cullHiddenBackFaces = true;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -75,6 +83,7 @@ struct FramePlan {
     VkImageView textureView = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
     std::array<VkPipeline, 2> passes{};  // the model's: one, or back then front faces
+    std::array<VkCullModeFlags, 2> culls{};
     uint32_t passCount = 0;
 };
 

@@ -9,59 +9,114 @@
 #include "render/effects.h"
 #include "render/warmup.h"
 #include "scene/controls.h"
+#include "compare.h"
+#include "reference/oracle.h"
+#include "scene/shapes.h"
 
 namespace tp3::test {
 namespace {
 
-// Every effect set the keys can reach (i, r, s, n, t, c, o), one State each, on the sphere
-// (curved, so every lighting switch shows) and small so the sweep stays quick.
-std::vector<State> everyEffectSet() {
+// A sphere cut by the near plane, so that both its outside and its inside show (back faces
+// and two-sided lighting draw), small so that the sweep stays quick.
+State sweepScene(int illumination) {
+    State s;
+    s.model = Sphere;
+    s.width = 160;
+    s.height = 120;
+    s.theta = 20;
+    s.perspective = true;
+    s.cameraDistance = 6.0f;
+    s.nearPlane = 2.0f;
+    s.LightSource.spotCutoff = 40;
+    s.LightSource.position = {2, 1, 4, 1};
+    s.varsUnif.typeIllumination = illumination;
+    return s;
+}
+
+// Every effect set a State can reach with one illumination model: the keys' switches (r, s, n,
+// t, c, o) and the scene constants that make a term trivial (a point light, distance
+// attenuation, no specular, a local viewer, two-sided lighting, a scene colour), one State each.
+std::vector<State> everyEffectSet(int illumination) {
     std::set<Effects> seen;
     std::vector<State> states;
-    for (int illumination = 0; illumination < 3; ++illumination)
-        for (int bits = 0; bits < 8; ++bits)
-            for (int texture = 0; texture < 3; ++texture)
-                for (int black = 0; black < 3; ++black) {
-                    State s;
-                    s.model = Sphere;
-                    s.width = 160;
-                    s.height = 120;
-                    s.theta = 20;
-                    s.LightSource.spotCutoff = 40;
-                    s.varsUnif = {illumination, bool(bits & 1), bool(bits & 2), bool(bits & 4),
-                                  texture, true, black};
-                    for (bool colour : {true, false}) {
-                        s.varsUnif.utiliseCouleur = colour;
-                        if (seen.insert(effectsOf(s)).second) states.push_back(s);
-                    }
+    for (int bits = 0; bits < (1 << 9); ++bits)
+        for (int texture = 0; texture < 3; ++texture)
+            for (int black = 0; black < 3; ++black)
+                for (bool colour : {true, false}) {
+                    State s = sweepScene(illumination);
+                    s.varsUnif.utiliseBlinn = bits & 1;
+                    s.varsUnif.utiliseDirect = bits & 2;
+                    s.varsUnif.afficheNormales = bits & 4;
+                    if (bits & 8) s.LightSource.spotCutoff = 180;
+                    if (bits & 16) s.LightSource.quadraticAttenuation = 0.01f;
+                    if (bits & 32) s.FrontMaterial.specular = {0, 0, 0, 1};
+                    s.LightModel.localViewer = bits & 64;
+                    s.LightModel.twoSide = bits & 128;
+                    if (bits & 256) s.FrontMaterial.emission = {0.05f, 0.1f, 0.0f, 1};
+                    s.varsUnif.texnumero = texture;
+                    s.varsUnif.afficheTexelNoir = black;
+                    s.varsUnif.utiliseCouleur = colour;
+                    if (seen.insert(effectsOf(s)).second) states.push_back(s);
                 }
     return states;
 }
 
 TEST(Effects, CanonicalSetsAreFewerThanStates) {
-    // 3 x 2 x 2 x (no texture + a texture x 2 colour uses x 3 black modes) + 3 with normals
-    // shown (which texture it is changes the image, not the code).
-    EXPECT_EQ(everyEffectSet().size(), 3u * 2 * 2 * 7 + 3);
+    // Lit: spot (none, OpenGL, Direct3D) x specular (none, or Phong/Blinn x local viewer) x
+    // attenuation x two-sided x scene colour x (no texture + a texture x 3 black modes);
+    // normals shown: two-sided or not (back faces show -N), nothing else.
+    const size_t lit = 3 * 5 * 2 * 2 * 2 * 4, normals = 2;
+    for (int illumination = 0; illumination < 3; ++illumination)
+        EXPECT_EQ(everyEffectSet(illumination).size(), lit + normals);
 }
 
 TEST(Effects, UnusedSwitchesDoNotMakeVariants) {
     State a, b;
     b.varsUnif.afficheTexelNoir = BlackTexelTransparent;  // no texture: irrelevant
-    b.varsUnif.utiliseCouleur = false;
+    b.varsUnif.utiliseCouleur = false;                    // folded into the products
+    EXPECT_EQ(effectsOf(a), effectsOf(b));
+    b.FrontMaterial.specular = {0, 0, 0, 1};              // no highlight: neither its model...
+    a.FrontMaterial.specular = b.FrontMaterial.specular;
+    b.varsUnif.utiliseBlinn = true;
+    b.LightModel.localViewer = true;                      // ...nor the viewer's position
+    EXPECT_EQ(effectsOf(a), effectsOf(b));
+    a.LightSource.spotCutoff = b.LightSource.spotCutoff = 180;  // a point light: no spot style
+    b.varsUnif.utiliseDirect = true;
     EXPECT_EQ(effectsOf(a), effectsOf(b));
     a.varsUnif.afficheNormales = b.varsUnif.afficheNormales = true;
-    b.varsUnif.utiliseBlinn = true;  // normals shown: no lighting
-    b.varsUnif.texnumero = TextureDice;
+    b.varsUnif.texnumero = TextureDice;  // normals shown: no lighting, no texture
+    b.LightSource.linearAttenuation = 1;
     EXPECT_EQ(effectsOf(a), effectsOf(b));
+}
+
+TEST(Effects, SceneConstantsSelectTheirSwitches) {
+    const State base;
+    EXPECT_TRUE(effectsOf(base).spot);
+    EXPECT_FALSE(effectsOf(base).distanceAttenuation);
+    EXPECT_TRUE(effectsOf(base).specular);
+    EXPECT_FALSE(effectsOf(base).sceneColour);  // the course's scene: black emission and ambient
+    State s = base;
+    s.LightModel.ambient = {0.2f, 0.2f, 0.2f, 1};
+    EXPECT_TRUE(effectsOf(s).sceneColour);
+    s = base;
+    s.LightSource.linearAttenuation = 0.1f;
+    EXPECT_TRUE(effectsOf(s).distanceAttenuation);
+    s = base;
+    s.LightSource.specular = {0, 0, 0, 1};  // a zero product either way
+    EXPECT_FALSE(effectsOf(s).specular);
 }
 
 class SpecializedVsUber : public GpuTest {};
 
 // Exact equality: llvmpipe folds the constants without reordering the remaining float
-// operations (if a driver did reorder, 1/255 would be the bound to allow).
-TEST_F(SpecializedVsUber, EveryReachableEffectSetDrawsTheSameImage) {
+// operations (if a driver did reorder, 1/255 would be the bound to allow). One test per
+// illumination model, so that ctest runs them side by side.
+class EveryEffectSet : public GpuTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(EveryEffectSet, DrawsTheSameImageSpecializedAndUber) {
     int different = 0;
-    for (const State& s : everyEffectSet()) {
+    const std::vector<State> states = everyEffectSet(GetParam());
+    for (const State& s : states) {
         const FrameRGBA8 a = renderFrame(gpu8(), s), b = renderFrame(gpu8Uber(), s);
         int worst = 0;
         for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
@@ -70,8 +125,14 @@ TEST_F(SpecializedVsUber, EveryReachableEffectSetDrawsTheSameImage) {
             ADD_FAILURE() << describe(effectsOf(s)) << ": differs by up to " << worst << "/255";
         }
     }
+    std::printf("%zu effect sets compared\n", states.size());
     EXPECT_EQ(different, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Illumination, EveryEffectSet, ::testing::Values(Lambert, Gouraud, Phong),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                             return std::string(p.param == Lambert ? "Lambert" : p.param == Gouraud ? "Gouraud" : "Phong");
+                         });
 
 TEST_F(SpecializedVsUber, UberNeverSpecializes) {
     Headless& h = gpu8Uber();
@@ -89,19 +150,20 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     s.width = 64;
     s.height = 48;
     renderFrame(h, s);                             // Phong, no texture
-    s = applyInput(applyInput(s, "i").state, "i").state;  // Lambert, then Gouraud
+    s = withKeys(s, "i i");  // Lambert, then Gouraud
     renderFrame(h, s);
-    s = applyInput(applyInput(s, "i").state, "x").state;  // back to Phong: already built
+    s = withKeys(s, "i x");  // back to Phong: already built
     renderFrame(h, s);
-    s = applyInput(applyInput(applyInput(s, "t").state, "o").state, "o").state;  // transparent dice
+    s = withKeys(s, "t o o");  // transparent dice
     renderFrame(h, s);
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
+    // Constants: illumination, Blinn, Direct3D, normals, texture, black texels, spot,
+    // attenuation, specular, local viewer, two-sided, scene colour, guards.
     const std::vector<std::string> expected = {
-        "specialized[2,0,0,0,0,1,0]",                         // Phong
-        "specialized[1,0,0,0,0,1,0]",                         // Gouraud (after i i)
-        "specialized[2,0,0,0,1,1,2]+blend/back-faces",        // transparent texels: two passes
-        "specialized[2,0,0,0,1,1,2]+blend/front-faces",
+        "specialized[2,0,0,0,0,0,1,0,1,0,0,0,-1]",        // Phong
+        "specialized[1,0,0,0,0,0,1,0,1,0,0,0,-1]",        // Gouraud (after i i)
+        "specialized[2,0,0,0,1,2,1,0,1,0,0,0,-1]+blend",  // transparent texels: one pipeline, two passes
     };
     EXPECT_EQ(built, expected);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
@@ -129,7 +191,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
     EXPECT_EQ(first.rgba, second.rgba) << "über and specialized draw the same image";
-    EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,1,0]"), built.end());
+    EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,0,1,0,1,0,0,0,-1]"), built.end());
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
@@ -187,6 +249,43 @@ TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
     // The teardown waits for that worker before the modules and the cache go.
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Culling the back faces of a closed mesh seen from outside changes no surface pixel: every
+// model but the teapot, lit three ways, turned, in both projections. Only silhouette pixels may
+// differ, where a pixel centre lies exactly on the edge between a front and a back triangle and
+// the top-left rule gave it to the back one (the oracle's edge mask holds them).
+TEST_F(SpecializedVsUber, CullingHiddenBackFacesChangesNoSurfacePixel) {
+    Headless all;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.cullHiddenBackFaces = false;
+    createHeadless(all, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    size_t silhouette = 0;
+    int compared = 0;
+    for (int model = 0; model < ModelCount; ++model)
+        for (int illumination : {Lambert, Gouraud, Phong})
+            for (bool perspective : {false, true}) {
+                State s = comparisonState(model, 200, 150);
+                s.theta = 35;
+                s.phi = 25;
+                s.perspective = perspective;
+                s.varsUnif.typeIllumination = illumination;
+                const FrameRGBA8 culled = renderFrame(gpu8(), s), drawn = renderFrame(all, s);
+                const OracleImage oracle = renderOracle(s, makeModelMesh(model, 0));
+                size_t inside = 0;
+                for (size_t i = 0; i < culled.rgba.size() / 4; ++i)
+                    if (std::memcmp(&culled.rgba[i * 4], &drawn.rgba[i * 4], 4) != 0)
+                        ++(oracle.edge[i] ? silhouette : inside);
+                EXPECT_EQ(inside, 0u) << modelName(model) << " " << describe(effectsOf(s))
+                                      << (perspective ? " perspective" : " orthographic");
+                ++compared;
+            }
+    destroyHeadless(all);
+    std::printf("%d frames compared, %zu silhouette pixels differ\n", compared, silhouette);
+    EXPECT_EQ(compared, ModelCount * 6);
+    EXPECT_EQ(all.ctx.log->errors.load() + all.ctx.log->warnings.load(), 0);
 }
 
 TEST_F(SpecializedVsUber, PipelineCacheHeaderIsChecked) {

@@ -1,0 +1,20 @@
+// What the renderer may assume about a mesh without looking at it again: a bounding sphere,
+// and whether it is closed (every back face hidden behind a front face from outside).
+#pragma once
+#include <glm/glm.hpp>
+#include "scene/mesh.h"
+
+namespace tp3 {
+
+struct MeshBounds {
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;  // every vertex within radius of centre
+    // Watertight and consistently wound: every edge, by exact vertex positions, is used once in
+    // each direction. From any eye outside such a surface, the nearest point along every ray is
+    // on a front face.
+    bool closed = false;
+};
+
+MeshBounds boundsOf(const Mesh& mesh);
+
+}  // namespace tp3
