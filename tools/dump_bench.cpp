@@ -44,10 +44,8 @@ struct Timing {
 
 // A fresh device each time, so the first frame pays for its pipeline like a new run does
 // (Mesa's on-disk shader cache may still hold the compiled shaders: see --help).
-Timing time(const tp3::ContextOptions& o, tp3::Shading shading, const tp3::State& s, int frames) {
+Timing time(const tp3::ContextOptions& o, const tp3::RendererOptions& ro, const tp3::State& s, int frames) {
     tp3::Headless h;
-    tp3::RendererOptions ro;
-    ro.shading = shading;
     tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
     tp3::renderFrame(h, withKeys("x"));  // device, target and overlays warmed on another frame
     Timing t;
@@ -85,6 +83,32 @@ std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading 
     return {median(before), *std::max_element(after.begin(), after.end())};
 }
 
+// What numerical safety costs: the specialized frame as drawn, with the guards of
+// shaders/lighting.glsl compiled out (a variant for this table only), and with the hidden back
+// faces drawn.
+void safetyTable(const tp3::ContextOptions& o, int frames) {
+    struct Row {
+        const char* name;
+        const char* keys;
+    };
+    const Row rows[] = {{"cube, Phong", ""},      {"sphere, Phong", "m m"},    {"sphere, Gouraud", "m m i i"},
+                        {"torus, Phong", "m"},    {"teapot, Phong", "m m m"},  {"sphere, Lambert", "m m i"}};
+    std::printf("\nWhat the numerical guards and the back-face culling cost (specialized, steady frame):\n\n");
+    std::printf("| scene | as drawn | guards compiled out | guards cost | back faces drawn |\n");
+    std::printf("|---|---:|---:|---:|---:|\n");
+    for (const Row& row : rows) {
+        const tp3::State s = withKeys(row.keys);
+        tp3::RendererOptions unguarded, unculled;
+        unguarded.guards = false;
+        unculled.cullHiddenBackFaces = false;
+        const double drawn = time(o, {}, s, frames).steady, bare = time(o, unguarded, s, frames).steady;
+        const double all = time(o, unculled, s, frames).steady;
+        std::printf("| %s | %.2f ms | %.2f ms | %+.0f%% | %.2f ms |\n", row.name, drawn, bare,
+                    100.0 * (drawn / bare - 1.0), all);
+        std::fflush(stdout);
+    }
+}
+
 }  // namespace
 
 int runShadingBench(const tp3::ContextOptions& o, int frames) {
@@ -97,8 +121,8 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
     std::printf("|---|---:|---:|---:|---:|\n");
     for (const Scene& scene : kScenes) {
         const tp3::State s = withKeys(scene.keys);
-        const Timing u = time(o, tp3::Shading::Uber, s, frames);
-        const Timing p = time(o, tp3::Shading::Specialized, s, frames);
+        const Timing u = time(o, {tp3::Shading::Uber}, s, frames);
+        const Timing p = time(o, {tp3::Shading::Specialized}, s, frames);
         std::printf("| %s | %.1f ms | %.1f ms | %.2f ms | %.2f ms |\n", scene.name, u.first, p.first,
                     u.steady, p.steady);
         std::fflush(stdout);
@@ -117,6 +141,7 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
         auto [median, worst] = modeChange(o, m.shading, m.warm);
         std::printf("| %s | %.2f ms | %.1f ms |\n", m.name, median, worst);
     }
+    safetyTable(o, frames);
     return 0;
 }
 

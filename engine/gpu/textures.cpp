@@ -55,14 +55,16 @@ Image createTexture(Context& ctx, const std::vector<ImageRGBA8>& mips) {
     return img;
 }
 
-VkSampler createTextureSampler(Context& ctx, bool anisotropic) {
+VkSampler createTextureSampler(Context& ctx, TextureFilter filter) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_LINEAR;
-    info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    info.maxLod = VK_LOD_CLAMP_NONE;
-    if (anisotropic && ctx.features.samplerAnisotropy) {
+    const bool nearest = filter == TextureFilter::Nearest;
+    info.magFilter = info.minFilter = nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+    info.mipmapMode = nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    // The white texel is the whole texture: no wrapping to compute.
+    info.addressModeU = info.addressModeV = info.addressModeW =
+        nearest ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.maxLod = nearest ? 0.0f : VK_LOD_CLAMP_NONE;
+    if (filter == TextureFilter::Anisotropic && ctx.features.samplerAnisotropy) {
         info.anisotropyEnable = VK_TRUE;
         info.maxAnisotropy = std::min(16.0f, ctx.properties.limits.maxSamplerAnisotropy);
     }

@@ -11,8 +11,12 @@ namespace tp3 {
 // mips[0] is the base level, each next one half the size; the image ends in
 // SHADER_READ_ONLY_OPTIMAL, device-local, RGBA8 UNORM (the course's textures are not sRGB).
 Image createTexture(Context& ctx, const std::vector<ImageRGBA8>& mips);
-// REPEAT wrapping, trilinear filtering, and anisotropy where the device offers it and it is
-// asked for.
-VkSampler createTextureSampler(Context& ctx, bool anisotropic);
+enum class TextureFilter {
+    Nearest,      // one texel, no mip: for the 1x1 white texture (the über shader fetches it)
+    Trilinear,
+    Anisotropic,  // trilinear, and anisotropic where the device offers it
+};
+// REPEAT wrapping and the filter.
+VkSampler createTextureSampler(Context& ctx, TextureFilter filter);
 
 }  // namespace tp3

@@ -83,14 +83,14 @@ void createSlots(Renderer& r, uint32_t count) {
         FrameSlot slot;
         slot.uniforms = createBuffer(ctx, offset, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
         slot.set = allocateSceneSet(ctx, r.pool, r.setLayout);
-        SceneBindings b{slot.uniforms.buffer, {}, {}, r.whiteTexture.view, r.sampler};
+        SceneBindings b{slot.uniforms.buffer, {}, {}, r.whiteTexture.view, r.whiteSampler};
         for (int k = 0; k < 4; ++k) {
             b.offsets[k] = r.blockOffsets[k];
             b.sizes[k] = r.blockSizes[k];
         }
         writeSceneSet(ctx, slot.set, b);
         slot.boundView = r.whiteTexture.view;
-        slot.boundSampler = r.sampler;
+        slot.boundSampler = r.whiteSampler;
         r.slots.push_back(slot);
     }
 }
@@ -303,8 +303,9 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
             buildUberPipelines(r, r.modelPipelines, false);
         r.whiteTexture = createWhiteTexture(ctx);
-        r.sampler = createTextureSampler(ctx, false);
-        r.anisotropicSampler = createTextureSampler(ctx, true);
+        r.whiteSampler = createTextureSampler(ctx, TextureFilter::Nearest);
+        r.sampler = createTextureSampler(ctx, TextureFilter::Trilinear);
+        r.anisotropicSampler = createTextureSampler(ctx, TextureFilter::Anisotropic);
         createSlots(r, framesInFlight);
         r.axes = uploadMesh(ctx, makeAxes(1.0f), nullptr);
         r.markerSphere = uploadMesh(ctx, makeMarkerSphere(0.5f, {1.0f, 1.0f, 0.6f}), nullptr);
@@ -329,7 +330,7 @@ void destroyRenderer(Renderer& r) {
     destroyMesh(ctx, r.markerSphere);
     destroyMesh(ctx, r.markerLine);
     for (auto& slot : r.slots) destroyBuffer(ctx, slot.uniforms);
-    for (VkSampler sampler : {r.sampler, r.anisotropicSampler})
+    for (VkSampler sampler : {r.whiteSampler, r.sampler, r.anisotropicSampler})
         if (sampler) vkDestroySampler(dev, sampler, nullptr);
     destroyImage(ctx, r.whiteTexture);
     for (auto& [n, texture] : r.textures) destroyImage(ctx, texture);
@@ -348,10 +349,12 @@ FramePlan prepareFrame(Renderer& r, const State& s) {
     // First what can fail on bad input (a texture file), so that nothing changes then.
     const Image& texture = textureFor(r, s.varsUnif.texnumero);
     plan.textureView = texture.view;
-    // No texture: the white texel, fetched by the über shader only; anisotropy would cost
-    // llvmpipe up to 16 fetches a fragment for the same white.
-    plan.sampler = s.anisotropicFiltering && s.varsUnif.texnumero != TextureNone ? r.anisotropicSampler
-                                                                                 : r.sampler;
+    // No texture: the white texel, fetched by the über shader only, and nearest is all it
+    // needs (llvmpipe compiles the fetch for the sampler: trilinear or anisotropic would cost
+    // every fragment 8 or more fetches of the same white).
+    plan.sampler = s.varsUnif.texnumero == TextureNone ? r.whiteSampler
+                   : s.anisotropicFiltering            ? r.anisotropicSampler
+                                                       : r.sampler;
     const GpuMesh& mesh = modelMesh(r, s);
     plan.mesh = &mesh;
     plan.matrices = computeMatrices(s);
@@ -359,7 +362,8 @@ FramePlan prepareFrame(Renderer& r, const State& s) {
     const ViewOfBounds seen = viewOf(mesh.bounds, modelView, s.nearPlane);
     plan.uniforms = packUniforms(s, plan.matrices, seen.eyeExtent);
     // Transparent texels: the inside first (back faces), then the outside blended over it;
-    // exact for convex models. Opaque: one pass; the back faces only where one may show.
+    // exact for convex models. Opaque: the front faces first, then the back faces where one
+    // may show (llvmpipe's early depth test then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
     const bool lambert = effects.illumination == Lambert;
     const bool transparent = s.varsUnif.texnumero != TextureNone &&
@@ -370,12 +374,14 @@ FramePlan prepareFrame(Renderer& r, const State& s) {
         plan.passes = {pipeline, pipeline};
         plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT};
         plan.passCount = 2;
-    } else {
-        plan.passes[0] = pipeline;
-        // Wireframe shows the back faces' edges; a closed mesh seen from outside hides them.
-        const bool cull = r.options.cullHiddenBackFaces && !s.wireframe && seen.backFacesHidden;
-        plan.culls[0] = cull ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+    } else if (s.wireframe || !r.options.cullHiddenBackFaces) {
+        plan.passes[0] = pipeline;  // every edge of a wireframe shows, whatever its side
+        plan.culls[0] = VK_CULL_MODE_NONE;
         plan.passCount = 1;
+    } else {
+        plan.passes = {pipeline, pipeline};
+        plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT};
+        plan.passCount = seen.backFacesHidden ? 1 : 2;  // a closed mesh seen from outside hides them
     }
     return plan;
 }

@@ -43,8 +43,9 @@ struct RendererOptions {
     // false: specialized variants with the numerical guards compiled out (the benchmark that
     // prices them; never for display).
     bool guards = true;
-    // Back faces that cannot show (a closed mesh seen from outside) are culled; false draws
-    // them anyway, for the test that this changes no pixel and for the benchmark.
+    // Opaque models draw their front faces, then their back faces only if one can show (not
+    // for a closed mesh seen from outside); false draws all in one pass, in the mesh's order,
+    // for the test that this changes no surface pixel and for the benchmark.
     bool cullHiddenBackFaces = true;
 };
 
@@ -69,6 +70,7 @@ struct Renderer {
     VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
     Image whiteTexture;  // binding 4 while no texture is chosen
     std::map<int, Image> textures;  // by texnumero, loaded on first use
+    VkSampler whiteSampler = VK_NULL_HANDLE;        // nearest, for whiteTexture
     VkSampler sampler = VK_NULL_HANDLE;             // trilinear
     VkSampler anisotropicSampler = VK_NULL_HANDLE;  // trilinear and anisotropic
     std::map<std::tuple<int, int, int>, GpuMesh> meshes;  // (model, tessellation, texnumero)

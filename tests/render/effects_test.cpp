@@ -251,11 +251,12 @@ TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// Culling the back faces of a closed mesh seen from outside changes no surface pixel: every
-// model but the teapot, lit three ways, turned, in both projections. Only silhouette pixels may
+// Drawing the front faces first and the back faces only where one can show changes no surface
+// pixel: every model (the teapot is open: its back faces get their own pass), lit three ways,
+// turned, in both projections, and cut open by the near plane. Only silhouette pixels may
 // differ, where a pixel centre lies exactly on the edge between a front and a back triangle and
 // the top-left rule gave it to the back one (the oracle's edge mask holds them).
-TEST_F(SpecializedVsUber, CullingHiddenBackFacesChangesNoSurfacePixel) {
+TEST_F(SpecializedVsUber, BackFacesLastChangesNoSurfacePixel) {
     Headless all;
     ContextOptions o = contextOptionsFromEnvironment({});
     o.validate = true;
@@ -266,11 +267,13 @@ TEST_F(SpecializedVsUber, CullingHiddenBackFacesChangesNoSurfacePixel) {
     int compared = 0;
     for (int model = 0; model < ModelCount; ++model)
         for (int illumination : {Lambert, Gouraud, Phong})
-            for (bool perspective : {false, true}) {
+            for (int view = 0; view < 3; ++view) {
+                const bool perspective = view > 0;
                 State s = comparisonState(model, 200, 150);
                 s.theta = 35;
                 s.phi = 25;
                 s.perspective = perspective;
+                if (view == 2) s.nearPlane = 29.0f;  // through the model: its inside shows
                 s.varsUnif.typeIllumination = illumination;
                 const FrameRGBA8 culled = renderFrame(gpu8(), s), drawn = renderFrame(all, s);
                 const OracleImage oracle = renderOracle(s, makeModelMesh(model, 0));
@@ -279,12 +282,12 @@ TEST_F(SpecializedVsUber, CullingHiddenBackFacesChangesNoSurfacePixel) {
                     if (std::memcmp(&culled.rgba[i * 4], &drawn.rgba[i * 4], 4) != 0)
                         ++(oracle.edge[i] ? silhouette : inside);
                 EXPECT_EQ(inside, 0u) << modelName(model) << " " << describe(effectsOf(s))
-                                      << (perspective ? " perspective" : " orthographic");
+                                      << (view == 0 ? " orthographic" : view == 1 ? " perspective" : " cut by the near plane");
                 ++compared;
             }
     destroyHeadless(all);
     std::printf("%d frames compared, %zu silhouette pixels differ\n", compared, silhouette);
-    EXPECT_EQ(compared, ModelCount * 6);
+    EXPECT_EQ(compared, ModelCount * 9);
     EXPECT_EQ(all.ctx.log->errors.load() + all.ctx.log->warnings.load(), 0);
 }
 
