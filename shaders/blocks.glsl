@@ -59,6 +59,9 @@ layout(std140, set = 0, binding = 3) uniform varsUnifBlock {
     bool utiliseCouleur;
     int afficheTexelNoir;  // 0 black, 1 half-coloured, 2 transparent
     vec2 decalageTexture;  // the sliding texture's offset at this frame (key k, report Q2)
+    // ours: Lambert's face normal from the screen derivatives of the position, not a geometry
+    // stage (State.lambertByDerivatives, or a device without geometry shaders)
+    bool lambertByDerivatives;
 } varsUnif;
 
 layout(set = 0, binding = 4) uniform sampler2D laTexture;
@@ -85,8 +88,9 @@ layout(constant_id = 8) const int SC_SPECULAR = -1;      // 0 a zero specular pr
 layout(constant_id = 9) const int SC_LOCAL_VIEWER = -1;  // 1 local viewer
 layout(constant_id = 10) const int SC_TWO_SIDE = -1;     // 1 two-sided lighting
 layout(constant_id = 11) const int SC_SCENE_COLOUR = -1; // 0 no emission nor scene ambient
+layout(constant_id = 12) const int SC_LAMBERT_DERIVATIVES = -1;  // 1 face normal from dFdx/dFdy
 // Not an effect: 0 compiles the numerical guards out, for the benchmark that prices them.
-layout(constant_id = 12) const int SC_GUARDS = -1;
+layout(constant_id = 13) const int SC_GUARDS = -1;
 
 int illuminationModel() { return SC_ILLUMINATION >= 0 ? SC_ILLUMINATION : varsUnif.typeIllumination; }
 bool blinnSpecular() { return SC_BLINN >= 0 ? SC_BLINN == 1 : varsUnif.utiliseBlinn; }
@@ -99,6 +103,9 @@ bool attenuationVaries() {
     return SC_ATTENUATION >= 0 ? SC_ATTENUATION == 1 : LightSource[0].attenuationVaries;
 }
 bool localViewer() { return SC_LOCAL_VIEWER >= 0 ? SC_LOCAL_VIEWER == 1 : LightModel.localViewer; }
+bool lambertByDerivatives() {
+    return SC_LAMBERT_DERIVATIVES >= 0 ? SC_LAMBERT_DERIVATIVES == 1 : varsUnif.lambertByDerivatives;
+}
 bool twoSided() { return SC_TWO_SIDE >= 0 ? SC_TWO_SIDE == 1 : LightModel.twoSide; }
 // The über shader adds these terms whatever they hold: a zero product adds exactly nothing.
 bool specularTerm() { return SC_SPECULAR != 0; }

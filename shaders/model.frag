@@ -14,6 +14,9 @@ void main() {
     // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
     // side of the surface; one-sided, it is lit like the front.
     bool back = twoSided() && !gl_FrontFacing;
+    // Lambert without a geometry stage (E3, the report's question 1): the face's plane from the
+    // screen derivatives of the position, taken here, in uniform control flow.
+    vec3 dPdx = dFdx(eyePosition), dPdy = dFdy(eyePosition);
     vec4 colour;
     if (illuminationModel() == 1) {
         // interpolation overshoots [0,1] by ~1e-4
@@ -21,6 +24,13 @@ void main() {
     } else {
         // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
         vec3 N = unitOr(eyeNormal, vec3(0.0, 0.0, 1.0));
+        if (illuminationModel() == 0 && lambertByDerivatives()) {
+            // Window y grows downward, so dPdx x dPdy points away from the eye: a front face's
+            // outward normal is its opposite, a back face's the product itself. A zero-area
+            // triangle has none: the vertex normal stays, as in model.geom.
+            vec3 face = normalizeScaled(cross(dPdx, dPdy), vec3(0.0));
+            if (face != vec3(0.0)) N = gl_FrontFacing ? -face : face;
+        }
         colour = surfaceColour(eyePosition, back ? -N : N);
     }
     // No texture fetch when there is no texture (nor when showing normals).

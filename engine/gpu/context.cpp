@@ -130,7 +130,6 @@ std::string unsuitability(VkPhysicalDevice pd, uint32_t* family) {
     vkGetPhysicalDeviceFeatures2(pd, &f);
     if (!f13.dynamicRendering) return "no dynamicRendering";
     if (!f13.synchronization2) return "no synchronization2";
-    if (!f.features.geometryShader) return "no geometryShader (Lambert needs it)";
     uint32_t n = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
     std::vector<VkQueueFamilyProperties> q(n);
@@ -195,7 +194,8 @@ void createDevice(Context& ctx, const ContextOptions& o) {
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(ctx.physical, &supported);
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    features.features.geometryShader = VK_TRUE;
+    // Without it, Lambert takes its face normal from derivatives (render/renderer.cpp).
+    features.features.geometryShader = supported.geometryShader && !o.withoutGeometryShader;
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
     features.features.wideLines = supported.wideLines;
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
@@ -243,6 +243,8 @@ ContextOptions contextOptionsFromEnvironment(ContextOptions o) {
     if (const char* v = std::getenv("TP3_SYNC_VALIDATION"); v && *v && std::strcmp(v, "0") != 0)
         o.syncValidation = true;
     if (const char* d = std::getenv("TP3_DEVICE"); d && *d && o.device.empty()) o.device = d;
+    if (const char* v = std::getenv("TP3_NO_GEOMETRY_SHADER"); v && *v && std::strcmp(v, "0") != 0)
+        o.withoutGeometryShader = true;
     return o;
 }
 

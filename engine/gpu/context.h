@@ -14,6 +14,9 @@ struct ContextOptions {
     std::string device;              // index or part of the name; empty: first suitable
     std::vector<const char*> instanceExtensions;  // e.g. what GLFW needs for a surface
     bool swapchain = false;          // enable VK_KHR_swapchain on the device
+    // Leave geometryShader off, as on a device without it (MoltenVK, many mobile GPUs): for
+    // the tests of that path on lavapipe. Also TP3_NO_GEOMETRY_SHADER=1.
+    bool withoutGeometryShader = false;
 };
 
 // Counts what the validation layer said; tests and --validate fail on any of it.

@@ -25,6 +25,7 @@ Effects effectsOf(const State& s) {
     Effects e;
     e.normalsAsColour = v.afficheNormales;
     e.illumination = v.typeIllumination;
+    e.lambertDerivatives = e.illumination == Lambert && s.lambertByDerivatives;
     e.twoSide = s.LightModel.twoSide;  // a back face shows -N, lit or as a colour
     if (e.normalsAsColour) {  // showing normals lights nothing and fetches no texel
         e.spot = e.specular = false;
@@ -47,13 +48,14 @@ SpecializationValues specializationOf(const Effects& e, bool guards) {
     return {e.illumination, e.blinn,    e.direct3D,   e.normalsAsColour,
             e.textured,     e.blackTexel, e.spot,     e.distanceAttenuation,
             e.specular,     e.localViewer, e.twoSide, e.sceneColour,
-            guards ? -1 : 0};
+            e.lambertDerivatives, guards ? -1 : 0};
 }
 
 std::string describe(const Effects& e) {
     static const char* illumination[] = {"Lambert", "Gouraud", "Phong"};
     static const char* black[] = {"black", "half", "transparent"};
     std::string d = illumination[e.illumination];
+    if (e.lambertDerivatives) d += "(derivatives)";
     if (e.normalsAsColour) return d + "+normals";
     if (e.specular) d += e.blinn ? "+Blinn" : "+PhongSpec";
     else d += "+noSpecular";

@@ -32,6 +32,7 @@ struct Effects {
     bool localViewer = false;
     bool twoSide = false;
     bool sceneColour = false;       // emission or scene ambient x material ambient
+    bool lambertDerivatives = false;  // Lambert's face normal from derivatives, not a geometry stage
     auto operator<=>(const Effects&) const = default;
 };
 
@@ -40,11 +41,12 @@ struct Effects {
 // no spot: no spot style; no specular: neither its model nor the viewer's position). Whether the
 // material colour is used (key c) is not an effect: the CPU folds it into the light products.
 Effects effectsOf(const State& s);
-// The values of constant_id 0..12 (see shaders/blocks.glsl); -1 everywhere for the über path.
-// guards false: the numerical guards compiled out (constant 12), for the benchmark only.
-using SpecializationValues = std::array<int32_t, 13>;
+// The values of constant_id 0..13 (see shaders/blocks.glsl); -1 everywhere for the über path.
+// guards false: the numerical guards compiled out (constant 13), for the benchmark only.
+using SpecializationValues = std::array<int32_t, 14>;
 SpecializationValues specializationOf(const Effects& e, bool guards = true);
-constexpr SpecializationValues kUberSpecialization{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+constexpr SpecializationValues kUberSpecialization{-1, -1, -1, -1, -1, -1, -1,
+                                                  -1, -1, -1, -1, -1, -1, -1};
 // e.g. "Phong+Blinn+D3D+dice/half" for logs and tests.
 std::string describe(const Effects& e);
 

@@ -90,7 +90,8 @@ UniformBlocks packUniforms(const State& s, const FrameMatrices& m, float eyeExte
                     glm::vec4(p.scene, 0.0f)};
     const auto& V = s.varsUnif;
     u.varsUnif = {V.typeIllumination, V.utiliseBlinn, V.utiliseDirect, V.afficheNormales,
-                  V.texnumero, V.utiliseCouleur, V.afficheTexelNoir, 0, textureOffset(s), {}};
+                  V.texnumero, V.utiliseCouleur, V.afficheTexelNoir, 0, textureOffset(s),
+                  s.lambertByDerivatives, 0};
     return u;
 }
 

@@ -47,7 +47,8 @@ struct VarsUnifStd140 {
     int32_t afficheTexelNoir;
     uint32_t pad0;                // std140 aligns the vec2 to 8 bytes
     glm::vec2 decalageTexture;    // the sliding texture's offset (key k)
-    uint32_t pad1[2];
+    uint32_t lambertByDerivatives;
+    uint32_t pad1;
 };
 static_assert(sizeof(LightSourceStd140) == 160);
 static_assert(sizeof(MaterialStd140) == 128);

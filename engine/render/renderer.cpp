@@ -1,4 +1,5 @@
 #include "render/renderer.h"
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <glm/gtc/matrix_transform.hpp>
@@ -225,7 +226,8 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
     m.sources = {r.layout, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, r.colourFormat,
                  kDepthFormat, bool(ctx.features.fillModeNonSolid), r.pipelineCache.cache};
     m.sources.vertex = createShaderModule(ctx, spirv.at(0));
-    m.sources.geometry = createShaderModule(ctx, spirv.at(1));
+    // A geometry stage's module needs the feature; without it Lambert uses derivatives.
+    if (ctx.features.geometryShader) m.sources.geometry = createShaderModule(ctx, spirv.at(1));
     m.sources.fragment = createShaderModule(ctx, spirv.at(2));
 }
 
@@ -233,6 +235,7 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
 // a reload checks links, so a broken geometry or blended variant is found at once.
 void buildUberPipelines(Renderer& r, ModelPipelines& m, bool blended) {
     for (bool lambert : {false, true}) {
+        if (lambert && !r.ctx->features.geometryShader) continue;
         pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert});
         if (blended) pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, true});
     }
@@ -288,6 +291,11 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
     r.colourFormat = colourFormat;
     r.options = options;
     try {
+        if (!ctx.features.geometryShader) {
+            std::printf("%s has no geometry shader: Lambert's face normal comes from derivatives\n",
+                        ctx.properties.deviceName);
+            std::fflush(stdout);
+        }
         r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
         r.setLayout = createSceneSetLayout(ctx);
         r.layout = createScenePipelineLayout(ctx, r.setLayout);
@@ -344,7 +352,9 @@ void destroyRenderer(Renderer& r) {
 
 void prepareTexture(Renderer& r, int texnumero) { (void)textureFor(r, texnumero); }
 
-FramePlan prepareFrame(Renderer& r, const State& s) {
+FramePlan prepareFrame(Renderer& r, const State& asked) {
+    State s = asked;
+    if (!r.ctx->features.geometryShader) s.lambertByDerivatives = true;  // no other way here
     FramePlan plan;
     // First what can fail on bad input (a texture file), so that nothing changes then.
     const Image& texture = textureFor(r, s.varsUnif.texnumero);
@@ -365,7 +375,7 @@ FramePlan prepareFrame(Renderer& r, const State& s) {
     // exact for convex models. Opaque: the front faces first, then the back faces where one
     // may show (llvmpipe's early depth test then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
-    const bool lambert = effects.illumination == Lambert;
+    const bool lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
     const bool transparent = s.varsUnif.texnumero != TextureNone &&
                              s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
     const PipelineKey pass{kUberSpecialization, lambert, s.wireframe, transparent};

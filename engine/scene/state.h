@@ -55,6 +55,10 @@ struct State {
     VarsUnif varsUnif;
 
     int model = Cube;
+    // Lambert's face normal: from a geometry shader (false, as the statement asks) or from the
+    // screen derivatives of the position in the fragment shader (devices without geometry
+    // shaders; the report's question 1).
+    bool lambertByDerivatives = false;
     int tessellation = 0;  // 0: each model's own default; otherwise segments per direction
 
     // model rotation (degrees): theta wraps to [0,360), phi is clamped to [-90,90]

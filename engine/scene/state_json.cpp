@@ -96,6 +96,7 @@ const Field kFields[] = {
 
     {"scene", "model", TP3_AT(model), modelRange,
      "an integer in 0..6 (cube, torus, sphere, teapot, second cube, cylinder, cone)"},
+    {"scene", "lambertByDerivatives", TP3_AT(lambertByDerivatives), anyNumber, kBool},
     {"scene", "tessellation", TP3_AT(tessellation), tessellationRange,
      "an integer in 0..256 (0: the model's default)"},
     {"scene", "theta", TP3_AT(theta), thetaRange, "a number in [0,360)"},

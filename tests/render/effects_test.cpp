@@ -35,11 +35,12 @@ State sweepScene(int illumination) {
 
 // Every effect set a State can reach with one illumination model: the keys' switches (r, s, n,
 // t, c, o) and the scene constants that make a term trivial (a point light, distance
-// attenuation, no specular, a local viewer, two-sided lighting, a scene colour), one State each.
+// attenuation, no specular, a local viewer, two-sided lighting, a scene colour) and, for
+// Lambert, where its face normal comes from; one State each.
 std::vector<State> everyEffectSet(int illumination) {
     std::set<Effects> seen;
     std::vector<State> states;
-    for (int bits = 0; bits < (1 << 9); ++bits)
+    for (int bits = 0; bits < (1 << 10); ++bits)
         for (int texture = 0; texture < 3; ++texture)
             for (int black = 0; black < 3; ++black)
                 for (bool colour : {true, false}) {
@@ -53,6 +54,7 @@ std::vector<State> everyEffectSet(int illumination) {
                     s.LightModel.localViewer = bits & 64;
                     s.LightModel.twoSide = bits & 128;
                     if (bits & 256) s.FrontMaterial.emission = {0.05f, 0.1f, 0.0f, 1};
+                    s.lambertByDerivatives = bits & 512;
                     s.varsUnif.texnumero = texture;
                     s.varsUnif.afficheTexelNoir = black;
                     s.varsUnif.utiliseCouleur = colour;
@@ -64,10 +66,12 @@ std::vector<State> everyEffectSet(int illumination) {
 TEST(Effects, CanonicalSetsAreFewerThanStates) {
     // Lit: spot (none, OpenGL, Direct3D) x specular (none, or Phong/Blinn x local viewer) x
     // attenuation x two-sided x scene colour x (no texture + a texture x 3 black modes);
-    // normals shown: two-sided or not (back faces show -N), nothing else.
+    // normals shown: two-sided or not (back faces show -N), nothing else. Lambert: each twice,
+    // its face normal by a geometry stage or by derivatives. 1928 in all.
     const size_t lit = 3 * 5 * 2 * 2 * 2 * 4, normals = 2;
-    for (int illumination = 0; illumination < 3; ++illumination)
-        EXPECT_EQ(everyEffectSet(illumination).size(), lit + normals);
+    EXPECT_EQ(everyEffectSet(Lambert).size(), 2 * (lit + normals));
+    EXPECT_EQ(everyEffectSet(Gouraud).size(), lit + normals);
+    EXPECT_EQ(everyEffectSet(Phong).size(), lit + normals);
 }
 
 TEST(Effects, UnusedSwitchesDoNotMakeVariants) {
@@ -159,11 +163,12 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
     // Constants: illumination, Blinn, Direct3D, normals, texture, black texels, spot,
-    // attenuation, specular, local viewer, two-sided, scene colour, guards.
+    // attenuation, specular, local viewer, two-sided, scene colour, Lambert by derivatives,
+    // guards.
     const std::vector<std::string> expected = {
-        "specialized[2,0,0,0,0,0,1,0,1,0,0,0,-1]",        // Phong
-        "specialized[1,0,0,0,0,0,1,0,1,0,0,0,-1]",        // Gouraud (after i i)
-        "specialized[2,0,0,0,1,2,1,0,1,0,0,0,-1]+blend",  // transparent texels: one pipeline, two passes
+        "specialized[2,0,0,0,0,0,1,0,1,0,0,0,0,-1]",        // Phong
+        "specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]",        // Gouraud (after i i)
+        "specialized[2,0,0,0,1,2,1,0,1,0,0,0,0,-1]+blend",  // transparent texels: one pipeline, two passes
     };
     EXPECT_EQ(built, expected);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
@@ -191,7 +196,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
     EXPECT_EQ(first.rgba, second.rgba) << "über and specialized draw the same image";
-    EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,0,1,0,1,0,0,0,-1]"), built.end());
+    EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]"), built.end());
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 

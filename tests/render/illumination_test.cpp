@@ -81,6 +81,35 @@ INSTANTIATE_TEST_SUITE_P(AllModels, OracleMatch,
                                             ::testing::Bool()),
                          paramName);
 
+// E3 both ways (issue 16 part B): Lambert's face normal from a geometry stage or from the
+// derivatives of the position, on every model, in both projections, against the oracle's face
+// normal; from inside the sphere too, where the faces seen are back faces.
+using LambertParams = std::tuple<bool, int, bool>;  // by derivatives, model, perspective
+class LambertWays : public GpuTest, public ::testing::WithParamInterface<LambertParams> {};
+
+TEST_P(LambertWays, MatchTheOracle) {
+    auto [derivatives, model, perspective] = GetParam();
+    State s = litScene(model, Lambert, false, false, perspective);
+    s.lambertByDerivatives = derivatives;
+    const Comparison c = gpuAgainstOracle(s, s);
+    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_GT(c.compared, 10000u);
+}
+
+std::string lambertName(const ::testing::TestParamInfo<LambertParams>& info) {
+    auto [derivatives, model, perspective] = info.param;
+    std::string name = std::string(derivatives ? "derivatives_" : "geometry_") + modelName(model) +
+                       (perspective ? "_persp" : "_ortho");
+    for (char& ch : name)
+        if (ch == ' ') ch = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryModel, LambertWays,
+                         ::testing::Combine(::testing::Bool(), ::testing::Range(0, int(ModelCount)),
+                                            ::testing::Bool()),
+                         lambertName);
+
 // The camera at 0.5 from the centre of the unit sphere, the light near the centre, no cone.
 void insideTheSphere(State& s) {
     s.perspective = true;
@@ -88,6 +117,25 @@ void insideTheSphere(State& s) {
     s.LightSource.position = {0.2f, 0.3f, 0.1f, 1};
     s.LightSource.spotCutoff = 180;
 }
+
+// Inside the sphere every face seen is a back face: both ways give it its outward normal.
+class LambertInside : public GpuTest, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(LambertInside, BackFacesMatchTheOracle) {
+    State s = litScene(Sphere, Lambert, false, false, true);
+    insideTheSphere(s);
+    s.lambertByDerivatives = GetParam();
+    for (bool twoSide : {false, true}) {
+        s.LightModel.twoSide = twoSide;
+        const Comparison c = gpuAgainstOracle(s, s);
+        EXPECT_TRUE(matchesOracle(c)) << (twoSide ? "two-sided: " : "one-sided: ") << c.summary();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothWays, LambertInside, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                             return std::string(info.param ? "derivatives" : "geometry");
+                         });
 
 // The inputs the default scene leaves at zero or off: each one changes the image, and the GPU
 // still matches the oracle with it, under every illumination model.
