@@ -31,6 +31,9 @@ struct Field {
     AnyRef ref;
     bool (*ok)(double);    // tested on each number (each component of a vector)
     const char* expected;  // the accepted values in words (for one number), for the errors
+    // Added after the first state files were written: absent, it keeps its default (older
+    // files still load). Written always.
+    bool optional = false;
 };
 
 // A captureless lambda turned into a plain accessor pointer (the unary + converts it).
@@ -96,7 +99,7 @@ const Field kFields[] = {
 
     {"scene", "model", TP3_AT(model), modelRange,
      "an integer in 0..6 (cube, torus, sphere, teapot, second cube, cylinder, cone)"},
-    {"scene", "lambertByDerivatives", TP3_AT(lambertByDerivatives), anyNumber, kBool},
+    {"scene", "lambertByDerivatives", TP3_AT(lambertByDerivatives), anyNumber, kBool, true},
     {"scene", "tessellation", TP3_AT(tessellation), tessellationRange,
      "an integer in 0..256 (0: the model's default)"},
     {"scene", "theta", TP3_AT(theta), thetaRange, "a number in [0,360)"},
@@ -320,6 +323,7 @@ void readGroup(const json& root, const std::string& group, State& s) {
     for (const Field& f : kFields) {
         if (group != f.group) continue;
         const std::string path = join(group, f.name);
+        if (f.optional && !g.contains(f.name)) continue;
         const json& v = requireMember(g, group, f.name, f.expected);
         std::visit([&](auto ref) { readInto(ref, s, v, path, f); }, f.ref);
         std::visit([&](auto ref) { checkValue(ref(s), path, f); }, f.ref);

@@ -231,6 +231,20 @@ TEST(StateJsonErrors, MissingFieldNamesItsPath) {
     EXPECT_NE(errorOf(without("view", "")).find("view: missing"), std::string::npos);
 }
 
+// A field added after the first state files (scene.lambertByDerivatives): a file written
+// before it still loads, with the default; written, it is there.
+TEST(StateJson, FieldsAddedLaterMayBeAbsent) {
+    State s = modifiedState();
+    s.lambertByDerivatives = true;
+    json j = stateToJson(s);
+    EXPECT_TRUE(j["scene"]["lambertByDerivatives"].get<bool>());
+    j["scene"].erase("lambertByDerivatives");
+    const State read = stateFromJson(j);
+    EXPECT_FALSE(read.lambertByDerivatives);
+    s.lambertByDerivatives = false;
+    expectSameState(read, s);
+}
+
 TEST(StateJsonErrors, UnknownFieldNamesItsPath) {
     EXPECT_EQ(errorOf(withValue("/LightSource/spotCutof", 15)),
               "LightSource.spotCutof: unknown field");
