@@ -1,39 +1,16 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-#include "lighting.glsl"
-
-layout(location = 0) in vec3 eyePosition;
-layout(location = 1) in vec3 eyeNormal;
-layout(location = 2) in vec2 texCoord;
-layout(location = 3) in vec4 gouraudColour;
-layout(location = 4) in vec4 gouraudBack;
+#include "surface.glsl"
 
 layout(location = 0) out vec4 outColour;
 
+// Transparent texels (E12) are drawn in layers (engine/render/transparency.h): this pass
+// draws what the layer keeps and leaves the rest out, colour and depth alike.
+layout(constant_id = 14) const int SC_LAYER = 0;  // 0 everything, 1 the opaque fragments only
+
 void main() {
-    // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
-    // side of the surface; one-sided, it is lit like the front.
-    bool back = twoSided() && !gl_FrontFacing;
-    // Lambert without a geometry stage (E3, the report's question 1): the face's plane from the
-    // screen derivatives of the position, taken here, in uniform control flow.
-    vec3 dPdx = dFdx(eyePosition), dPdy = dFdy(eyePosition);
-    vec4 colour;
-    if (illuminationModel() == 1) {
-        // interpolation overshoots [0,1] by ~1e-4
-        colour = clamp(back ? gouraudBack : gouraudColour, 0.0, 1.0);
-    } else {
-        // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
-        vec3 N = unitOr(eyeNormal, vec3(0.0, 0.0, 1.0));
-        if (illuminationModel() == 0 && lambertByDerivatives()) {
-            // Window y grows downward, so dPdx x dPdy points away from the eye: a front face's
-            // outward normal is its opposite, a back face's the product itself. A zero-area
-            // triangle has none: the vertex normal stays, as in model.geom.
-            vec3 face = normalizeScaled(cross(dPdx, dPdy), vec3(0.0));
-            if (face != vec3(0.0)) N = gl_FrontFacing ? -face : face;
-        }
-        colour = surfaceColour(eyePosition, back ? -N : N);
-    }
-    // No texture fetch when there is no texture (nor when showing normals).
-    if (textured() && !normalsAsColour()) colour = textureColour(colour, texture(laTexture, texCoord));
-    outColour = colour;
+    outColour = surfaceFragment();
+    // Partly or fully transparent: not in the opaque layer (a fully transparent fragment is in
+    // no layer: it writes nothing, so what lies behind it shows whatever the triangle order).
+    if (SC_LAYER == 1 && !(outColour.a >= 1.0)) discard;
 }

@@ -199,6 +199,8 @@ void createDevice(Context& ctx, const ContextOptions& o) {
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
     features.features.wideLines = supported.wideLines;
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
+    // The transparent layers' lists (render/layers.h); without it, two blended passes.
+    features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
     ctx.features = features.features;
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     f13.dynamicRendering = VK_TRUE;

@@ -4,13 +4,15 @@
 
 namespace tp3 {
 
-VkPipelineLayout createScenePipelineLayout(Context& ctx, VkDescriptorSetLayout setLayout) {
+VkPipelineLayout createScenePipelineLayout(Context& ctx, VkDescriptorSetLayout sceneSet,
+                                           VkDescriptorSetLayout layersSet) {
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
                                  VK_SHADER_STAGE_FRAGMENT_BIT,
                              0, kPushConstantSize};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    info.setLayoutCount = 1;
-    info.pSetLayouts = &setLayout;
+    const VkDescriptorSetLayout sets[2] = {sceneSet, layersSet};
+    info.setLayoutCount = 2;
+    info.pSetLayouts = sets;
     info.pushConstantRangeCount = 1;
     info.pPushConstantRanges = &push;
     VkPipelineLayout layout;
@@ -31,6 +33,7 @@ VertexInput vertexInput(VertexLayout layout) {
                 {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
                  {2, 0, VK_FORMAT_R32G32_SFLOAT, 24}}};
+    if (layout == VertexLayout::None) return {{0, 0, VK_VERTEX_INPUT_RATE_VERTEX}, {}};
     return {{0, 24, VK_VERTEX_INPUT_RATE_VERTEX},
             {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}}};
 }
@@ -61,7 +64,7 @@ VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const P
 
     VertexInput vi = vertexInput(d.vertexLayout);
     VkPipelineVertexInputStateCreateInfo vertex{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertex.vertexBindingDescriptionCount = 1;
+    vertex.vertexBindingDescriptionCount = d.vertexLayout == VertexLayout::None ? 0 : 1;
     vertex.pVertexBindingDescriptions = &vi.binding;
     vertex.vertexAttributeDescriptionCount = uint32_t(vi.attributes.size());
     vertex.pVertexAttributeDescriptions = vi.attributes.data();
@@ -83,16 +86,18 @@ VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const P
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
 
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = VK_TRUE;
+    depth.depthTestEnable = d.depthTest ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = d.depthWrite ? VK_TRUE : VK_FALSE;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
     VkPipelineColorBlendAttachmentState attachment{};
-    attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    if (d.blend) {
+    if (d.colourWrite)
+        attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (d.blend != Blend::None) {
         attachment.blendEnable = VK_TRUE;
-        attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        attachment.srcColorBlendFactor =
+            d.blend == Blend::Straight ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
         attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
         attachment.colorBlendOp = VK_BLEND_OP_ADD;
         attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;

@@ -7,7 +7,13 @@
 
 namespace tp3 {
 
-enum class VertexLayout { Lit, Coloured };  // Lit: pos, normal, uv; Coloured: pos, colour
+// Lit: pos, normal, uv; Coloured: pos, colour; None: no vertex buffer (a full-screen pass).
+enum class VertexLayout { Lit, Coloured, None };
+enum class Blend {
+    None,
+    Straight,       // colour x alpha over the target
+    Premultiplied,  // colour already multiplied by its alpha, over the target
+};
 
 struct PipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
@@ -18,7 +24,9 @@ struct PipelineDesc {
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
     bool dynamicCull = false;  // set by vkCmdSetCullMode at each draw (cullMode ignored)
-    bool blend = false;       // straight alpha blending
+    Blend blend = Blend::None;
+    bool colourWrite = true;
+    bool depthTest = true;    // LESS
     bool depthWrite = true;
     VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
@@ -30,7 +38,9 @@ struct PipelineDesc {
 // Push constants: view*model and projection, 128 bytes.
 constexpr uint32_t kPushConstantSize = 128;
 
-VkPipelineLayout createScenePipelineLayout(Context& ctx, VkDescriptorSetLayout setLayout);
+// Set 0: the scene (gpu/descriptors.h); set 1: the transparent layers (render/layers.h).
+VkPipelineLayout createScenePipelineLayout(Context& ctx, VkDescriptorSetLayout sceneSet,
+                                           VkDescriptorSetLayout layersSet);
 VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const PipelineDesc& d);
 
 }  // namespace tp3

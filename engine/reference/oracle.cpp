@@ -150,20 +150,34 @@ glm::dvec2 texCoordAt(const RasterTriangle& t, const glm::dvec2& p) {
 
 // The texel at the centre of pixel (px, py), with the level of detail from the derivatives of
 // the coordinates over one pixel (central differences of the triangle's own interpolation).
-glm::dvec4 sampleTexture(const RasterTriangle& t, const std::vector<ImageRGBA8>& mips, int px, int py) {
+// A sampler's deviation from exact sampling (positions in texels of level 0, LOD in levels).
+struct SamplerShift {
+    glm::dvec2 texels{0.0};
+    double lod = 0.0;
+    // The scale factor from the largest component of the derivatives rather than their length,
+    // as the specification allows and llvmpipe does (up to half a level of detail less).
+    bool componentRho = false;
+    // The filtered texel rounded to the format's precision (llvmpipe filters 8-bit texels in
+    // 8-bit arithmetic): up to this much off, every channel alike.
+    double texelOffset = 0.0;
+};
+
+glm::dvec4 sampleTexture(const RasterTriangle& t, const std::vector<ImageRGBA8>& mips, int px, int py,
+                         const SamplerShift& shift) {
     const glm::dvec2 c(px + 0.5, py + 0.5);
     const glm::dvec2 size(mips[0].width, mips[0].height);
     const glm::dvec2 dx = (texCoordAt(t, c + glm::dvec2(0.5, 0)) - texCoordAt(t, c - glm::dvec2(0.5, 0))) * size;
     const glm::dvec2 dy = (texCoordAt(t, c + glm::dvec2(0, 0.5)) - texCoordAt(t, c - glm::dvec2(0, 0.5))) * size;
-    const double rho = std::max(glm::length(dx), glm::length(dy));
-    const double lambda = rho > 0.0 ? std::log2(rho) : -1.0;
-    return sampleTrilinear(mips, texCoordAt(t, c), lambda);
+    const double rho = shift.componentRho ? std::max({std::abs(dx.x), std::abs(dx.y), std::abs(dy.x), std::abs(dy.y)})
+                                          : std::max(glm::length(dx), glm::length(dy));
+    const double lambda = (rho > 0.0 ? std::log2(rho) : -1.0) + shift.lod;
+    return sampleTrilinear(mips, texCoordAt(t, c) + shift.texels / size, lambda);
 }
 
 // The fragment stage for one pixel of triangle t with screen barycentrics lambda.
 Surface shadeFragment(const State& s, const DoubleFrame& f, const Assembly& a,
                       const RasterTriangle& t, const glm::dvec3& lambda,
-                      const std::vector<ImageRGBA8>* texture, int px, int py) {
+                      const std::vector<ImageRGBA8>* texture, int px, int py, const SamplerShift& shift = {}) {
     // Perspective-correct weights: screen barycentrics divided by clip w, renormalised.
     glm::dvec3 w(lambda[0] / t.v[0].clip.w, lambda[1] / t.v[1].clip.w, lambda[2] / t.v[2].clip.w);
     w /= w[0] + w[1] + w[2];
@@ -196,7 +210,8 @@ Surface shadeFragment(const State& s, const DoubleFrame& f, const Assembly& a,
     out.color = glm::clamp(out.color, 0.0, 1.0);
     if (s.varsUnif.texnumero != TextureNone && !s.varsUnif.afficheNormales) {
         if (!texture) throw std::invalid_argument("renderOracle: the state is textured but no texture was given");
-        out.color = applyTexture(s, out.color, sampleTexture(t, *texture, px, py));
+        const glm::dvec4 texel = sampleTexture(t, *texture, px, py, shift) + glm::dvec4(glm::dvec3(shift.texelOffset), 0.0);
+        out.color = applyTexture(s, out.color, glm::clamp(texel, 0.0, 1.0));
     }
     return out;
 }
@@ -292,7 +307,145 @@ std::vector<glm::vec3> positionsOf(const Mesh& mesh) {
     return p;
 }
 
+// ---- the composited oracle (transparent texels in depth order) ----
+
+struct LayerFragment {
+    double z = 1.0;
+    int triangle = -1;  // into Assembly::triangles
+    bool nearEdge = false;
+};
+
+// Every fragment of every triangle, per pixel, nearest first.
+std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int width, int height) {
+    constexpr double kNearEdge = 1.0 / 128.0;
+    std::vector<std::vector<LayerFragment>> out(size_t(width) * height);
+    for (size_t i = 0; i < a.triangles.size(); ++i) {
+        const RasterTriangle& t = a.triangles[i];
+        if (t.fixedArea == 0.0) continue;
+        std::array<int64_t, 3> e{};
+        for (int py = t.y0; py <= t.y1; ++py)
+            for (int px = t.x0; px <= t.x1; ++px) {
+                if (!covers(t, px, py, e)) continue;
+                const glm::dvec3 l = barycentrics(t, px, py, e);
+                const double z = std::clamp(l[0] * t.window[0].z + l[1] * t.window[1].z + l[2] * t.window[2].z, 0.0, 1.0);
+                out[size_t(py) * width + px].push_back({z, int(i), edgeDistance(t, e) < kNearEdge});
+            }
+    }
+    for (auto& list : out)
+        std::sort(list.begin(), list.end(), [](const LayerFragment& x, const LayerFragment& y) { return x.z < y.z; });
+    return out;
+}
+
+// Whether the surfaces differ between neighbours p and q within the first `shown` depth ranks
+// (those in front of, and including, the first opaque fragment of either).
+bool layersBreak(const Assembly& a, const Topology& topology, const std::vector<double>& slopes,
+                 const std::vector<LayerFragment>& p, const std::vector<LayerFragment>& q, size_t shown) {
+    for (size_t k = 0; k < shown; ++k) {
+        if (k >= p.size() || k >= q.size()) return k < p.size() || k < q.size();
+        const int sp = a.triangles[size_t(p[k].triangle)].source, sq = a.triangles[size_t(q[k].triangle)].source;
+        if (sp == sq) continue;
+        if (!topology.connected(sp, sq)) return true;
+        const double bound = 4.0 * (slopes[size_t(p[k].triangle)] + slopes[size_t(q[k].triangle)]) + 1e-9;
+        if (std::abs(p[k].z - q[k].z) > bound) return true;
+    }
+    return false;
+}
+
+bool layerTie(const Topology& topology, const Assembly& a, const std::vector<LayerFragment>& list) {
+    constexpr double kTieDepth = 1e-6;
+    for (size_t k = 0; k + 1 < list.size(); ++k)
+        if (list[k + 1].z - list[k].z <= kTieDepth &&
+            !topology.connected(a.triangles[size_t(list[k].triangle)].source, a.triangles[size_t(list[k + 1].triangle)].source))
+            return true;
+    return false;
+}
+
 }  // namespace
+
+OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const OracleOptions& options) {
+    OracleImage img = emptyImage(s);
+    if (s.width <= 0 || s.height <= 0) return img;
+    const DoubleFrame f = makeFrame(s);
+    const Assembly a = assemble(s, transformVertices(s, f, mesh), mesh, options.cull);
+    const Topology topology(positionsOf(mesh), mesh.indices);
+    const std::vector<std::vector<LayerFragment>> fragments = allFragments(a, s.width, s.height);
+    std::vector<double> slopes(a.triangles.size());
+    for (size_t i = 0; i < a.triangles.size(); ++i) slopes[i] = depthSlope(a.triangles[i]);
+    img.depth.assign(fragments.size(), 1.0);
+    img.fragments.assign(fragments.size(), 0);
+    std::vector<size_t> shown(fragments.size(), 0);  // ranks up to the first opaque fragment
+    // The exact sampler first, then the ones the device's precision allows.
+    std::vector<SamplerShift> shifts{{}};
+    if (options.subTexelBits > 0 && options.mipmapBits > 0) {
+        const double d = std::ldexp(1.0, -options.subTexelBits), l = std::ldexp(1.0, -options.mipmapBits);
+        // The corners of the box of deviations: positions, and the level of detail from the
+        // exact scale factor up or the component one down.
+        for (double du : {-d, d})
+            for (double dv : {-d, d})
+                for (bool component : {false, true})
+                    for (double texel : {-1.0 / 255, 1.0 / 255})
+                        shifts.push_back({{du, dv}, component ? -l : l, component, texel});
+        img.low.assign(fragments.size(), glm::dvec4(1.0));
+        img.high.assign(fragments.size(), glm::dvec4(0.0));
+    }
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const size_t p = size_t(y) * s.width + x;
+            const std::vector<LayerFragment>& list = fragments[p];
+            img.fragments[p] = uint16_t(std::min<size_t>(list.size(), UINT16_MAX));
+            const glm::dvec4 bg = img.color[p];
+            bool edge = layerTie(topology, a, list);
+            for (size_t j = 0; j < shifts.size(); ++j) {
+                glm::dvec3 colour(0.0);
+                double alpha = 0.0;
+                size_t ranks = 0;
+                for (const LayerFragment& frag : list) {
+                    if (alpha >= 1.0) break;  // hidden
+                    ++ranks;
+                    edge = edge || frag.nearEdge;
+                    const RasterTriangle& t = a.triangles[size_t(frag.triangle)];
+                    std::array<int64_t, 3> e{};
+                    covers(t, x, y, e);
+                    const Surface surface =
+                        shadeFragment(s, f, a, t, barycentrics(t, x, y, e), options.texture, x, y, shifts[j]);
+                    const double fa = std::clamp(surface.color.a, 0.0, 1.0);
+                    if (!(fa > 0.0)) continue;  // fully transparent: nothing at all
+                    if (j == 0 && img.triangle[p] < 0) {  // the nearest fragment that shows
+                        img.triangle[p] = t.source;
+                        img.position[p] = surface.position;
+                        img.normal[p] = surface.normal;
+                        img.depth[p] = frag.z;
+                    }
+                    colour += (1.0 - alpha) * fa * glm::dvec3(surface.color);
+                    alpha += (1.0 - alpha) * fa;
+                }
+                const glm::dvec4 c(colour + (1.0 - alpha) * glm::dvec3(bg), alpha + (1.0 - alpha) * bg.a);
+                shown[p] = std::max(shown[p], ranks);
+                if (j == 0) img.color[p] = c;
+                if (!img.low.empty()) {
+                    img.low[p] = glm::min(img.low[p], c);
+                    img.high[p] = glm::max(img.high[p], c);
+                }
+            }
+            img.covered[p] = !list.empty();
+            img.edge[p] = edge;
+        }
+    // Silhouettes and occlusion boundaries of the layers that show, once every pixel's are known.
+    std::vector<uint8_t> edges = img.edge;
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const size_t p = size_t(y) * s.width + x;
+            for (int dy = -1; dy <= 1 && !edges[p]; ++dy)
+                for (int dx = -1; dx <= 1 && !edges[p]; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= s.width || ny >= s.height) continue;
+                    const size_t q = size_t(ny) * s.width + nx;
+                    edges[p] = layersBreak(a, topology, slopes, fragments[p], fragments[q], std::max(shown[p], shown[q]));
+                }
+        }
+    img.edge = std::move(edges);
+    return img;
+}
 
 OracleImage renderOracle(const State& s, const Mesh& mesh, const OracleOptions& options) {
     OracleImage img = emptyImage(s);

@@ -16,6 +16,9 @@ struct OracleImage {
     std::vector<glm::dvec4> color;  // row 0 is the top row, RGBA in [0,1]
     std::vector<uint8_t> covered;   // 1 where a triangle of the mesh is the front-most surface
     std::vector<uint8_t> edge;      // 1 where coverage or the front-most surface changes within one pixel
+    // With OracleOptions' sampler precision (else empty): per pixel, the least and the most
+    // each channel may be.
+    std::vector<glm::dvec4> low, high;
 
     // Diagnostics, same layout (index y * width + x). Meaningful only where covered is 1.
     std::vector<int32_t> triangle;     // front-most mesh triangle (index into indices / 3), -1 if none
@@ -35,6 +38,14 @@ struct OracleOptions {
     // the texture coordinates (no anisotropy: lavapipe's anisotropic filter is not modelled).
     const std::vector<ImageRGBA8>* texture = nullptr;
     OracleCull cull = OracleCull::None;
+    // renderOracleComposited: also the range of colours a sampler of this precision may give
+    // (VkPhysicalDeviceLimits subTexelPrecisionBits and mipmapPrecisionBits; lavapipe: 8 and
+    // 4): sample positions moved by up to 1/2^subTexelBits texel, levels of detail by up to
+    // 1/2^mipmapBits, and the scale factor taken from the derivatives' largest component
+    // instead of their length (the specification's allowed approximation, llvmpipe's), and
+    // the filtered texel 1/255 off (8-bit filtering). 0: not computed. The blackness ramp of transparent texels turns those
+    // 1/255 into tens of 255ths, so a comparison there needs the range.
+    int subTexelBits = 0, mipmapBits = 0;
 };
 
 // Renders the State's model (background + mesh only: no axes, no light marker). Colours are
@@ -49,6 +60,15 @@ struct OracleOptions {
 //  4. another triangle not connected to the front-most one covers the sample at a depth within
 //     1e-6 of it (a depth-test tie the GPU may resolve the other way).
 OracleImage renderOracle(const State& s, const Mesh& mesh, const OracleOptions& options = {});
+
+// Transparent texels as the renderer composites them (render/layers.h): every fragment of a
+// pixel, shaded, sorted by depth, and composited nearest first over the background until one of
+// alpha 1 hides the rest (a fragment of alpha 0 shows nothing). The colours are the result.
+// Edge mask: a pixel is an edge if any holds: rule 3 or 4 above for any of its fragments; a
+// neighbour has another number of fragments (the silhouette of some layer); or at some depth
+// rank the neighbour's fragment is of a triangle not connected to this one's, or connected but
+// whose depth jumps as in rule 2.
+OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const OracleOptions& options = {});
 
 // The lit colour of one surface point, in eye space (exposed for unit tests); clamped to [0,1].
 // pos: eye-space position; n: eye-space unit normal. Ignores afficheNormales.

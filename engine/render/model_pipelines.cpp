@@ -14,7 +14,9 @@ std::string describe(const PipelineKey& k) {
     d += "]";
     if (k.lambert) d += "+geometry";
     if (k.wireframe) d += "+wireframe";
-    if (k.blend) d += "+blend";
+    if (k.layer == ModelLayer::Opaque) d += "+opaque layer";
+    if (k.layer == ModelLayer::Partial) d += "+partial layer";
+    if (k.layer == ModelLayer::Blended) d += "+blend";
     return d;
 }
 
@@ -24,15 +26,20 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     PipelineDesc d;
     d.vertex = s.vertex;
     d.geometry = key.lambert ? s.geometry : VK_NULL_HANDLE;
-    d.fragment = s.fragment;
+    d.fragment = key.layer == ModelLayer::Partial ? s.partialFragment : s.fragment;
     d.polygonMode = key.wireframe && s.fillModeNonSolid ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
     d.dynamicCull = true;
-    d.blend = key.blend;
+    d.blend = key.layer == ModelLayer::Blended ? Blend::Straight : Blend::None;
+    // The partial layer tests against the opaque layer's depth and writes only its lists.
+    d.colourWrite = d.depthWrite = key.layer != ModelLayer::Partial;
     d.colourFormat = s.colourFormat;
     d.depthFormat = s.depthFormat;
     d.cache = s.cache;
-    if (key.constants != kUberSpecialization)
+    // Constant 14 (model.frag's SC_LAYER) is the pass, not a switch: über pipelines set it too.
+    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque) {
         d.specialization.assign(key.constants.begin(), key.constants.end());
+        d.specialization.push_back(key.layer == ModelLayer::Opaque ? 1 : 0);
+    }
     return createGraphicsPipeline(ctx, s.layout, d);
 }
 
@@ -101,10 +108,10 @@ void finishBuilding(Context&, ModelPipelines& m) { collect(m, true); }
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     collect(m, true);  // no worker may still use the modules or the cache below
     for (auto& [key, p] : m.ready) vkDestroyPipeline(ctx.device, p, nullptr);
-    for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment})
+    for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment, m.sources.partialFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();
-    m.sources.vertex = m.sources.geometry = m.sources.fragment = VK_NULL_HANDLE;
+    m.sources.vertex = m.sources.geometry = m.sources.fragment = m.sources.partialFragment = VK_NULL_HANDLE;
 }
 
 }  // namespace tp3

@@ -18,11 +18,19 @@ namespace tp3 {
 
 struct Warmup;  // render/warmup.h
 
+// Which fragments a pass of the model draws (transparent black texels, render/layers.h).
+enum class ModelLayer {
+    All,          // everything, opaque
+    Opaque,       // the fragments of alpha 1; the others write neither colour nor depth
+    Partial,      // 0 < alpha < 1: appended to their pixel's list, nothing written
+    Blended,      // where the lists are not supported: everything, alpha-blended
+};
+
 struct PipelineKey {
     SpecializationValues constants = kUberSpecialization;
     bool lambert = false;  // the geometry-shader stage
     bool wireframe = false;
-    bool blend = false;  // transparent black texels (the cull mode is set per draw)
+    ModelLayer layer = ModelLayer::All;  // (the cull mode is set per draw)
     auto operator<=>(const PipelineKey&) const = default;
 };
 std::string describe(const PipelineKey& k);
@@ -30,7 +38,8 @@ std::string describe(const PipelineKey& k);
 // What the pipelines are made from; shared by the main thread and the workers (read-only).
 struct PipelineSources {
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkShaderModule vertex = VK_NULL_HANDLE, geometry = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
+    VkShaderModule vertex = VK_NULL_HANDLE, geometry = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE,
+                   partialFragment = VK_NULL_HANDLE;  // model_partial.frag
     VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
     bool fillModeNonSolid = false;
     VkPipelineCache cache = VK_NULL_HANDLE;

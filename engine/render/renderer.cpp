@@ -111,6 +111,9 @@ const GpuMesh& modelMesh(Renderer& r, const State& s) {
     auto it = r.meshes.find(key);
     if (it != r.meshes.end()) return it->second;
     Mesh mesh = makeModelMesh(s.model, s.tessellation, tex);
+    if (r.options.reverseTriangles)
+        for (size_t i = 0, j = mesh.indices.size() - 3; i < j; i += 3, j -= 3)
+            std::swap_ranges(mesh.indices.begin() + i, mesh.indices.begin() + i + 3, mesh.indices.begin() + j);
     GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
     m.bounds = boundsOf(mesh);
     return m;
@@ -223,29 +226,42 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
     m.guards = like.guards;
     m.warm = like.warm;
     m.beforeBuild = like.beforeBuild;
-    m.sources = {r.layout, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, r.colourFormat,
-                 kDepthFormat, bool(ctx.features.fillModeNonSolid), r.pipelineCache.cache};
+    m.sources.layout = r.layout;
+    m.sources.colourFormat = r.colourFormat;
+    m.sources.depthFormat = kDepthFormat;
+    m.sources.fillModeNonSolid = ctx.features.fillModeNonSolid;
+    m.sources.cache = r.pipelineCache.cache;
     m.sources.vertex = createShaderModule(ctx, spirv.at(0));
     // A geometry stage's module needs the feature; without it Lambert uses derivatives.
     if (ctx.features.geometryShader) m.sources.geometry = createShaderModule(ctx, spirv.at(1));
     m.sources.fragment = createShaderModule(ctx, spirv.at(2));
+    m.sources.partialFragment = createShaderModule(ctx, spirv.at(5));
+}
+
+// The passes of the transparent-texel mode: the two layers, or two blended passes where the
+// device cannot keep lists (or not for a frame that large).
+std::vector<ModelLayer> transparentLayers(const Renderer& r) {
+    if (r.layers.supported) return {ModelLayer::Opaque, ModelLayer::Partial, ModelLayer::Blended};
+    return {ModelLayer::Blended};
 }
 
 // Every über stage layout: the fallbacks hybrid draws with while a variant is built, and what
-// a reload checks links, so a broken geometry or blended variant is found at once.
-void buildUberPipelines(Renderer& r, ModelPipelines& m, bool blended) {
+// a reload checks links, so a broken geometry or layer variant is found at once.
+void buildUberPipelines(Renderer& r, ModelPipelines& m, bool layers) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
         pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert});
-        if (blended) pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, true});
+        if (!layers) continue;
+        for (ModelLayer layer : transparentLayers(r)) pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, layer});
     }
 }
 
 }  // namespace
 
 const std::vector<std::string>& shaderStageNames() {
-    static const std::vector<std::string> names{"model.vert", "model.geom", "model.frag",
-                                                "line.vert", "line.frag"};
+    static const std::vector<std::string> names{"model.vert",         "model.geom",      "model.frag",
+                                                "line.vert",          "line.frag",       "model_partial.frag",
+                                                "fullscreen.vert",    "layers_resolve.frag"};
     return names;
 }
 
@@ -255,9 +271,11 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
     Context& ctx = *r.ctx;
     finishBuilding(ctx, r.modelPipelines);  // no worker still builds from the old modules
     OverlayPipelines overlays;
+    LayersResolve resolve;
     ModelPipelines fresh;
     try {
         overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
+        resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
         initModelPipelines(r, spirv, r.modelPipelines, fresh);
         // What was in use (now, not in the background), plus every über stage layout.
         for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
@@ -265,12 +283,15 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
     } catch (...) {
         destroyModelPipelines(ctx, fresh);
         destroyOverlays(ctx, overlays);
+        destroyLayersResolve(ctx, resolve);
         throw;
     }
     destroyModelPipelines(ctx, r.modelPipelines);
     destroyOverlays(ctx, r.overlays);
+    destroyLayersResolve(ctx, r.layersResolve);
     r.modelPipelines = std::move(fresh);
     r.overlays = overlays;
+    r.layersResolve = resolve;
     if (r.modelPipelines.warm) warmShaders(*r.modelPipelines.warm, spirv);
 }
 
@@ -298,12 +319,18 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         }
         r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
         r.setLayout = createSceneSetLayout(ctx);
-        r.layout = createScenePipelineLayout(ctx, r.setLayout);
+        createLayers(ctx, r.layers, framesInFlight);
+        if (!r.layers.supported)
+            std::printf("%s cannot store from fragment shaders: transparent texels are drawn by two "
+                        "blended passes, exact on convex models only\n",
+                        ctx.properties.deviceName);
+        r.layout = createScenePipelineLayout(ctx, r.setLayout, r.layers.setLayout);
         r.pool = createScenePool(ctx, framesInFlight);
         std::vector<std::vector<uint32_t>> spirv;
         for (const std::string& name : shaderStageNames())
             spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
         r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
+        r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
         ModelPipelines like;
         like.shading = options.shading;
         like.guards = options.guards;
@@ -344,6 +371,8 @@ void destroyRenderer(Renderer& r) {
     for (auto& [n, texture] : r.textures) destroyImage(ctx, texture);
     closePipelineCache(ctx, r.pipelineCache);
     destroyOverlays(ctx, r.overlays);
+    destroyLayersResolve(ctx, r.layersResolve);
+    destroyLayers(ctx, r.layers);
     if (r.pool) vkDestroyDescriptorPool(dev, r.pool, nullptr);
     if (r.layout) vkDestroyPipelineLayout(dev, r.layout, nullptr);
     if (r.setLayout) vkDestroyDescriptorSetLayout(dev, r.setLayout, nullptr);
@@ -371,26 +400,41 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     const glm::mat4 modelView = plan.matrices.view * plan.matrices.model;
     const ViewOfBounds seen = viewOf(mesh.bounds, modelView, s.nearPlane);
     plan.uniforms = packUniforms(s, plan.matrices, seen.eyeExtent);
-    // Transparent texels: the inside first (back faces), then the outside blended over it;
-    // exact for convex models. Opaque: the front faces first, then the back faces where one
-    // may show (llvmpipe's early depth test then rejects most of their fragments unshaded).
+    // Transparent texels: the opaque layer, then the partly transparent one into per-pixel
+    // lists, composited in depth order (render/layers.h); without lists, the inside first (back
+    // faces), then the outside blended over it, exact for convex models only. Opaque: the
+    // front faces first, then the back faces where one may show (llvmpipe's early depth test
+    // then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
     const bool lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
     const bool transparent = s.varsUnif.texnumero != TextureNone &&
                              s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
-    const PipelineKey pass{kUberSpecialization, lambert, s.wireframe, transparent};
-    const VkPipeline pipeline = pipelineFor(*r.ctx, r.modelPipelines, effects, pass, &s);
-    if (transparent) {
-        plan.passes = {pipeline, pipeline};
-        plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT};
+    auto pipeline = [&](ModelLayer layer) {
+        return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe, layer}, &s);
+    };
+    if (transparent && layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height))) {
+        prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height));
+        // The opaque layer's front faces before its back faces: where the two meet at a fold
+        // of the surface their float depths can be equal, and then the front face wins
+        // whatever the triangle order.
+        const VkPipeline opaque = pipeline(ModelLayer::Opaque);
+        plan.passes = {opaque, opaque, pipeline(ModelLayer::Partial)};
+        plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
+        plan.passCount = 3;
+        plan.layered = true;
+    } else if (transparent) {
+        const VkPipeline blended = pipeline(ModelLayer::Blended);
+        plan.passes = {blended, blended, VK_NULL_HANDLE};
+        plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_NONE};
         plan.passCount = 2;
     } else if (s.wireframe || !r.options.cullHiddenBackFaces) {
-        plan.passes[0] = pipeline;  // every edge of a wireframe shows, whatever its side
+        plan.passes[0] = pipeline(ModelLayer::All);  // every edge of a wireframe shows, whatever its side
         plan.culls[0] = VK_CULL_MODE_NONE;
         plan.passCount = 1;
     } else {
-        plan.passes = {pipeline, pipeline};
-        plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT};
+        const VkPipeline opaque = pipeline(ModelLayer::All);
+        plan.passes = {opaque, opaque, VK_NULL_HANDLE};
+        plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
         plan.passCount = seen.backFacesHidden ? 1 : 2;  // a closed mesh seen from outside hides them
     }
     return plan;
@@ -402,6 +446,11 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     bindTexture(r, slot, plan.textureView, plan.sampler);
     writeUniforms(r, slot, plan.uniforms);
     const FrameMatrices& m = plan.matrices;
+    if (plan.layered) {
+        // This slot's previous frame is done: if its lists overflowed, prepare grows them.
+        layerNodesAsked(r.layers, slotIndex);
+        recordLayersClear(cmd, r.layers);
+    }
 
     beginRendering(cmd, s, target);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
@@ -420,6 +469,8 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         bindAndDraw(cmd, r.layout, r.markerSphere, {m.view * at, m.projection});
     }
     // The model last, so what shows through its transparent texels is already drawn.
+    if (plan.layered)
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 1, 1, &r.layers.set, 0, nullptr);
     for (uint32_t i = 0; i < plan.passCount; ++i) {
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
@@ -427,6 +478,7 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         bindAndDraw(cmd, r.layout, *plan.mesh, {m.view * m.model, m.projection});
     }
     vkCmdEndRendering(cmd);
+    if (plan.layered) recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, slotIndex);
 }
 
 }  // namespace tp3

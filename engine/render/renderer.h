@@ -15,6 +15,7 @@
 #include "gpu/targets.h"
 #include "render/effects.h"
 #include "render/frame_data.h"
+#include "render/layers.h"
 #include "render/model_pipelines.h"
 #include "scene/mesh_bounds.h"
 #include "scene/state.h"
@@ -43,6 +44,8 @@ struct RendererOptions {
     // false: specialized variants with the numerical guards compiled out (the benchmark that
     // prices them; never for display).
     bool guards = true;
+    // Test seam: the models' triangles in the reverse order (transparency must not care).
+    bool reverseTriangles = false;
     // Opaque models draw their front faces, then their back faces only if one can show (not
     // for a closed mesh seen from outside); false draws all in one pass, in the mesh's order,
     // for the test that this changes no surface pixel and for the benchmark.
@@ -66,6 +69,8 @@ struct Renderer {
     PipelineCache pipelineCache;
     ModelPipelines modelPipelines;  // the model's shaders and pipelines (made on first use)
     OverlayPipelines overlays;
+    Layers layers;             // transparent texels in depth order
+    LayersResolve layersResolve;
     std::vector<FrameSlot> slots;
     VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
     Image whiteTexture;  // binding 4 while no texture is chosen
@@ -84,9 +89,10 @@ struct FramePlan {
     const GpuMesh* mesh = nullptr;
     VkImageView textureView = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
-    std::array<VkPipeline, 2> passes{};  // the model's: one, or back then front faces
-    std::array<VkCullModeFlags, 2> culls{};
+    std::array<VkPipeline, 3> passes{};  // the model's, in order
+    std::array<VkCullModeFlags, 3> culls{};
     uint32_t passCount = 0;
+    bool layered = false;  // the passes are the opaque and partial layers: clear and resolve them
 };
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
@@ -96,7 +102,7 @@ void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
-// "line.vert", "line.frag").
+// "line.vert", "line.frag", "model_partial.frag", "fullscreen.vert", "layers_resolve.frag").
 const std::vector<std::string>& shaderStageNames();
 // Live reload (key v): new SPIR-V for every stage of shaderStageNames(), in that order. The
 // device must be idle. Builds everything first and swaps only if all of it succeeded, so a

@@ -1,9 +1,44 @@
 #include "compare.h"
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <map>
 #include <sstream>
+#include "scene/shapes.h"
+#include "scene/texture_io.h"
 
 namespace tp3::test {
+
+const std::vector<ImageRGBA8>& textureMips(int texnumero) {
+    static std::map<int, std::vector<ImageRGBA8>> images;
+    auto it = images.find(texnumero);
+    if (it == images.end())
+        it = images.emplace(texnumero, buildMipChain(flipRows(loadTexture(texturePath(texnumero))))).first;
+    return it->second;
+}
+
+namespace {
+
+OracleOptions optionsOf(const State& s, OracleCull cull) {
+    OracleOptions o;
+    o.cull = cull;
+    if (s.varsUnif.texnumero != TextureNone) o.texture = &textureMips(s.varsUnif.texnumero);
+    return o;
+}
+
+Mesh meshOf(const State& s) { return makeModelMesh(s.model, s.tessellation, s.varsUnif.texnumero); }
+
+}  // namespace
+
+OracleImage oracleOf(const State& s, OracleCull cull) { return renderOracle(s, meshOf(s), optionsOf(s, cull)); }
+
+OracleImage compositedOracleOf(const State& s, const VkPhysicalDeviceLimits& limits) {
+    OracleOptions o = optionsOf(s, OracleCull::None);
+    o.subTexelBits = int(limits.subTexelPrecisionBits);
+    o.mipmapBits = int(limits.mipmapPrecisionBits);
+    return renderOracleComposited(s, meshOf(s), o);
+}
+
 double oracleJump(const OracleImage& o, int x, int y, int channels) {
     const glm::dvec4 c = o.color[size_t(y) * o.width + x];
     double jump = 0;
@@ -28,9 +63,10 @@ double outsideNeighbourhood(const FrameRGBA8& gpu, const OracleImage& o, int x, 
             for (int dx = -1; dx <= 1; ++dx) {
                 const int nx = x + dx, ny = y + dy;
                 if (nx < 0 || ny < 0 || nx >= o.width || ny >= o.height) continue;
-                const double v = std::clamp(o.color[size_t(ny) * o.width + nx][k], 0.0, 1.0);
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
+                const size_t q = size_t(ny) * o.width + nx;
+                const double v = std::clamp(o.color[q][k], 0.0, 1.0);
+                lo = std::min(lo, o.low.empty() ? v : std::clamp(o.low[q][k], 0.0, 1.0));
+                hi = std::max(hi, o.high.empty() ? v : std::clamp(o.high[q][k], 0.0, 1.0));
             }
         const double g = gpu.rgba[(size_t(y) * o.width + x) * 4 + k] / 255.0;
         worst = std::max({worst, g - hi - 0.5 / 255, lo - g - 0.5 / 255});
@@ -59,11 +95,16 @@ Comparison compareToOracle(const FrameRGBA8& gpu, const OracleImage& o) {
                 continue;
             }
 
-            // Both sides in 8-bit units: the oracle rounded as the UNORM target rounds.
+            // Both sides in 8-bit units: the oracle rounded as the UNORM target rounds. Where
+            // the oracle gives the range a sampler of the device's precision may give, the
+            // distance to that range.
             int units = 0;
             for (int k = 0; k < 3; ++k) {
-                const int want = int(std::lround(std::clamp(o.color[i][k], 0.0, 1.0) * 255.0));
-                units = std::max(units, std::abs(int(gpu.rgba[i * 4 + k]) - want));
+                auto unitsOf = [](double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+                const int lo = unitsOf(o.low.empty() ? o.color[i][k] : o.low[i][k]);
+                const int hi = unitsOf(o.high.empty() ? o.color[i][k] : o.high[i][k]);
+                const int g = gpu.rgba[i * 4 + k];
+                units = std::max({units, lo - g, g - hi});
             }
             const double diff = units / 255.0;
             // The share within 3/255 is over the object's pixels only (background pixels would
@@ -80,7 +121,7 @@ Comparison compareToOracle(const FrameRGBA8& gpu, const OracleImage& o) {
                 bound = outsideNeighbourhood(gpu, o, x, y);
             }
             if (bound > c.maxDiff) {
-                c.maxDiff = diff;
+                c.maxDiff = bound;
                 c.worstX = x;
                 c.worstY = y;
             }

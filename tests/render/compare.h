@@ -33,4 +33,12 @@ inline bool matchesOracle(const Comparison& c) {
 // A state for comparisons: only the model (no axes, no light marker), rendered at w x h.
 State comparisonState(int model, int w = 600, int h = 400);
 
+// The texture and its mips as the GPU samples them (loaded once).
+const std::vector<ImageRGBA8>& textureMips(int texnumero);
+// The oracle's image of s (its model, tessellation and texture).
+OracleImage oracleOf(const State& s, OracleCull cull = OracleCull::None);
+// Transparent texels composited in depth order (renderOracleComposited), with the range a
+// sampler of the device's precision may give.
+OracleImage compositedOracleOf(const State& s, const VkPhysicalDeviceLimits& limits);
+
 }  // namespace tp3::test

@@ -168,7 +168,11 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     const std::vector<std::string> expected = {
         "specialized[2,0,0,0,0,0,1,0,1,0,0,0,0,-1]",        // Phong
         "specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]",        // Gouraud (after i i)
-        "specialized[2,0,0,0,1,2,1,0,1,0,0,0,0,-1]+blend",  // transparent texels: one pipeline, two passes
+        // Transparent texels: the opaque layer (alpha-1 texels, depth-tested) and the partial
+        // layer (the other texels, appended to per-pixel lists); the resolve is not a model
+        // pipeline.
+        "specialized[2,0,0,0,1,2,1,0,1,0,0,0,0,-1]+opaque layer",
+        "specialized[2,0,0,0,1,2,1,0,1,0,0,0,0,-1]+partial layer",
     };
     EXPECT_EQ(built, expected);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);

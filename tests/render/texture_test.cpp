@@ -12,41 +12,6 @@
 namespace tp3::test {
 namespace {
 
-// The texture and its mips as the GPU samples them.
-const std::vector<ImageRGBA8>& sampled(int texnumero) {
-    static std::map<int, std::vector<ImageRGBA8>> images;
-    auto it = images.find(texnumero);
-    if (it == images.end())
-        it = images.emplace(texnumero, buildMipChain(flipRows(loadTexture(texturePath(texnumero))))).first;
-    return it->second;
-}
-
-Mesh meshOf(const State& s) { return makeModelMesh(s.model, s.tessellation, s.varsUnif.texnumero); }
-
-OracleImage oracleOf(const State& s, OracleCull cull = OracleCull::None) {
-    OracleOptions o;
-    o.cull = cull;
-    if (s.varsUnif.texnumero != TextureNone) o.texture = &sampled(s.varsUnif.texnumero);
-    return renderOracle(s, meshOf(s), o);
-}
-
-// Transparent texels: the GPU draws the back faces, then the front faces blended over them.
-// For a convex model the oracle's two layers composite exactly the same way.
-OracleImage compositeOracle(const State& s) {
-    OracleImage back = oracleOf(s, OracleCull::Front), front = oracleOf(s, OracleCull::Back);
-    const glm::dvec4 bg = glm::dvec4(s.background);
-    OracleImage out = front;
-    for (size_t i = 0; i < out.color.size(); ++i) {
-        glm::dvec4 behind = bg;
-        if (back.covered[i]) behind = glm::mix(bg, back.color[i], back.color[i].a);
-        glm::dvec4 c = behind;
-        if (front.covered[i]) c = glm::mix(behind, front.color[i], front.color[i].a);
-        out.color[i] = c;
-        out.edge[i] = front.edge[i] || back.edge[i];
-    }
-    return out;
-}
-
 // A white die lit by a point light (no cone), so whole faces show.
 State dieScene(float theta, float phi) {
     State s = comparisonState(Cube, 900, 600);
@@ -276,7 +241,7 @@ TEST_F(Die, E12_TransparentTexelsShowWhatIsBehind) {
         }
         s.varsUnif.afficheTexelNoir = BlackTexelTransparent;
         FrameRGBA8 f = renderFrame(gpu8(), s);
-        const Comparison c = compareToOracle(f, compositeOracle(s));
+        const Comparison c = compareToOracle(f, compositedOracleOf(s, gpu8().ctx.properties.limits));
         EXPECT_TRUE(matchesOracle(c)) << texnumero << ": " << c.summary();
         // Where the front texel is fully transparent, the pixel equals the layer behind it.
         OracleImage front = oracleOf(s, OracleCull::Back), back = oracleOf(s, OracleCull::Front);

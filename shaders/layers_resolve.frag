@@ -1,0 +1,60 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Composites each pixel's partly transparent fragments in depth order, nearest first, and
+// blends the result over what is drawn (premultiplied: ONE, ONE_MINUS_SRC_ALPHA), which is the
+// opaque layer and everything behind it.
+#include "layers.glsl"
+
+layout(location = 0) out vec4 outColour;
+
+// More partly transparent fragments than this in one pixel (no model of the course comes
+// close: the teapot stacks about eight surfaces) and the farthest are left out.
+const int kMaxLayers = 16;
+// A list is walked at most this far. llvmpipe runs every lane of a group through a loop, and
+// a lane it masks (killed, or past the frame's edge) reads zeros: node 0 whose next is 0, for
+// ever. So: no discard before the walks, and a bound on each.
+const uint kMaxWalk = 256u;
+
+// Fragments are ordered by depth, then by colour, so that the order is the same whatever the
+// order in which they came (the test reverses the triangles).
+bool before(float z, uvec2 c, float bestZ, uvec2 bestC) {
+    return z < bestZ || (z == bestZ && (c.x < bestC.x || (c.x == bestC.x && c.y < bestC.y)));
+}
+
+void main() {
+    uint head = heads[pixelIndex()];  // kEndOfList: nothing partly transparent here
+    // Selection rather than a sorted array: llvmpipe keeps a dynamically indexed local array
+    // in memory lane by lane, which made this pass fifty times slower. Each round walks the
+    // list for the nearest fragment after the previous one (a few fragments a pixel).
+    vec3 c = vec3(0.0);
+    float a = 0.0;
+    float lastZ = -1.0;
+    uvec2 lastC = uvec2(0u);
+    for (int layer = 0; layer < kMaxLayers && a < 1.0;) {
+        float bestZ = 2.0;
+        uvec2 bestC = uvec2(0xFFFFFFFFu);
+        int copies = 0;  // fragments with exactly that depth and colour
+        for (uint node = head, walked = 0u; node != kEndOfList && walked < kMaxWalk; ++walked) {
+            uvec4 v = nodes[node];
+            node = v.w;
+            float z = uintBitsToFloat(v.z);
+            if (!before(lastZ, lastC, z, v.xy)) continue;  // composited already
+            if (before(z, v.xy, bestZ, bestC)) {
+                bestZ = z;
+                bestC = v.xy;
+                copies = 1;
+            } else if (z == bestZ && v.xy == bestC) {
+                ++copies;
+            }
+        }
+        if (copies == 0) break;
+        vec4 f = vec4(unpackHalf2x16(bestC.x), unpackHalf2x16(bestC.y));
+        for (int k = 0; k < copies && layer < kMaxLayers; ++k, ++layer) {
+            c += (1.0 - a) * f.a * f.rgb;
+            a += (1.0 - a) * f.a;
+        }
+        lastZ = bestZ;
+        lastC = bestC;
+    }
+    outColour = vec4(c, a);  // 0 where the list is empty: the blend keeps what is drawn exactly
+}

@@ -1,0 +1,129 @@
+// Issue 16 part A: transparent texels composited in depth order on every model, against the
+// oracle that composites every fragment of a pixel sorted by depth; the image does not depend
+// on the triangle order; fully transparent fragments write no depth.
+#include "compare.h"
+#include "gpu_fixture.h"
+#include "reference/oracle.h"
+#include "scene/shapes.h"
+
+namespace tp3::test {
+namespace {
+
+// The checkerboard, transparent, lit by a point light in front so every side shows its
+// squares; the die on the cube.
+State transparentScene(int model, bool perspective, float theta, float phi, float zoom = 1.0f) {
+    State s = comparisonState(model);
+    s.varsUnif.texnumero = model == Cube ? TextureDice : TextureCheckerboard;
+    s.varsUnif.afficheTexelNoir = BlackTexelTransparent;
+    s.FrontMaterial.diffuse = {1, 1, 1, 1};
+    s.LightSource.spotCutoff = 180;
+    s.LightSource.position = {2, 3, 15, 1};
+    s.LightModel.twoSide = true;  // the inside lit too, so what shows through is not black
+    s.anisotropicFiltering = false;  // the oracle models trilinear filtering
+    s.perspective = perspective;
+    s.theta = theta;
+    s.phi = phi;
+    // Close, so that the board is magnified almost everywhere: where the GPU minifies, its
+    // level of detail is per 2x2 quad and the oracle's per pixel, and the blackness ramp
+    // (alpha from 1 to 0 over a tenth of the texel range) turns their 1/255 into 20/255.
+    s.orthoHalfHeight = 3.0f / zoom;
+    s.cameraDistance = 12.0f / zoom;
+    return s;
+}
+
+struct View {
+    const char* name;
+    int model;
+    float theta, phi;
+    float zoom = 1.0f;  // the frame's half-height and the camera distance divided by it
+};
+// Views where surfaces of one object overlap: the teapot's spout and handle across its body,
+// the torus from a low angle and obliquely (its far side through its near side and its hole).
+const View kViews[] = {
+    {"torus_low", Torus, 20, 75},      {"torus_oblique", Torus, 30, 45, 0.7f},
+    {"teapot_spout_handle", Teapot, 5, 15}, {"teapot_above", Teapot, 40, 50},
+    {"cylinder", Cylinder, 30, 60},    {"cone", Cone, 200, 40},
+    {"cube", Cube, 25, -20},           {"sphere", Sphere, 30, 20},
+};
+
+using Params = std::tuple<int, bool, bool>;  // view, perspective, Lambert by derivatives (else Phong)
+class TransparentLayers : public GpuTest, public ::testing::WithParamInterface<Params> {};
+
+TEST_P(TransparentLayers, MatchTheCompositedOracle) {
+    auto [view, perspective, lambert] = GetParam();
+    const View& v = kViews[view];
+    State s = transparentScene(v.model, perspective, v.theta, v.phi, v.zoom);
+    if (lambert) {
+        s.varsUnif.typeIllumination = Lambert;
+        s.lambertByDerivatives = true;  // back faces through the holes take their normal from derivatives
+    }
+    const FrameRGBA8 gpu = renderFrame(gpu8(), s);
+    const OracleImage oracle = compositedOracleOf(s, gpu8().ctx.properties.limits);
+    const Comparison c = compareToOracle(gpu, oracle);
+    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    // The torus and the teapot overlap themselves: three or more surfaces under many pixels.
+    size_t deep = 0;
+    for (uint16_t n : oracle.fragments) deep += n >= 3;
+    if (v.model == Torus || v.model == Teapot) EXPECT_GT(deep, 50u) << v.name;
+}
+
+std::string viewName(const ::testing::TestParamInfo<Params>& info) {
+    auto [view, perspective, lambert] = info.param;
+    return std::string(kViews[view].name) + (perspective ? "_persp" : "_ortho") +
+           (lambert ? "_LambertDerivatives" : "_Phong");
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, TransparentLayers,
+                         ::testing::Combine(::testing::Range(0, int(std::size(kViews))), ::testing::Bool(),
+                                            ::testing::Bool()),
+                         viewName);
+
+// The same frame with the index buffer's triangles in the reverse order is identical: no
+// fully transparent fragment hides what is behind it, and the lists sort their fragments.
+TEST_F(GpuTest, TransparentLayersDoNotDependOnTriangleOrder) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.reverseTriangles = true;
+    Headless reversed;
+    createHeadless(reversed, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    int compared = 0;
+    for (const View& v : kViews)
+        for (bool perspective : {false, true}) {
+            const State s = transparentScene(v.model, perspective, v.theta, v.phi, v.zoom);
+            const FrameRGBA8 a = renderFrame(gpu8(), s), b = renderFrame(reversed, s);
+            size_t differing = 0;
+            for (size_t i = 0; i < a.rgba.size(); ++i) differing += a.rgba[i] != b.rgba[i];
+            EXPECT_EQ(differing, 0u) << v.name << (perspective ? " perspective" : " orthographic");
+            ++compared;
+        }
+    destroyHeadless(reversed);
+    EXPECT_EQ(compared, int(std::size(kViews)) * 2);
+    EXPECT_EQ(reversed.ctx.log->errors.load() + reversed.ctx.log->warnings.load(), 0);
+}
+
+// More partly transparent fragments than the lists hold at first (a material alpha of 0.5
+// makes every fragment partial): the headless renderer grows them and draws the frame again,
+// so the image is still the oracle's.
+TEST_F(GpuTest, TransparentLayersGrowWhenFull) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    Headless h;
+    createHeadless(h, o);
+    State s = transparentScene(Teapot, true, 5, 15);
+    s.FrontMaterial.diffuse.a = 0.5f;
+    s.width = 1200;  // 720,000 pixels, so the lists start with room for as many nodes
+    s.height = 600;
+    s.orthoHalfHeight = 3;
+    s.cameraDistance = 9;  // the teapot fills the frame, four and more surfaces deep
+    const FrameRGBA8 gpu = renderFrame(h, s);
+    const uint32_t capacity = h.renderer.layers.capacity;
+    EXPECT_GT(capacity, uint32_t(s.width * s.height)) << "the lists did not grow";
+    destroyHeadless(h);
+    const Comparison c = compareToOracle(gpu, compositedOracleOf(s, gpu8().ctx.properties.limits));
+    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+}  // namespace
+}  // namespace tp3::test
