@@ -4,7 +4,8 @@
 # `build/tp3-bench --out bench-out`, then copy what docs/bench/README.md lists).
 
 # Run as a script (cmake -DCSV=file -DROWS=n -P cmake/bench.cmake), this file checks a
-# results.csv instead: the columns in order, ROWS rows, every numeric field a finite number.
+# results.csv instead: the columns in order, ROWS rows, every numeric field a finite number,
+# and each of the comma-separated ILLUMINATIONS in some row.
 if(CMAKE_SCRIPT_MODE_FILE)
   cmake_minimum_required(VERSION 3.25)  # script mode starts with no policies set
   set(columns model segments tessellation illumination specular spot width height pixels
@@ -44,6 +45,22 @@ if(CMAKE_SCRIPT_MODE_FILE)
       endif()
     endforeach()
   endforeach()
+  if(DEFINED ILLUMINATIONS)
+    string(REPLACE "," ";" wanted "${ILLUMINATIONS}")
+    foreach(ill IN LISTS wanted)
+      set(found FALSE)
+      foreach(line IN LISTS lines)
+        string(REPLACE "," ";" fields "${line}")
+        list(GET fields 3 value)
+        if(value STREQUAL ill)
+          set(found TRUE)
+        endif()
+      endforeach()
+      if(NOT found)
+        message(FATAL_ERROR "${CSV}: no row with illumination ${ill}")
+      endif()
+    endforeach()
+  endif()
   message(STATUS "${CSV}: ${rows} rows, ${width} columns, all finite")
   return()
 endif()
@@ -63,15 +80,17 @@ if(TP3_BUILD_TESTS)
     TP3_VALIDATE=1 LP_NUM_THREADS=2)
   set(TP3_BENCH_TEST_DIR ${CMAKE_BINARY_DIR}/bench-test)
 
-  # A tiny run (one model, one tessellation, a small frame: 12 cases) with validation on,
-  # then the CSV's columns and values are checked.
+  # A tiny run (one model, one tessellation, a small frame: 3 illuminations x 4 light models,
+  # and Lambert by derivatives: 13 cases) with validation on, then the CSV's columns and values
+  # are checked.
   add_test(NAME bench_quick_run
            COMMAND $<TARGET_FILE:tp3-bench> --quick --only sphere --tess 16 --size 160x120
                    --no-plots --out ${TP3_BENCH_TEST_DIR})
   set_tests_properties(bench_quick_run PROPERTIES LABELS bench ENVIRONMENT "${TP3_BENCH_TEST_ENV}"
                        FIXTURES_SETUP tp3_bench TIMEOUT 120)
   add_test(NAME bench_csv_check
-           COMMAND ${CMAKE_COMMAND} -DCSV=${TP3_BENCH_TEST_DIR}/results.csv -DROWS=12
+           COMMAND ${CMAKE_COMMAND} -DCSV=${TP3_BENCH_TEST_DIR}/results.csv -DROWS=13
+                   -DILLUMINATIONS=lambert,lambert-derivatives,gouraud,phong
                    -P ${CMAKE_CURRENT_LIST_FILE})
   set_tests_properties(bench_csv_check PROPERTIES LABELS bench FIXTURES_REQUIRED tp3_bench TIMEOUT 30)
 

@@ -24,8 +24,8 @@ try:
 except ImportError as e:  # the bench prints the package name; say it here too
     sys.exit(f"bench_plots.py: {e}; install python3-matplotlib")
 
-ILLUMINATIONS = ["lambert", "gouraud", "phong"]
-COLOURS = {"lambert": "tab:blue", "gouraud": "tab:orange", "phong": "tab:green"}
+ILLUMINATIONS = ["lambert", "lambert-derivatives", "gouraud", "phong"]
+COLOURS = {"lambert": "tab:blue", "lambert-derivatives": "tab:purple", "gouraud": "tab:orange", "phong": "tab:green"}
 MODELS = ["cube", "torus", "sphere", "teapot", "second-cube", "cylinder", "cone"]
 MIDDLE = (900, 600)
 # RMSE of 0 (a perfect frame) cannot sit on a log axis: it is drawn at this floor.
@@ -60,7 +60,8 @@ def models_in(rows):
 
 def label(r):
     seg = int(r["segments"])
-    return f"{r['illumination'][0].upper()}{seg if seg else ''}"
+    initial = "D" if r["illumination"] == "lambert-derivatives" else r["illumination"][0].upper()
+    return f"{initial}{seg if seg else ''}"
 
 
 def pareto_front(points):

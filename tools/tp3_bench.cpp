@@ -205,7 +205,7 @@ void writeMap(const Options& o, const BenchCase& c, const Reference& ref, const 
     std::filesystem::create_directories(dir);
     const std::string stem = std::string(modelSlug(c.model));
     writeReferenceImage((dir / (stem + "-exact.png")).string(), ref);
-    const std::string name = stem + "-" + illuminationName(c.illumination) + "-" + std::to_string(c.segments) + ".png";
+    const std::string name = stem + "-" + lightingName(c) + "-" + std::to_string(c.segments) + ".png";
     writeGrey((dir / name).string(), ref.width, ref.height, map);
 }
 

@@ -25,12 +25,16 @@ void addCross(std::vector<BenchCase>& plan, int model, const std::vector<int>& l
             for (bool blinn : {false, true})
                 for (bool direct : {false, true}) {
                     if (!allLightModels && (blinn || direct)) continue;
-                    plan.push_back({model, seg, tessellationFor(model, seg), illumination, blinn, direct, size});
+                    plan.push_back({model, seg, tessellationFor(model, seg), illumination, false, blinn, direct, size});
+                    // Lambert without a geometry shader costs the same whatever the specular
+                    // and spot models: measured with the default lights only.
+                    if (illumination == Lambert && !blinn && !direct)
+                        plan.push_back({model, seg, tessellationFor(model, seg), illumination, true, blinn, direct, size});
                 }
 }
 
 auto sortKey(const BenchCase& c) {
-    return std::make_tuple(c.size, c.model, c.segments, c.illumination, c.blinn, c.direct);
+    return std::make_tuple(c.size, c.model, c.segments, c.illumination, c.derivatives, c.blinn, c.direct);
 }
 
 }  // namespace
@@ -85,6 +89,21 @@ const char* illuminationName(int illumination) {
     }
 }
 
+const char* lightingNameOfRank(int rank) {
+    static const char* const kNames[4] = {"lambert", "lambert-derivatives", "gouraud", "phong"};
+    return rank >= 0 && rank < 4 ? kNames[rank] : "unknown";
+}
+
+int lightingRank(const BenchCase& c) {
+    switch (c.illumination) {
+        case Lambert: return c.derivatives ? 1 : 0;
+        case Gouraud: return 2;
+        default: return 3;
+    }
+}
+
+const char* lightingName(const BenchCase& c) { return lightingNameOfRank(lightingRank(c)); }
+
 State benchState(const BenchCase& c) {
     State s;
     s.model = c.model;
@@ -94,6 +113,7 @@ State benchState(const BenchCase& c) {
     s.varsUnif.typeIllumination = c.illumination;
     s.varsUnif.utiliseBlinn = c.blinn;
     s.varsUnif.utiliseDirect = c.direct;
+    s.lambertByDerivatives = c.derivatives;
     // Only the model: the axes and the light marker are not what is measured.
     s.showAxes = false;
     s.showLightMarker = false;

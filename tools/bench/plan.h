@@ -16,6 +16,7 @@ struct BenchCase {
     int segments = 0;      // the ladder's value (0 for the cubes, which have no tessellation)
     int tessellation = 0;  // State::tessellation: the teapot's is segments / 4 per patch side
     int illumination = Phong;
+    bool derivatives = false;  // Lambert's face normal from dFdx/dFdy instead of the geometry shader
     bool blinn = false;
     bool direct = false;
     Size size;
@@ -29,6 +30,7 @@ struct PlanRequest {
                                 // a resolution ladder for a subset)
 };
 
+// Lambert is measured both ways (geometry shader; derivatives, with the default lights only).
 // Default: every model x Lambert/Gouraud/Phong x Phong/Blinn specular x OpenGL/Direct3D spot x
 // segments 8..256 at 900x600 (384 cases), plus cube, torus, sphere and teapot x illumination x
 // segments at 450x300 and 1800x1200 with Phong specular and OpenGL spot (114 cases).
@@ -45,6 +47,11 @@ int tessellationFor(int model, int segments);
 const char* modelSlug(int model);  // "cube", ..., "second-cube", ...; names for files and CSV
 int modelFromSlug(const std::string& name);  // -1 if unknown
 const char* illuminationName(int illumination);
+// The way a case lights: "lambert" (geometry shader), "lambert-derivatives", "gouraud", "phong";
+// lightingRank orders them so in tables.
+const char* lightingName(const BenchCase& c);
+int lightingRank(const BenchCase& c);
+const char* lightingNameOfRank(int rank);
 State benchState(const BenchCase& c);  // the frame a case renders
 
 }  // namespace tp3::bench

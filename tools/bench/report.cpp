@@ -27,7 +27,7 @@ std::vector<std::string> csvFields(const Measurement& m) {
     const ErrorStats& e = m.error;
     auto ms = [](double v) { return format("%.4f", v); };
     return {modelSlug(c.model), std::to_string(c.segments), std::to_string(c.tessellation),
-            illuminationName(c.illumination), specularName(c.blinn), spotName(c.direct),
+            lightingName(c), specularName(c.blinn), spotName(c.direct),
             std::to_string(c.size.width), std::to_string(c.size.height),
             std::to_string(uint64_t(c.size.width) * uint64_t(c.size.height)), std::to_string(m.triangles),
             std::to_string(m.fragments), std::to_string(m.frames),
@@ -60,7 +60,7 @@ void pivot(std::ostream& out, const std::vector<Measurement>& rows, const Filter
         if (!keep(m)) continue;
         const int col = colKey(m);
         columns[col] = true;
-        table[{m.c.model, m.c.illumination}].emplace(col, cell(m));
+        table[{m.c.model, lightingRank(m.c)}].emplace(col, cell(m));
     }
     if (table.empty()) {
         out << "(nothing measured)\n\n";
@@ -72,7 +72,7 @@ void pivot(std::ostream& out, const std::vector<Measurement>& rows, const Filter
     for (size_t i = 0; i < columns.size(); ++i) out << "---:|";
     out << '\n';
     for (auto& [key, cells] : table) {
-        out << "| " << modelSlug(key.first) << " | " << illuminationName(key.second) << " |";
+        out << "| " << modelSlug(key.first) << " | " << lightingNameOfRank(key.second) << " |";
         for (auto& [col, _] : columns) {
             auto it = cells.find(col);
             out << ' ' << (it == cells.end() ? "" : it->second) << " |";
