@@ -17,7 +17,6 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` (the rest zeroed on purpose),
 # which -Wmissing-field-initializers would flag on every line.
@@ -72,7 +71,7 @@ target_compile_definitions(tp3_engine PUBLIC
   TP3_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLM_FORCE_RADIANS)
 target_link_libraries(tp3_engine PUBLIC
-  Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json PkgConfig::SPNG PkgConfig::STB
+  Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json PkgConfig::SPNG
   Threads::Threads)
 add_dependencies(tp3_engine tp3_shaders)
 

@@ -2,10 +2,12 @@
 # tp3-dump once per panel and assembles docs/figures/contact-sheet.png. The build does not run
 # it: docs/figures/ is its committed output (regenerate with
 # `build/tp3-make-figures --dump build/tp3-dump --out docs/figures`).
+# The contact sheet's thumbnails and labels: stb_image_resize and stb_easy_font (libstb-dev).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_executable(tp3-make-figures tools/make_figures.cpp tools/cli_args.cpp)
 target_include_directories(tp3-make-figures PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3-make-figures PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3-make-figures PRIVATE tp3_engine)
+target_link_libraries(tp3-make-figures PRIVATE tp3_engine PkgConfig::STB)
 # It finds tp3-dump next to itself, so building it builds tp3-dump too.
 add_dependencies(tp3-make-figures tp3-dump)
 
@@ -22,10 +24,10 @@ if(TP3_BUILD_TESTS)
       TP3_VALIDATE=1 LP_NUM_THREADS=2)
   endif()
 
-  # Reads the panels back (stb_image) and checks they differ where the statement says so.
+  # Reads the panels back (the texture loader) and checks they differ where the statement says so.
   add_executable(tp3_figures_check tests/figures/figures_check.cpp)
   target_compile_options(tp3_figures_check PRIVATE ${TP3_WARNINGS})
-  target_link_libraries(tp3_figures_check PRIVATE PkgConfig::STB)
+  target_link_libraries(tp3_figures_check PRIVATE tp3_engine)
 
   set(TP3_FIGURES_TEST_DIR ${CMAKE_BINARY_DIR}/figures-test)
   # Render every panel into the build tree with validation on (any message fails a panel)...

@@ -33,7 +33,7 @@ if(TP3_BUILD_TESTS)
 
   add_executable(tp3_png_compare tests/window/png_compare.cpp)
   target_compile_options(tp3_png_compare PRIVATE ${TP3_WARNINGS})
-  target_link_libraries(tp3_png_compare PRIVATE PkgConfig::STB)
+  target_link_libraries(tp3_png_compare PRIVATE tp3_engine)
 
   set(w ${CMAKE_BINARY_DIR}/window-tests)
   file(MAKE_DIRECTORY ${w})

@@ -15,10 +15,10 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include <stb_image.h>
 #include <stb_image_resize.h>
 #include "cli_args.h"
 #include "scene/image_io.h"
+#include "scene/texture_io.h"
 
 // stb_easy_font is header-only with static functions; not all of them are used here.
 #pragma GCC diagnostic push
@@ -225,13 +225,15 @@ struct Image {
     std::vector<uint8_t> rgba;
 };
 
+// The panels are read back with the texture loader. A panel that does not read is a failed
+// file (exit 1), not bad input: the error is rethrown as a plain one, still naming the file.
 Image readPng(const std::string& path) {
-    int w = 0, h = 0, n = 0;
-    stbi_uc* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data) throw std::runtime_error(path + ": cannot read: " + stbi_failure_reason());
-    Image img{w, h, std::vector<uint8_t>(data, data + size_t(w) * size_t(h) * 4)};
-    stbi_image_free(data);
-    return img;
+    try {
+        tp3::ImageRGBA8 png = tp3::loadTexture(path);
+        return {png.width, png.height, std::move(png.rgba)};
+    } catch (const tp3::TextureError& e) {
+        throw std::runtime_error(e.what());
+    }
 }
 
 Image resized(const Image& src, int width, int height) {

@@ -3,19 +3,24 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <climits>
 #include <cstring>
 #include <memory>
-#include <stb_image.h>
+#include <spng.h>
 
 namespace tp3 {
 namespace {
+
+// What libspng may inflate for the compressed ancillary chunks (zTXt, iTXt, iCCP), one and all:
+// 10 kB of zTXt inflates to 10 MB, so without a bound a small file could claim gigabytes. The
+// textures carry none; 1 MiB leaves room for an ICC profile. Beyond it the file is refused.
+constexpr size_t kMaxChunkBytes = size_t(1) << 20;
+constexpr size_t kMaxChunkCacheBytes = size_t(8) << 20;
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason) {
     throw TextureError(path + ": " + reason);
 }
 
-// The whole file, read before decoding so stb_image only sees memory (one error path).
+// The whole file, read before decoding so libspng only sees memory (one error path).
 std::vector<unsigned char> readFile(const std::string& path) {
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
     if (!file) fail(path, std::string("cannot open: ") + std::strerror(errno));
@@ -28,49 +33,74 @@ std::vector<unsigned char> readFile(const std::string& path) {
     return bytes;
 }
 
-std::string stbReason() {
-    const char* reason = stbi_failure_reason();
-    return reason ? reason : "unknown reason";
-}
-
 uint32_t bigEndian32(const unsigned char* p) {
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
 }
 
-// Every chunk (8-byte header, data, 4-byte CRC) must fit in the file: stb_image grows its IDAT
-// buffer to the length a chunk claims before reading it, so one forged length (it takes up to
-// 2^31-1, the PNG specification's limit) made it allocate up to 2 GiB.
-void checkChunks(const std::string& path, const std::vector<unsigned char>& bytes) {
-    size_t at = 8;  // past the signature
-    while (at + 8 <= bytes.size()) {
-        const uint32_t length = bigEndian32(&bytes[at]);
-        const std::string type(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
-        const size_t after = bytes.size() - at - 8;  // what follows the chunk's header
-        if (length > 0x7fffffffu || size_t(length) + 4 > after)
-            fail(path, "cannot decode (truncated or corrupt data): chunk '" + type + "' at byte " +
-                           std::to_string(at) + " claims " + std::to_string(length) +
-                           " bytes and a 4-byte CRC, " + std::to_string(after) +
-                           " bytes follow its header");
-        if (type == "IEND") return;
-        at += 12 + size_t(length);
-    }
-    fail(path, "cannot decode (truncated or corrupt data): the file ends before its IEND chunk");
+std::string spngReason(int error) {
+    // libspng's own words for these two are "end of stream" and "reached chunk/cache limits".
+    if (error == SPNG_IO_EOF || error == SPNG_EOF) return "the file ends before the PNG does";
+    if (error == SPNG_ECHUNK_LIMITS)
+        return "a compressed chunk inflates beyond " + std::to_string(kMaxChunkBytes >> 20) + " MiB";
+    return spng_strerror(error);
 }
 
-// From the header only: a corrupt or hostile header must not make stb_image allocate gigabytes.
-void checkHeader(const std::string& path, const std::vector<unsigned char>& bytes) {
-    // The textures are PNG; stb_image's other decoders are not trusted with arbitrary files
-    // (a 16-bit PGM reads past its buffer in stb_image 2.27, a truncated TGA "decodes").
+// libspng refused the signature or the IHDR chunk.
+[[noreturn]] void headerError(const std::string& path, const std::vector<unsigned char>& bytes, int error) {
     static const unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (error == SPNG_EUSER_WIDTH || error == SPNG_EUSER_HEIGHT) {
+        // Refused past the signature and the IHDR's length and type: its width and height are
+        // the file's bytes 16 to 23.
+        fail(path, "image is " + std::to_string(bigEndian32(&bytes[16])) + "x" +
+                       std::to_string(bigEndian32(&bytes[20])) + ", each side must be in 1.." +
+                       std::to_string(kMaxTextureSide));
+    }
     if (bytes.size() < 8 || !std::equal(kPngSignature, kPngSignature + 8, bytes.begin()))
         fail(path, "not a readable image (not a PNG file)");
-    int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels))
-        fail(path, "not a readable image (unknown format or damaged header): " + stbReason());
-    if (w <= 0 || h <= 0 || w > kMaxTextureSide || h > kMaxTextureSide)
-        fail(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + ", each side must be in 1.." +
-                       std::to_string(kMaxTextureSide));
-    checkChunks(path, bytes);
+    fail(path, "not a readable image (damaged PNG header: " + spngReason(error) + ")");
+}
+
+[[noreturn]] void dataError(const std::string& path, int error) {
+    fail(path, "cannot decode (truncated or corrupt data): " + spngReason(error));
+}
+
+using SpngContext = std::unique_ptr<spng_ctx, void (*)(spng_ctx*)>;
+
+// Every chunk's CRC checked (ancillary ones too), the sides and the chunks bounded before
+// anything is allocated for them.
+SpngContext decoderFor(const std::string& path, const std::vector<unsigned char>& bytes) {
+    SpngContext ctx(spng_ctx_new(0), spng_ctx_free);
+    if (!ctx) fail(path, "cannot decode: out of memory");
+    spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR);
+    spng_set_image_limits(ctx.get(), kMaxTextureSide, kMaxTextureSide);
+    spng_set_chunk_limits(ctx.get(), kMaxChunkBytes, kMaxChunkCacheBytes);
+    spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size());
+    return ctx;
+}
+
+// Row by row, the pixels growing with the rows decoded: a header that promises 16384x16384 over
+// a few bytes of data costs one row, not a gigabyte. Interlaced images come back pass by pass,
+// each row of a pass written into its place in the full-width row.
+std::vector<uint8_t> decodeRows(const std::string& path, spng_ctx* ctx, const spng_ihdr& ihdr) {
+    const size_t rowBytes = size_t(ihdr.width) * 4;
+    const size_t total = rowBytes * ihdr.height;
+    int err = spng_decode_image(ctx, nullptr, 0, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS | SPNG_DECODE_PROGRESSIVE);
+    if (err) dataError(path, err);
+    std::vector<uint8_t> rgba;
+    do {
+        spng_row_info row{};
+        err = spng_get_row_info(ctx, &row);
+        if (err) break;
+        const size_t end = (size_t(row.row_num) + 1) * rowBytes;
+        if (end > rgba.size()) rgba.resize(std::min(total, std::max(end, 2 * rgba.size())));
+        err = spng_decode_row(ctx, rgba.data() + size_t(row.row_num) * rowBytes, rowBytes);
+    } while (err == 0);
+    if (err != SPNG_EOI) dataError(path, err);
+    rgba.resize(total);  // every row was decoded: a no-op, unless a pass skipped the last row
+    // The chunks after the image, through IEND: a file cut after its last IDAT is truncated.
+    err = spng_decode_chunks(ctx);
+    if (err) dataError(path, err);
+    return rgba;
 }
 
 // 2x2 box filter of one channel, clamping at the last row or column of an odd side.
@@ -97,16 +127,13 @@ ImageRGBA8 halve(const ImageRGBA8& src) {
 
 ImageRGBA8 loadTexture(const std::string& path) {
     const std::vector<unsigned char> bytes = readFile(path);
-    if (bytes.size() > size_t(INT_MAX)) fail(path, "file too large");  // stb_image takes an int length
-    checkHeader(path, bytes);
-    int w = 0, h = 0, channels = 0;
-    std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
-        stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4), stbi_image_free);
-    if (!pixels) fail(path, "cannot decode (truncated or corrupt data): " + stbReason());
+    SpngContext ctx = decoderFor(path, bytes);
+    spng_ihdr ihdr{};
+    if (int err = spng_get_ihdr(ctx.get(), &ihdr)) headerError(path, bytes, err);
     ImageRGBA8 image;
-    image.width = w;
-    image.height = h;
-    image.rgba.assign(pixels.get(), pixels.get() + size_t(w) * size_t(h) * 4);
+    image.width = int(ihdr.width);
+    image.height = int(ihdr.height);
+    image.rgba = decodeRows(path, ctx.get(), ihdr);
     return image;
 }
 

@@ -1,4 +1,4 @@
-// Texture files: where they are, decoding them (stb_image) and their mip chains, on the CPU.
+// Texture files: where they are, decoding them (libspng) and their mip chains, on the CPU.
 // Textures are UNORM, like the course's plain GL_RGBA: no sRGB conversion anywhere.
 #pragma once
 #include <stdexcept>
@@ -15,9 +15,10 @@ struct TextureError : std::runtime_error {
 
 constexpr int kMaxTextureSide = 16384;
 
-// Any format stb_image reads (PNG in this project), converted to RGBA8. Non-power-of-two sizes
-// are fine. Throws TextureError for a missing, empty, truncated or non-image file, and for a
-// side of 0 or above kMaxTextureSide (checked from the header, before anything is allocated).
+// A PNG file, any bit depth and colour type (transparency applied), converted to RGBA8.
+// Non-power-of-two sizes are fine. Throws TextureError for a missing, empty, truncated, corrupt
+// (every chunk's CRC is checked) or non-PNG file, and for a side of 0 or above kMaxTextureSide
+// (checked from the header, before anything is allocated).
 ImageRGBA8 loadTexture(const std::string& path);
 
 // $TP3_TEXTURE_DIR when set and not empty, else the source tree's textures/ folder.

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include <stb_image.h>
+#include "scene/texture_io.h"
 
 namespace {
 
@@ -38,12 +38,13 @@ struct LoadError : std::runtime_error {
 };
 
 Image load(const std::string& path) {
-    int w = 0, h = 0, n = 0;
-    stbi_uc* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data) throw LoadError(path + ": cannot read: " + stbi_failure_reason());
-    Image img{w, h, std::vector<uint8_t>(data, data + size_t(w) * size_t(h) * 4)};
-    stbi_image_free(data);
-    return img;
+    try {
+        tp3::ImageRGBA8 png = tp3::loadTexture(path);
+        return {png.width, png.height, std::move(png.rgba)};
+    } catch (const tp3::TextureError& e) {
+        // Its message is "path: reason".
+        throw LoadError(path + ": cannot read: " + std::string(e.what()).substr(path.size() + 2));
+    }
 }
 
 // ---- pixel classes (the scene's background is (0.4, 0.2, 0.0); the material magenta) ----

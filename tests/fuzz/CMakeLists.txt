@@ -3,8 +3,10 @@
 # runs each target a few seconds in ctest (label fuzz); tests/fuzz/README.md runs them longer.
 #
 # The scene library (engine/scene/*.cpp, which holds the state-file and texture loaders and what
-# they call) and stb_image are compiled here with coverage, ASan and UBSan; any UBSan report is
-# fatal so libFuzzer records it like a crash.
+# they call) is compiled here with coverage, ASan and UBSan; any UBSan report is fatal so
+# libFuzzer records it like a crash. libspng, which decodes the textures, is Debian's shared
+# library, uninstrumented: the fuzzer steers by our side of it (the limits, the error paths, the
+# row-by-row decoding, the mip chain); libspng itself is fuzzed upstream (OSS-Fuzz).
 cmake_minimum_required(VERSION 3.25)
 project(tp3_fuzz LANGUAGES C CXX)
 
@@ -27,18 +29,11 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 set(TP3_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 file(GLOB TP3_SCENE_SOURCES CONFIGURE_DEPENDS ${TP3_SOURCE_DIR}/engine/scene/*.cpp)
-add_library(tp3_fuzz_scene STATIC ${TP3_SCENE_SOURCES} stb_image_impl.c)
+add_library(tp3_fuzz_scene STATIC ${TP3_SCENE_SOURCES})
 target_include_directories(tp3_fuzz_scene PUBLIC ${TP3_SOURCE_DIR}/engine)
-target_include_directories(tp3_fuzz_scene SYSTEM PRIVATE /usr/include/stb)
 target_compile_definitions(tp3_fuzz_scene PUBLIC TP3_SOURCE_DIR="${TP3_SOURCE_DIR}" GLM_FORCE_RADIANS)
 target_compile_options(tp3_fuzz_scene PRIVATE -fsanitize=fuzzer-no-link ${TP3_FUZZ_SAN})
 target_link_libraries(tp3_fuzz_scene PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::SPNG)
-# For a PNG whose first IDAT chunk is empty (regressions_texture/png_empty_idat.png), stb_image
-# 2.27 computes NULL + 0 and calls memcpy(NULL, p, 0) before anything was allocated: undefined in
-# the letter of C, harmless in practice, and not ours. Those two checks are off for stb_image
-# only; every other UBSan check, and ASan, stay on for it.
-set_source_files_properties(stb_image_impl.c PROPERTIES
-  COMPILE_OPTIONS "-fno-sanitize=pointer-overflow,nonnull-attribute")
 
 foreach(name fuzz_state fuzz_texture)
   add_executable(${name} ${name}.cpp)

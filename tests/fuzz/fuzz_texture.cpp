@@ -1,9 +1,9 @@
 // libFuzzer target: texture loading (tp3::loadTexture) on arbitrary bytes.
 //
 // The bytes go through the real entry point, as a file (loadTexture reads the whole file, then
-// checks the header, then decodes from memory), so the empty-file, header and size checks are
-// exercised along with the decoders. stb_image is compiled into this target from Debian's header
-// (stb_image_impl.c), instrumented, so the fuzzer sees its branches and ASan its memory accesses.
+// hands it to libspng, which reads the header, then the rows), so the empty-file, header and
+// size checks are exercised along with the decoder. libspng is Debian's library, not
+// instrumented: coverage is that of our side (tests/fuzz/CMakeLists.txt says why).
 // Properties checked on every input:
 //   - nothing crashes, and the only exception is tp3::TextureError, whose message names the file;
 //   - an accepted image has both sides in 1..kMaxTextureSide and exactly width*height*4 bytes;

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the seed corpus of fuzz_texture (tests/fuzz/corpus_texture/): tiny images of each
-kind stb_image decodes, so the fuzzer starts from every decoder's happy path. Run once by hand;
-the files are checked in (the build and the tests never run this script)."""
+kind stb_image decoded, so the fuzzer started from every decoder's happy path (the loader now
+reads PNG only, with libspng: the other kinds are seeds of files it must refuse). Run once by
+hand; the files are checked in (the build and the tests never run this script)."""
 import os
 import struct
 import sys

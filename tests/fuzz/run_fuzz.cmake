@@ -17,8 +17,8 @@ get_filename_component(name ${FUZZER} NAME)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/corpus)
 # A slow input (seconds) or a huge allocation is a finding too, not only a crash. The limits
-# leave room for what loadTexture accepts: a 16384x16384 PNG of 16-bit RGBA is decoded by
-# stb_image into 2 GiB before its conversion to 8 bits.
+# leave room for what loadTexture accepts: a 16384x16384 PNG decodes into 1 GiB of RGBA8, and
+# the row-by-row growth of that buffer holds up to 1.5 GiB for a moment.
 set(limits -timeout=10 -rss_limit_mb=4096 -malloc_limit_mb=4096)
 
 if(REGRESSIONS)

@@ -52,9 +52,9 @@ std::string errorOf(F&& f) {
 
 // fuzz_texture, seed 1, within 100 executions: a PGM with maxval 2555 (16 bits a channel) made
 // stb_image 2.27 convert it to RGBA as 8-bit data, then read it as 16-bit: a heap read of twice
-// the buffer (ASan: heap-buffer-overflow in stbi__convert_16_to_8). libstb.so is not
-// instrumented, so the ordinary build reads past the buffer silently and "loads" garbage. The
-// loader must refuse the file before stb_image decodes it: the textures are PNG.
+// the buffer (ASan: heap-buffer-overflow in stbi__convert_16_to_8). libstb.so was not
+// instrumented, so the ordinary build read past the buffer silently and "loaded" garbage. The
+// loader, libspng now, reads PNG only: the textures are PNG.
 TEST(RegressionTexture, SixteenBitPnmIsRefusedBeforeDecoding) {
     const std::string bytes = readFile(source("tests/fuzz/regressions_texture/pnm16_overread.pgm"));
     ASSERT_EQ(bytes.size(), 18u);
@@ -64,7 +64,7 @@ TEST(RegressionTexture, SixteenBitPnmIsRefusedBeforeDecoding) {
     EXPECT_EQ(e.rfind(path + ": not a readable image", 0), 0u) << e;
 }
 
-// The same decoder family: a TGA header for 2x2 with no pixel data. stb_image 2.27 "decodes" it
+// The same decoder family: a TGA header for 2x2 with no pixel data. stb_image 2.27 "decoded" it
 // (zeros for the missing bytes) instead of reporting a truncated file.
 TEST(RegressionTexture, TruncatedTgaIsRefused) {
     const std::string header("\0\0\2\0\0\0\0\0\0\0\0\0\2\0\2\0\30\0", 18);
@@ -75,8 +75,8 @@ TEST(RegressionTexture, TruncatedTgaIsRefused) {
 }
 
 // fuzz_texture, seed 2: a PNG whose first IDAT chunk is empty (UBSan: NULL + 0 inside stb_image,
-// harmless; the fuzz build no longer checks that one thing in stb_image, see
-// tests/fuzz/CMakeLists.txt). The loader must still answer with a TextureError, not an image.
+// harmless, in the decoder before libspng). The loader must answer with a TextureError, not an
+// image.
 TEST(RegressionTexture, PngWithAnEmptyFirstIdatIsAnError) {
     const TempFile file("empty_idat.png", readFile(source("tests/fuzz/regressions_texture/png_empty_idat.png")));
     const std::string& path = file.path;
@@ -85,7 +85,7 @@ TEST(RegressionTexture, PngWithAnEmptyFirstIdatIsAnError) {
 }
 
 // fuzz_texture, seed 3, after 16,000 executions: 70 bytes of PNG whose second IDAT chunk claims
-// ~2.3 GB. stb_image grows its IDAT buffer to 2 GiB before it finds the bytes missing (a
+// ~2.3 GB. stb_image grew its IDAT buffer to 2 GiB before it found the bytes missing (a
 // libFuzzer out-of-memory under a 2 GiB limit). The answer must still be a TextureError.
 TEST(RegressionTexture, IdatClaimingGigabytesIsAnError) {
     const TempFile file("idat_2gib.png",

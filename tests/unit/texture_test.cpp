@@ -352,7 +352,7 @@ std::string bigEndian(uint32_t v) {
     return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
 }
 
-// A PNG signature and a valid IHDR chunk, and nothing else: enough for stbi_info.
+// A PNG signature and a valid IHDR chunk, and nothing else: a header and no image.
 std::string pngHeader(uint32_t width, uint32_t height, uint8_t colorType) {
     const std::string ihdr = "IHDR" + bigEndian(width) + bigEndian(height) +
                              std::string{char(8), char(colorType), 0, 0, 0};
@@ -386,13 +386,14 @@ TEST(TextureLoader, TextFile) {
     expectError(tempPath("notes.png"), "not a readable image");
 }
 
-// 100000x100000 RGBA: stb_image refuses it itself, from the header.
+// 100000x100000 RGBA: refused from the header, like any side beyond the limit (stb_image, the
+// decoder before libspng, refused this one itself, as "not a readable image").
 TEST(TextureLoader, HugeHeader) {
     writeBytes(tempPath("huge.png"), pngHeader(100000, 100000, 6));
-    expectError(tempPath("huge.png"), "not a readable image");
+    expectError(tempPath("huge.png"), "100000x100000, each side must be in 1..16384");
 }
 
-// 20000x20000 grey passes stb_image's own limit; the loader refuses it before decoding.
+// 20000x20000 grey: libspng's image limits refuse it from the header, before decoding.
 TEST(TextureLoader, SideBeyondTheLimit) {
     writeBytes(tempPath("wide.png"), pngHeader(20000, 20000, 0));
     expectError(tempPath("wide.png"), "20000x20000, each side must be in 1..16384");
@@ -404,27 +405,28 @@ TEST(TextureLoader, ZeroSide) {
 }
 
 // Found by fuzz_texture: an IDAT that claims up to 2^31-1 bytes made stb_image allocate that
-// much before reading it (it refuses longer ones itself; so does the loader, with a message).
+// much before reading it. libspng reads the chunk from the file's bytes as they come, and
+// refuses a length beyond the PNG specification's 2^31-1.
 TEST(TextureLoader, ChunkLongerThanTheFile) {
     const std::string idat = "IDAT" + std::string(16, '\0');
     writeBytes(tempPath("forged.png"), pngHeader(64, 64, 6) + bigEndian(0x7fff0000u) + idat);
-    expectError(tempPath("forged.png"),
-                "chunk 'IDAT' at byte 33 claims 2147418112 bytes and a 4-byte CRC, 16 bytes follow its header");
+    expectError(tempPath("forged.png"), "cannot decode (truncated or corrupt data): the file ends before the PNG does");
     writeBytes(tempPath("forged.png"), pngHeader(64, 64, 6) + bigEndian(2300000000u) + idat);
-    expectError(tempPath("forged.png"), "chunk 'IDAT' at byte 33 claims 2300000000 bytes");
+    expectError(tempPath("forged.png"), "cannot decode (truncated or corrupt data): chunk exceeds maximum standard length");
 }
 
-// A chunk header at the very end, with neither data nor CRC: named, not just "no IEND".
+// A chunk header at the very end, with neither data nor CRC.
 TEST(TextureLoader, ChunkHeaderAtTheEnd) {
     writeBytes(tempPath("cut.png"), pngHeader(64, 64, 6) + bigEndian(100) + "IDAT");
-    expectError(tempPath("cut.png"), "chunk 'IDAT' at byte 33 claims 100 bytes and a 4-byte CRC, 0 bytes follow");
+    expectError(tempPath("cut.png"), "cannot decode (truncated or corrupt data): the file ends before the PNG does");
 }
 
+// Every row is there, the end is not: the chunks after the image are read through IEND.
 TEST(TextureLoader, NoEndChunk) {
     std::string dice = readBytes(kDicePng);
     dice.resize(dice.size() - 12);  // IEND is the last 12 bytes
     writeBytes(tempPath("no_iend.png"), dice);
-    expectError(tempPath("no_iend.png"), "ends before its IEND chunk");
+    expectError(tempPath("no_iend.png"), "cannot decode (truncated or corrupt data): the file ends before the PNG does");
 }
 
 TEST(TextureLoader, NonPowerOfTwoRoundTrips) {

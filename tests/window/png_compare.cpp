@@ -4,21 +4,20 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <stb_image.h>
+#include "scene/texture_io.h"
 
 namespace {
 
-struct Png {
-    int width = 0, height = 0;
-    unsigned char* rgba = nullptr;
-    ~Png() { stbi_image_free(rgba); }
-};
+using Png = tp3::ImageRGBA8;
 
 bool load(const char* path, Png& p) {
-    int channels = 0;
-    p.rgba = stbi_load(path, &p.width, &p.height, &channels, 4);
-    if (!p.rgba) std::fprintf(stderr, "png_compare: cannot read %s: %s\n", path, stbi_failure_reason());
-    return p.rgba != nullptr;
+    try {
+        p = tp3::loadTexture(path);
+        return true;
+    } catch (const tp3::TextureError& e) {
+        std::fprintf(stderr, "png_compare: cannot read %s\n", e.what());
+        return false;
+    }
 }
 
 }  // namespace
