@@ -81,6 +81,7 @@ target_include_directories(tp3-dump PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-dump PRIVATE tp3_engine)
 
+include(cmake/artifacts.cmake)          # failed image comparisons' images, for the tests below
 include(cmake/textures.cmake)
 include(cmake/window.cmake)
 include(cmake/badinput.cmake OPTIONAL)  # bad-input, display-loss and soak tests

@@ -27,7 +27,7 @@ if(TP3_BUILD_TESTS)
   # Reads the panels back (the texture loader) and checks they differ where the statement says so.
   add_executable(tp3_figures_check tests/figures/figures_check.cpp)
   target_compile_options(tp3_figures_check PRIVATE ${TP3_WARNINGS})
-  target_link_libraries(tp3_figures_check PRIVATE tp3_engine)
+  target_link_libraries(tp3_figures_check PRIVATE tp3_test_artifacts)
 
   set(TP3_FIGURES_TEST_DIR ${CMAKE_BINARY_DIR}/figures-test)
   # Render every panel into the build tree with validation on (any message fails a panel)...
@@ -37,13 +37,15 @@ if(TP3_BUILD_TESTS)
   set_tests_properties(figures_render PROPERTIES LABELS figures ENVIRONMENT "${TP3_FIGURES_TEST_ENV}"
                        FIXTURES_SETUP tp3_figures TIMEOUT 600)
   # ...then check them; skipped when the render failed.
+  # (TP3_TEST_NAME: the folder of a failed check's panels, tests/artifacts.h.)
   add_test(NAME figures_check COMMAND tp3_figures_check ${TP3_FIGURES_TEST_DIR})
   set_tests_properties(figures_check PROPERTIES LABELS figures FIXTURES_REQUIRED tp3_figures
-                       TIMEOUT 60)
+                       TIMEOUT 60 ENVIRONMENT TP3_TEST_NAME=figures_check)
   # The committed panels pass the same checks (no rendering: stale pictures that no longer
   # show their point would fail here).
   add_test(NAME figures_committed_check COMMAND tp3_figures_check ${CMAKE_SOURCE_DIR}/docs/figures)
-  set_tests_properties(figures_committed_check PROPERTIES LABELS figures TIMEOUT 60)
+  set_tests_properties(figures_committed_check PROPERTIES LABELS figures TIMEOUT 60
+                       ENVIRONMENT TP3_TEST_NAME=figures_committed_check)
 
   # The command-line contract: misuse exits 2 with the message and the usage line.
   function(tp3_figures_cli_test name expect pattern)

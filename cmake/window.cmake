@@ -33,7 +33,7 @@ if(TP3_BUILD_TESTS)
 
   add_executable(tp3_png_compare tests/window/png_compare.cpp)
   target_compile_options(tp3_png_compare PRIVATE ${TP3_WARNINGS})
-  target_link_libraries(tp3_png_compare PRIVATE tp3_engine)
+  target_link_libraries(tp3_png_compare PRIVATE tp3_test_artifacts)
 
   set(w ${CMAKE_BINARY_DIR}/window-tests)
   file(MAKE_DIRECTORY ${w})
@@ -56,8 +56,10 @@ if(TP3_BUILD_TESTS)
       "-DDUMP=${T_DUMP}" "-DCOMPARE=${T_COMPARE}"
       -DBREAK_SHADERS=${T_BREAK_SHADERS} -DSHADERS=${CMAKE_SOURCE_DIR}/shaders
       -P ${CMAKE_SOURCE_DIR}/tests/window/window_test.cmake)
-    # One X server at a time: xvfb-run -a picks its display number racily.
-    set_tests_properties(${name} PROPERTIES LABELS window ENVIRONMENT "${TP3_WINDOW_TEST_ENV}"
+    # One X server at a time: xvfb-run -a picks its display number racily. TP3_TEST_NAME names
+    # the folder of png_compare's images if the frames differ (tests/artifacts.h).
+    set_tests_properties(${name} PROPERTIES LABELS window
+                         ENVIRONMENT "${TP3_WINDOW_TEST_ENV};TP3_TEST_NAME=${name}"
                          RESOURCE_LOCK tp3_xvfb TIMEOUT 60)
   endfunction()
 

@@ -13,9 +13,21 @@ file(GLOB TP3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/
 add_executable(tp3_render_tests ${TP3_RENDER_TESTS})
 target_compile_options(tp3_render_tests PRIVATE ${TP3_WARNINGS})
 target_include_directories(tp3_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tp3_render_tests PRIVATE tp3_engine GTest::gtest_main)
+target_link_libraries(tp3_render_tests PRIVATE tp3_engine tp3_test_artifacts GTest::gtest_main)
 gtest_discover_tests(tp3_render_tests
   PROPERTIES LABELS "render;${TP3_ASAN_LABEL}" ENVIRONMENT "${TP3_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# The failure artifacts of the image comparisons (tests/artifacts.h): each kind of comparison
+# fails on purpose in a sub-process and leaves its three images. OnPurpose.* are those failures,
+# run only by the other tests of the binary, never by ctest itself.
+add_executable(tp3_artifacts_tests artifacts_test.cpp render/compare.cpp)
+target_compile_options(tp3_artifacts_tests PRIVATE ${TP3_WARNINGS})
+target_compile_definitions(tp3_artifacts_tests PRIVATE
+  TP3_PNG_COMPARE="$<TARGET_FILE:tp3_png_compare>" TP3_FIGURES_CHECK="$<TARGET_FILE:tp3_figures_check>")
+target_link_libraries(tp3_artifacts_tests PRIVATE tp3_test_artifacts GTest::gtest_main)
+add_dependencies(tp3_artifacts_tests tp3_png_compare tp3_figures_check)
+gtest_discover_tests(tp3_artifacts_tests TEST_FILTER "-OnPurpose.*"
+                     PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
 
 # The command-line contract of tp3-dump: misuse exits 2 with a message and the usage line.
 function(tp3_cli_test name expect pattern)

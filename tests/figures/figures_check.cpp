@@ -4,6 +4,8 @@
 // the Direct3D spot's soft and wider edge, a larger exponent darker at the cone's edge, black
 // texels that become half-coloured or let the inside show, the texture without the colour).
 // Prints one line per check; exit 0 all passed, 1 a check failed or a file is missing, 2 usage.
+// Each check compares two panels: when it fails, they and their difference go to the test's
+// artifact folder (tests/artifacts.h; $TP3_TEST_NAME names it), one sub-folder per check.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "artifacts.h"
 #include "scene/texture_io.h"
 
 namespace {
@@ -195,15 +198,30 @@ std::pair<double, double> darkAndBright(const Image& img) {
 
 // ---- the checks ----
 
+// The two panels a check compares: the first is filed as expected.png, the second as actual.png.
+struct Panels {
+    std::string first, second;
+};
+
 struct Checker {
     std::map<std::string, Image> images;
+    std::string testName;
     int failures = 0;
 
     const Image& operator[](const std::string& name) const { return images.at(name); }
 
-    void check(const std::string& what, bool ok, const std::string& detail) {
+    void check(const std::string& what, const Panels& panels, bool ok, const std::string& detail) {
         std::printf("%s %s: %s\n", ok ? "ok  " : "FAIL", what.c_str(), detail.c_str());
-        if (!ok) ++failures;
+        if (ok) return;
+        ++failures;
+        auto image = [&](const std::string& name) {
+            const Image& img = (*this)[name];
+            return tp3::ImageRGBA8{img.width, img.height, img.rgba};
+        };
+        const auto saved = tp3::test::writeComparisonArtifacts(testName, what, image(panels.first),
+                                                               image(panels.second));
+        std::printf("     %s (expected: %s, actual: %s)\n", saved.note.c_str(), panels.first.c_str(),
+                    panels.second.c_str());
     }
 
     // The two panels differ on at least `minShare` of the frame.
@@ -212,7 +230,7 @@ struct Checker {
         char buf[160];
         std::snprintf(buf, sizeof buf, "%.2f%% of the pixels differ (at least %.2f%% needed)",
                       100 * share, 100 * minShare);
-        check(a + " differs from " + b, share >= minShare, buf);
+        check(a + " differs from " + b, {a, b}, share >= minShare, buf);
     }
 };
 
@@ -239,7 +257,8 @@ void figure1(Checker& c) {
     c.differ("fig1-lambert", "fig1-phong", 0.02);
     const double l = flatness(c["fig1-lambert"]), g = flatness(c["fig1-gouraud"]),
                  p = flatness(c["fig1-phong"]);
-    c.check("fig1: Lambert shows flat facets", l > 0.4 && l > g + 0.25 && l > p + 0.25,
+    c.check("fig1: Lambert shows flat facets", {"fig1-gouraud", "fig1-lambert"},
+            l > 0.4 && l > g + 0.25 && l > p + 0.25,
             fmt("%.2f of neighbouring sphere pixels equal (Gouraud %.2f, Phong %.2f); "
                 "> 0.4 and 0.25 above both needed", l, g, p));
 }
@@ -250,7 +269,7 @@ void figure2(Checker& c) {
     const int blinn = highlightPixels(c["fig2-phong-blinn"]);
     const int phong = highlightPixels(c["fig2-phong-phong"]);
     c.check("fig2: Blinn's highlight is wider than Phong's (same shininess)",
-            phong > 0 && blinn > 2 * phong,
+            {"fig2-phong-phong", "fig2-phong-blinn"}, phong > 0 && blinn > 2 * phong,
             fmt("%.0f highlight pixels with Blinn, %.0f with Phong; more than twice needed",
                 blinn, phong));
 }
@@ -261,22 +280,24 @@ void figure3(Checker& c) {
     c.differ("fig3-spot-opengl", "fig3-spot-direct3d", 0.01);
     c.differ("fig3-spot-opengl", "fig3-spot-exponent", 0.01);
     const int litGl = litPixels(gl), litD3d = litPixels(d3d);
-    c.check("fig3: the Direct3D spot reaches beyond the OpenGL cone",
+    const Panels glD3d{"fig3-spot-opengl", "fig3-spot-direct3d"};
+    const Panels glExp{"fig3-spot-opengl", "fig3-spot-exponent"};
+    c.check("fig3: the Direct3D spot reaches beyond the OpenGL cone", glD3d,
             litGl > 0 && litD3d > 1.15 * litGl,
             fmt("%.0f lit pixels with Direct3D, %.0f with OpenGL; 15%% more needed", litD3d, litGl));
     const int edgeGl = sharpestEdge(gl), edgeD3d = sharpestEdge(d3d);
-    c.check("fig3: the OpenGL edge is hard, the Direct3D edge soft",
+    c.check("fig3: the OpenGL edge is hard, the Direct3D edge soft", glD3d,
             edgeGl > 100 && edgeD3d * 3 < edgeGl,
             fmt("sharpest step of red %.0f (OpenGL) and %.0f (Direct3D); > 100 and three times "
                 "the Direct3D one needed", edgeGl, edgeD3d));
     int rim = 0;
     const double rimGl = rimRed(gl, gl, &rim), rimExp = rimRed(gl, exp, &rim);
-    c.check("fig3: a larger exponent is darker at the cone's edge",
+    c.check("fig3: a larger exponent is darker at the cone's edge", glExp,
             rim > 50 && rimExp < 0.6 * rimGl,
             fmt("mean red on the cone's rim (%.0f px) %.0f with c = 19, %.0f with c = 1; below 0.6x "
                 "needed", rim, rimExp, rimGl));
     const int centreGl = maxRed(gl), centreExp = maxRed(exp);
-    c.check("fig3: ... but as bright at the cone's axis", centreExp >= 0.8 * centreGl,
+    c.check("fig3: ... but as bright at the cone's axis", glExp, centreExp >= 0.8 * centreGl,
             fmt("brightest red %.0f with c = 19, %.0f with c = 1; at least 0.8x needed", centreExp,
                 centreGl));
 }
@@ -289,6 +310,7 @@ void showsThrough(Checker& c, const std::string& opaque, const std::string& tran
     const BlackTexels t = blackTexels(c[opaque], c[transparent], [](Pixel p) { return !isBlack(p); });
     const BlackTexels bg = blackTexels(c[opaque], c[transparent], isBackground);
     c.check(transparent + ": the black texels let the inside or the background show",
+            {opaque, transparent},
             t.total >= minTexels && t.passing > minShare * t.total,
             fmt("%.0f of %.0f black texel pixels are no longer black (%.0f show the background); "
                 "at least %.0f texels and %.0f%% needed", t.passing, t.total, bg.passing, minTexels,
@@ -312,13 +334,14 @@ void figure6(Checker& c) {
         const double withColour = meanRedMinusGreen(c[colour], false);
         const double without = meanRedMinusGreen(c[plain], true);
         c.check(plain + ": without the colour the texture is grey, with it magenta",
+                {colour, plain},
                 withColour > 30 && without < 5,
                 fmt("mean red - green on the lit texels %.1f with the colour (> 30 needed), "
                     "|red - green| %.1f without (< 5 needed)", withColour, without));
         for (const std::string& name : {colour, plain}) {
             const auto [dark, bright] = darkAndBright(c[name]);
             // The cube's squares are 5 px, blurred by the mipmaps: fewer bright pixels.
-            c.check(name + ": the checkerboard shows", dark > 0.1 && bright > 0.05,
+            c.check(name + ": the checkerboard shows", {colour, plain}, dark > 0.1 && bright > 0.05,
                     fmt("%.2f of the object dark, %.2f bright; 0.1 and 0.05 needed", dark, bright));
         }
     }
@@ -330,7 +353,8 @@ void figure7(Checker& c) {
     c.differ("fig7-black", "fig7-transparent", 0.03);
     c.differ("fig7-half-coloured", "fig7-transparent", 0.03);
     const BlackTexels half = blackTexels(c["fig7-black"], c["fig7-half-coloured"], isMagenta);
-    c.check("fig7-half-coloured: the black texels take half the object's colour",
+    const Panels blackHalf{"fig7-black", "fig7-half-coloured"};
+    c.check("fig7-half-coloured: the black texels take half the object's colour", blackHalf,
             half.total > 2000 && half.passing > 0.8 * half.total,
             fmt("%.0f of %.0f black texel pixels are magenta; 2000 texels and 80%% needed",
                 half.passing, half.total));
@@ -344,7 +368,7 @@ void figure7(Checker& c) {
             ++bright;
             changed += differs(p, halfImg.at(x, y), 2) ? 1 : 0;
         }
-    c.check("fig7-half-coloured: the other texels are unchanged",
+    c.check("fig7-half-coloured: the other texels are unchanged", blackHalf,
             bright > 2000 && changed < 0.02 * bright,
             fmt("%.0f of %.0f bright texel pixels changed; under 2%% needed", changed, bright));
     showsThrough(c, "fig7-black", "fig7-transparent", 2000, 0.8);
@@ -359,6 +383,7 @@ int main(int argc, char** argv) {
     }
     const std::string dir = argv[1];
     Checker c;
+    c.testName = tp3::test::testNameFromEnvironment("figures_check");
     try {
         for (const std::string& name : kNames) c.images[name] = load(dir + "/" + name + ".png");
     } catch (const LoadError& e) {

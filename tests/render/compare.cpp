@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include "artifacts.h"
 
 namespace tp3::test {
 double oracleJump(const OracleImage& o, int x, int y, int channels) {
@@ -38,7 +39,72 @@ double outsideNeighbourhood(const FrameRGBA8& gpu, const OracleImage& o, int x, 
     return std::max(worst, 0.0);
 }
 
+uint8_t unorm(double v) { return uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+
+// The ctest name of the running gtest (Prefix/Suite.Test/Param), or the program's.
+std::string currentTestName() {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    if (!info) return "tp3_render_tests";
+    return std::string(info->test_suite_name()) + "." + info->name();
+}
+
 }  // namespace
+
+ImageRGBA8 toImage(const FrameRGBA8& frame) { return {frame.width, frame.height, frame.rgba}; }
+
+ImageRGBA8 toImage(const FrameRGBA32F& frame) {
+    ImageRGBA8 img{frame.width, frame.height, std::vector<uint8_t>(frame.rgba.size())};
+    for (size_t i = 0; i < frame.rgba.size(); i += 4) {
+        bool nan = false;
+        for (int k = 0; k < 4; ++k) nan = nan || std::isnan(frame.rgba[i + k]);
+        for (int k = 0; k < 4; ++k)
+            img.rgba[i + k] = nan ? uint8_t(k == 1 ? 0 : 255) : unorm(frame.rgba[i + k]);
+    }
+    return img;
+}
+
+ImageRGBA8 toImage(const OracleImage& oracle) {
+    ImageRGBA8 img{oracle.width, oracle.height, std::vector<uint8_t>(oracle.color.size() * 4)};
+    for (size_t i = 0; i < oracle.color.size(); ++i)
+        for (int k = 0; k < 4; ++k) img.rgba[i * 4 + k] = unorm(oracle.color[i][k]);
+    return img;
+}
+
+std::vector<bool> edgesOf(const OracleImage& oracle) { return {oracle.edge.begin(), oracle.edge.end()}; }
+
+std::string saveFailedComparison(const ImageRGBA8& expected, const ImageRGBA8& actual, const std::string& label,
+                                 const std::vector<bool>* ignored) {
+    return writeComparisonArtifacts(currentTestName(), label, expected, actual, ignored).note;
+}
+
+::testing::AssertionResult oracleMatch(const Comparison& c, const std::string& label) {
+    if (matchesOracle(c)) return ::testing::AssertionSuccess() << c.summary();
+    return ::testing::AssertionFailure()
+           << c.summary() << "; " << saveFailedComparison(c.expected, c.actual, label, &c.ignored);
+}
+
+::testing::AssertionResult sameFrame(const FrameRGBA8& expected, const FrameRGBA8& actual, int tolerance,
+                                     const std::string& label) {
+    std::ostringstream what;
+    if (expected.width != actual.width || expected.height != actual.height || expected.rgba.size() != actual.rgba.size()) {
+        what << "sizes differ: expected " << expected.width << "x" << expected.height << ", actual " << actual.width
+             << "x" << actual.height;
+    } else {
+        int worst = 0, worstAt = -1;
+        size_t beyond = 0;
+        for (size_t p = 0; p < expected.rgba.size() / 4; ++p) {
+            int d = 0;
+            for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(expected.rgba[p * 4 + k]) - int(actual.rgba[p * 4 + k])));
+            beyond += d > tolerance;
+            if (d > worst) worst = d, worstAt = int(p);
+        }
+        if (worst <= tolerance) return ::testing::AssertionSuccess();
+        what << beyond << " pixel(s) differ by more than " << tolerance << "/255, by up to " << worst << "/255 at ("
+             << worstAt % expected.width << "," << worstAt / expected.width << ")";
+    }
+    return ::testing::AssertionFailure() << what.str() << "; "
+                                         << saveFailedComparison(toImage(expected), toImage(actual), label);
+}
 
 std::string Comparison::summary() const {
     std::ostringstream s;
@@ -50,6 +116,12 @@ std::string Comparison::summary() const {
 
 Comparison compareToOracle(const FrameRGBA8& gpu, const OracleImage& o) {
     Comparison c;
+    c.expected = toImage(o);
+    c.actual = toImage(gpu);
+    c.ignored = edgesOf(o);
+    // The criterion is on colour: the artifacts' difference must not show alpha either.
+    if (c.expected.rgba.size() == c.actual.rgba.size())
+        for (size_t i = 3; i < c.actual.rgba.size(); i += 4) c.expected.rgba[i] = c.actual.rgba[i];
     if (gpu.width != o.width || gpu.height != o.height) return c;
     for (int y = 0; y < o.height; ++y)
         for (int x = 0; x < o.width; ++x) {

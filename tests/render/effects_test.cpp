@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <set>
+#include "compare.h"
 #include "gpu_fixture.h"
 #include "gpu/pipeline_cache.h"
 #include "render/effects.h"
@@ -61,12 +62,12 @@ class SpecializedVsUber : public GpuTest {};
 TEST_F(SpecializedVsUber, EveryReachableEffectSetDrawsTheSameImage) {
     int different = 0;
     for (const State& s : everyEffectSet()) {
-        const FrameRGBA8 a = renderFrame(gpu8(), s), b = renderFrame(gpu8Uber(), s);
-        int worst = 0;
-        for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-        if (worst > 0) {
+        // The über shader is the statement's reference: expected.png, if they differ.
+        const FrameRGBA8 specialized = renderFrame(gpu8(), s), uber = renderFrame(gpu8Uber(), s);
+        const ::testing::AssertionResult same = sameFrame(uber, specialized, 0, describe(effectsOf(s)));
+        if (!same) {
             ++different;
-            ADD_FAILURE() << describe(effectsOf(s)) << ": differs by up to " << worst << "/255";
+            ADD_FAILURE() << describe(effectsOf(s)) << ": " << same.message();
         }
     }
     EXPECT_EQ(different, 0);
@@ -127,7 +128,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, 1) << "the variant is used once ready";
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
-    EXPECT_EQ(first.rgba, second.rgba) << "über and specialized draw the same image";
+    EXPECT_TRUE(sameFrame(first, second, 0)) << "über and specialized draw the same image";
     EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,1,0]"), built.end());
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }

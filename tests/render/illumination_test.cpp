@@ -59,7 +59,7 @@ TEST_P(OracleMatch, WithinTolerance) {
     const Comparison c = gpuAgainstOracle(s, s);
     double& worst = worstByModel()[modelName(model)];
     worst = std::max(worst, c.maxDiff);
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
     EXPECT_GT(c.compared, 20000u) << "the model must fill a good part of the frame";
 }
 
@@ -125,7 +125,8 @@ TEST_P(LightingInputs, ChangeTheImageAndMatchTheOracle) {
         State after = before;
         input.set(after);
         const Comparison c = gpuAgainstOracle(after, after);
-        EXPECT_TRUE(matchesOracle(c)) << input.name << " " << illumination << ": " << c.summary();
+        EXPECT_TRUE(oracleMatch(c, std::string(input.name) + " " + std::to_string(illumination)))
+            << input.name << " " << illumination;
         EXPECT_FALSE(matchesOracle(gpuAgainstOracle(after, before)))
             << input.name << " " << illumination << " made no difference";
     }
@@ -149,19 +150,19 @@ State coarseSphere(int illumination) {
 
 TEST_F(ModelsDiffer, E1_PhongIsNotGouraud) {
     State phong = coarseSphere(Phong), gouraud = coarseSphere(Gouraud);
-    EXPECT_TRUE(matchesOracle(gpuAgainstOracle(phong, phong)));
+    EXPECT_TRUE(oracleMatch(gpuAgainstOracle(phong, phong)));
     EXPECT_FALSE(matchesOracle(gpuAgainstOracle(phong, gouraud)));
 }
 
 TEST_F(ModelsDiffer, E2_GouraudSpotIsPerVertex) {
     State phong = coarseSphere(Phong), gouraud = coarseSphere(Gouraud);
-    EXPECT_TRUE(matchesOracle(gpuAgainstOracle(gouraud, gouraud)));
+    EXPECT_TRUE(oracleMatch(gpuAgainstOracle(gouraud, gouraud)));
     EXPECT_FALSE(matchesOracle(gpuAgainstOracle(gouraud, phong)));
 }
 
 TEST_F(ModelsDiffer, E3_LambertHasOneNormalPerTriangle) {
     State lambert = coarseSphere(Lambert), phong = coarseSphere(Phong);
-    EXPECT_TRUE(matchesOracle(gpuAgainstOracle(lambert, lambert)));
+    EXPECT_TRUE(oracleMatch(gpuAgainstOracle(lambert, lambert)));
     EXPECT_FALSE(matchesOracle(gpuAgainstOracle(lambert, phong)));
 }
 
@@ -230,7 +231,7 @@ TEST_P(SpotControls, E7_ChangeIsVisibleAndExact) {
     EXPECT_FALSE(matchesOracle(unchanged)) << "'" << GetParam() << "' did not change the image: "
                                            << unchanged.summary();
     const Comparison c = gpuAgainstOracle(after, after);
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
 }
 
 std::string inputName(const ::testing::TestParamInfo<const char*>& info) {

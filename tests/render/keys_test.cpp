@@ -80,7 +80,8 @@ TEST_F(Keys, NShowsNormalsAsColour) {
         ASSERT_TRUE(s.varsUnif.afficheNormales);
         FrameRGBA8 f = renderFrame(gpu8(), s);
         Comparison c = compareToOracle(f, renderOracle(s, makeModelMesh(Sphere, 0, 0)));
-        EXPECT_TRUE(matchesOracle(c)) << "illumination " << illumination << ": " << c.summary();
+        EXPECT_TRUE(oracleMatch(c, "illumination " + std::to_string(illumination)))
+            << "illumination " << illumination;
         Rgb centre = pixel(f, 300, 200);  // the sphere faces the camera there: N = (0,0,1)
         EXPECT_TRUE(near(centre, {0.5, 0.5, 1.0}, 0.06)) << centre.r << " " << centre.g << " " << centre.b;
     }

@@ -280,13 +280,17 @@ TEST_P(HardCases, FiniteInRangeAndAtTheLimit) {
                 State s = withModels(c.state, m);
                 s.perspective = perspective;
                 const FrameRGBA32F frame = renderWith(path, gpuState(path, c, s));
-                const FloatComparison cmp = compareFloat(frame, renderOracle(s, mesh));
+                const OracleImage oracle = renderOracle(s, mesh);
+                const FloatComparison cmp = compareFloat(frame, oracle);
                 const std::string extra = c.extra ? c.extra(s, frame.rgba) : "";
                 ++runs;
                 if (!cmp.ok(size_t(s.width) * s.height / 2) || !extra.empty()) {
                     ++failed;
+                    const std::vector<bool> edges = edgesOf(oracle);
                     failures << "\n  " << describe(s) << ": " << cmp.summary()
-                             << (extra.empty() ? "" : "; ") << extra;
+                             << (extra.empty() ? "" : "; ") << extra << "; "
+                             << saveFailedComparison(toImage(oracle), toImage(frame),
+                                                     c.name + "_" + describe(s), &edges);
                 }
             }
         EXPECT_EQ(failed, 0) << c.name << " (" << pathName(path) << "), expected: " << c.expectation

@@ -117,7 +117,7 @@ TEST_F(Die, E10_EachOrientationShowsItsFaceUpright) {
         const State s = dieScene(o.theta, o.phi);
         FrameRGBA8 f = renderFrame(gpu8(), s);
         const Comparison c = compareToOracle(f, oracleOf(s));
-        EXPECT_TRUE(matchesOracle(c)) << "face " << o.face << ": " << c.summary();
+        EXPECT_TRUE(oracleMatch(c, "face " + std::to_string(o.face))) << "face " << o.face;
         // The front face covers x 263..637, y 113..487; keep off its border line.
         std::vector<Blob> pips = darkBlobs(f, 275, 125, 625, 475);
         EXPECT_EQ(int(pips.size()), o.face) << "theta " << o.theta << " phi " << o.phi;
@@ -157,7 +157,9 @@ TEST_F(Die, E8_TexturedLightingMatchesOracle) {
                 s.theta = 20;
                 s.phi = -15;
                 const Comparison c = compareToOracle(renderFrame(gpu8(), s), oracleOf(s));
-                EXPECT_TRUE(matchesOracle(c)) << illumination << blinn << direct << ": " << c.summary();
+                const std::string models =
+                    std::to_string(illumination) + std::to_string(blinn) + std::to_string(direct);
+                EXPECT_TRUE(oracleMatch(c, models)) << models;
             }
 }
 
@@ -168,7 +170,7 @@ TEST_F(Die, E8_KeyCDropsTheMaterialColour) {
     s.LightSource.spotCutoff = 40;
     State white = applyInput(s, "c").state;
     FrameRGBA8 a = renderFrame(gpu8(), s), b = renderFrame(gpu8(), white);
-    EXPECT_TRUE(matchesOracle(compareToOracle(b, oracleOf(white))));
+    EXPECT_TRUE(oracleMatch(compareToOracle(b, oracleOf(white))));
     Rgb coloured = pixel(a, 420, 330), plain = pixel(b, 420, 330);
     EXPECT_LT(coloured.g, 0.3 * coloured.r) << "with the material colour: magenta";
     EXPECT_GT(plain.g, 0.8 * plain.r) << "without it: the white texel, lit white";
@@ -182,7 +184,7 @@ TEST_F(Die, E9_KeyTCyclesTheTextures) {
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(s.varsUnif.texnumero, i);
         frames.push_back(renderFrame(gpu8(), s));
-        EXPECT_TRUE(matchesOracle(compareToOracle(frames.back(), oracleOf(s)))) << i;
+        EXPECT_TRUE(oracleMatch(compareToOracle(frames.back(), oracleOf(s)), std::to_string(i))) << i;
         s = applyInput(s, "t").state;
     }
     EXPECT_EQ(s.varsUnif.texnumero, TextureNone);
@@ -209,7 +211,7 @@ State checkerScene() {
 TEST_F(Die, E11_CheckerboardRepeatsThreeTimes) {
     const State s = checkerScene();
     FrameRGBA8 f = renderFrame(gpu8(), s);
-    EXPECT_TRUE(matchesOracle(compareToOracle(f, oracleOf(s))));
+    EXPECT_TRUE(oracleMatch(compareToOracle(f, oracleOf(s))));
     // The face spans 1000 px centred: x, y in 100..1100. Count light/dark runs.
     auto runs = [&](bool horizontal, int line) {
         int count = 0;
@@ -231,7 +233,7 @@ TEST_F(Die, E11_CheckerboardOnTheTorus) {
     s.LightSource.spotCutoff = 60;
     s.orthoHalfHeight = 5;
     const Comparison c = compareToOracle(renderFrame(gpu8(), s), oracleOf(s));
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
 }
 
 // E12, black: black texels show black.
@@ -250,7 +252,7 @@ TEST_F(Die, E12_HalfColouredIsHalfTheLitColour) {
     half.varsUnif.afficheTexelNoir = BlackTexelHalf;
     plain.varsUnif.texnumero = TextureNone;
     FrameRGBA8 black = renderFrame(gpu8(), s), h = renderFrame(gpu8(), half), p = renderFrame(gpu8(), plain);
-    EXPECT_TRUE(matchesOracle(compareToOracle(h, oracleOf(half))));
+    EXPECT_TRUE(oracleMatch(compareToOracle(h, oracleOf(half))));
     int checked = 0;
     for (const Blob& b : darkBlobs(black, 275, 125, 625, 475))
         for (int dy = -4; dy <= 4; ++dy)
@@ -277,7 +279,7 @@ TEST_F(Die, E12_TransparentTexelsShowWhatIsBehind) {
         s.varsUnif.afficheTexelNoir = BlackTexelTransparent;
         FrameRGBA8 f = renderFrame(gpu8(), s);
         const Comparison c = compareToOracle(f, compositeOracle(s));
-        EXPECT_TRUE(matchesOracle(c)) << texnumero << ": " << c.summary();
+        EXPECT_TRUE(oracleMatch(c, std::to_string(texnumero))) << texnumero;
         // Where the front texel is fully transparent, the pixel equals the layer behind it.
         OracleImage front = oracleOf(s, OracleCull::Back), back = oracleOf(s, OracleCull::Front);
         int holes = 0, throughToBackground = 0;
@@ -333,7 +335,7 @@ TEST_F(Die, KeyKSlidesTheCheckerboard) {
     EXPECT_EQ(renderFrame(gpu8(), stillLater).rgba, a.rgba) << "without k nothing moves";
     EXPECT_NE(a.rgba, b.rgba) << "with k the board moved";
     const Comparison c = compareToOracle(b, oracleOf(later));
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
 }
 
 TEST_F(Die, TransparentKeepsDepthForTheRestOfTheScene) {

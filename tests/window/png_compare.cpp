@@ -1,9 +1,13 @@
 // png_compare A.png B.png [TOLERANCE]: exit 0 when the two images have the same size and no
 // channel of any pixel differs by more than TOLERANCE (default 2); prints the statistics.
-// Exit 1 when they differ, 2 when an image cannot be read.
+// Exit 1 when they differ, 2 when an image cannot be read. When they differ, B is the expected
+// image and A the actual one (the window tests compare the window's frame A with tp3-dump's B):
+// both and their difference go to the test's artifact folder (tests/artifacts.h), named by
+// $TP3_TEST_NAME, and the folder is printed.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include "artifacts.h"
 #include "scene/texture_io.h"
 
 namespace {
@@ -30,9 +34,15 @@ int main(int argc, char** argv) {
     const int tolerance = argc == 4 ? std::atoi(argv[3]) : 2;
     Png a, b;
     if (!load(argv[1], a) || !load(argv[2], b)) return 2;
+    auto saveImages = [&] {
+        const auto saved = tp3::test::writeComparisonArtifacts(tp3::test::testNameFromEnvironment("png_compare"),
+                                                               "", b, a);
+        std::printf("png_compare: %s\n", saved.note.c_str());
+    };
     if (a.width != b.width || a.height != b.height) {
         std::printf("png_compare: sizes differ: %dx%d and %dx%d\n", a.width, a.height, b.width,
                     b.height);
+        saveImages();
         return 1;
     }
     int maxDiff = 0;
@@ -47,5 +57,7 @@ int main(int argc, char** argv) {
     }
     std::printf("png_compare: %dx%d, max channel difference %d, %ld pixel(s) differ, %ld beyond %d\n",
                 a.width, a.height, maxDiff, differing, beyond, tolerance);
-    return maxDiff <= tolerance ? 0 : 1;
+    if (maxDiff <= tolerance) return 0;
+    saveImages();
+    return 1;
 }
