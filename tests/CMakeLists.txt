@@ -29,6 +29,13 @@ add_dependencies(tp3_artifacts_tests tp3_png_compare tp3_figures_check)
 gtest_discover_tests(tp3_artifacts_tests TEST_FILTER "-OnPurpose.*"
                      PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
 
+# The hosted-CI workflow runs .ci/run in debian:12, uploads build/test-artifacts when it fails and
+# caches nothing; the checker also proves it refuses workflows that break each of those.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME ci_workflow COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/ci/check_workflow.py
+         --self-test ${CMAKE_SOURCE_DIR}/.github/workflows/ci.yml)
+set_tests_properties(ci_workflow PROPERTIES LABELS ci TIMEOUT 60)
+
 # The command-line contract of tp3-dump: misuse exits 2 with a message and the usage line.
 function(tp3_cli_test name expect pattern)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXPECT=${expect}
