@@ -15,6 +15,7 @@ find_package(Threads REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)  # header-only (libcli11-dev): the programs' options
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
@@ -76,10 +77,15 @@ target_link_libraries(tp3_engine PUBLIC
 add_dependencies(tp3_engine tp3_shaders)
 
 # ---- tools ----
-add_executable(tp3-dump tools/tp3_dump.cpp tools/cli_args.cpp tools/dump_bench.cpp)
-target_include_directories(tp3-dump PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+# The command-line reader of the five programs (CLI11 behind it, compiled here once).
+add_library(tp3_cli STATIC tools/cli_args.cpp)
+target_include_directories(tp3_cli PUBLIC ${CMAKE_SOURCE_DIR}/tools)
+target_compile_options(tp3_cli PRIVATE ${TP3_WARNINGS})
+target_link_libraries(tp3_cli PUBLIC tp3_engine PRIVATE CLI11::CLI11)
+
+add_executable(tp3-dump tools/tp3_dump.cpp tools/dump_bench.cpp)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3-dump PRIVATE tp3_engine)
+target_link_libraries(tp3-dump PRIVATE tp3_cli)
 
 include(cmake/artifacts.cmake)          # failed image comparisons' images, for the tests below
 include(cmake/textures.cmake)

@@ -48,10 +48,9 @@ if(CMAKE_SCRIPT_MODE_FILE)
   return()
 endif()
 file(GLOB TP3_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/bench/*.cpp)
-add_executable(tp3-bench tools/tp3_bench.cpp tools/cli_args.cpp ${TP3_BENCH_SOURCES})
-target_include_directories(tp3-bench PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+add_executable(tp3-bench tools/tp3_bench.cpp ${TP3_BENCH_SOURCES})
 target_compile_options(tp3-bench PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3-bench PRIVATE tp3_engine)
+target_link_libraries(tp3-bench PRIVATE tp3_cli)
 
 # ---- tests (label "bench") ----
 # tests/CMakeLists.txt is added after this file, so TP3_TEST_ENV is not visible here: the

@@ -4,10 +4,9 @@
 # `build/tp3-make-figures --dump build/tp3-dump --out docs/figures`).
 # The contact sheet's thumbnails and labels: stb_image_resize and stb_easy_font (libstb-dev).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-add_executable(tp3-make-figures tools/make_figures.cpp tools/cli_args.cpp)
-target_include_directories(tp3-make-figures PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+add_executable(tp3-make-figures tools/make_figures.cpp)
 target_compile_options(tp3-make-figures PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3-make-figures PRIVATE tp3_engine PkgConfig::STB)
+target_link_libraries(tp3-make-figures PRIVATE tp3_cli PkgConfig::STB)
 # It finds tp3-dump next to itself, so building it builds tp3-dump too.
 add_dependencies(tp3-make-figures tp3-dump)
 

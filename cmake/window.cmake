@@ -10,10 +10,9 @@ find_package(glfw3 REQUIRED)
 set(TP3_WINDOW_SOURCES
   tools/window/app.cpp tools/window/input.cpp tools/window/options.cpp
   tools/window/presenter.cpp tools/window/soak.cpp tools/window/title.cpp)
-add_executable(tp3 tools/tp3_window.cpp tools/cli_args.cpp ${TP3_WINDOW_SOURCES})
-target_include_directories(tp3 PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3 PRIVATE tp3_engine glfw)
+target_link_libraries(tp3 PRIVATE tp3_cli glfw)
 
 # ---- tests (label "window") ----
 # tests/CMakeLists.txt is added after this file, so its tp3_cli_test is not visible here:

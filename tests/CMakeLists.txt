@@ -6,7 +6,7 @@ include(GoogleTest)
 file(GLOB TP3_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(tp3_unit_tests ${TP3_UNIT_TESTS})
 target_compile_options(tp3_unit_tests PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3_unit_tests PRIVATE tp3_engine GTest::gtest_main)
+target_link_libraries(tp3_unit_tests PRIVATE tp3_engine tp3_cli GTest::gtest_main)
 gtest_discover_tests(tp3_unit_tests PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
 
 file(GLOB TP3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)

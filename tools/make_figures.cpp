@@ -34,18 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kUsage = "usage: tp3-make-figures [--dump PATH/tp3-dump] [--out DIR] [--validate] [--help]\n";
-
-const char* kHelp =
-    "Renders the scenes of figures 1 to 7 of the TP3 statement with tp3-dump, one PNG per\n"
-    "figure panel (e.g. DIR/fig1-lambert.png), then DIR/contact-sheet.png (all panels,\n"
-    "labelled) and DIR/README.md (each panel's caption, keys and size).\n\n"
-    "  --dump PATH   the tp3-dump executable (default: tp3-dump next to this program)\n"
-    "  --out DIR     where to write (default docs/figures); created if missing\n"
-    "  --validate    pass --validate to tp3-dump: any validation message fails the figure\n"
-    "  --help        this text and the figure list\n\n"
-    "Exit status: 0 done, 1 a render or a file failed, 2 bad usage.\n";
-
 // ---- the figures, as data ----
 
 // Keys shared by the panels (tp3-dump --keys tokens, applied in order). An even light: axes
@@ -155,26 +143,17 @@ std::string dumpNextToSelf(const char* argv0) {
     return (self.parent_path() / "tp3-dump").string();
 }
 
-Options parseOptions(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            std::printf("%s\n%s\n%s", kUsage, kHelp, figureList().c_str());
-            std::exit(0);
-        } else if (a == "--dump") o.dump = value();
-        else if (a == "--out") o.out = value();
-        else if (a == "--validate") o.validate = true;
-        else throw UsageError("unknown option '" + a + "'");
-    }
-    if (o.dump.empty()) o.dump = dumpNextToSelf(argv[0]);
+void declareOptions(tp3cli::OptionReader& cli, Options& o) {
+    cli.text("--dump", o.dump, "PATH/tp3-dump", "the tp3-dump executable (default: tp3-dump next to this program)");
+    cli.text("--out", o.out, "DIR", "where to write (default docs/figures); created if missing");
+    cli.flag("--validate", o.validate, "pass --validate to tp3-dump: any validation message fails the figure");
+}
+
+// After parsing: tp3-dump found and runnable, before anything is rendered.
+void finishOptions(Options& o, const char* argv0) {
+    if (o.dump.empty()) o.dump = dumpNextToSelf(argv0);
     if (access(o.dump.c_str(), X_OK) != 0)
         throw UsageError("--dump: '" + o.dump + "' is not an executable");
-    return o;
 }
 
 // ---- running tp3-dump ----
@@ -391,5 +370,16 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return tp3cli::runReportingErrors("tp3-make-figures", kUsage, [&] { return run(parseOptions(argc, argv)); });
+    Options o;
+    tp3cli::OptionReader cli("tp3-make-figures",
+                             "Renders the scenes of figures 1 to 7 of the TP3 statement with tp3-dump, one PNG per\n"
+                             "figure panel (e.g. DIR/fig1-lambert.png), then DIR/contact-sheet.png (all panels,\n"
+                             "labelled) and DIR/README.md (each panel's caption, keys and size).",
+                             "Exit status: 0 done, 1 a render or a file failed, 2 bad usage.\n\n" + figureList());
+    declareOptions(cli, o);
+    return tp3cli::runReportingErrors("tp3-make-figures", cli.usage(), [&] {
+        if (!cli.parse(argc, argv)) return 0;
+        finishOptions(o, argv[0]);
+        return run(o);
+    });
 }

@@ -2,7 +2,6 @@
 // and writes them as textures/de.png and textures/echiquier.png. The committed files are this
 // tool's output; running it again rewrites them byte for byte. The build never runs it.
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <stdexcept>
@@ -13,34 +12,6 @@
 
 namespace {
 
-const char* kUsage = "usage: tp3-make-textures [--out DIR] [--help]\n";
-const char* kHelp =
-    "Draws the TP3 textures and writes them as RGBA8 PNGs:\n"
-    "  DIR/de.png         512x512 die atlas (3x3 cells: [ ][4][ ] / [2][1][5] / [ ][3][6])\n"
-    "  DIR/echiquier.png  256x256 checkerboard, 8x8 squares, top-left square black\n\n"
-    "  --out DIR   where to write them (default " TP3_SOURCE_DIR "/textures)\n"
-    "  --help      this text\n\n"
-    "Exit status: 0 done, 1 writing failed, 2 bad usage.\n";
-
-using tp3cli::UsageError;
-
-std::string parseOutDir(int argc, char** argv) {
-    std::string out = TP3_SOURCE_DIR "/textures";
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h") {
-            std::printf("%s\n%s", kUsage, kHelp);
-            std::exit(0);
-        } else if (a == "--out") {
-            if (i + 1 >= argc) throw UsageError("--out needs a value");
-            out = argv[++i];
-        } else {
-            throw UsageError("unknown option '" + a + "'");
-        }
-    }
-    return out;
-}
-
 void write(const std::string& path, const tp3::ImageRGBA8& image) {
     tp3::writePng(path, image.width, image.height, image.rgba);
     std::printf("wrote %s (%dx%d)\n", path.c_str(), image.width, image.height);
@@ -49,8 +20,15 @@ void write(const std::string& path, const tp3::ImageRGBA8& image) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return tp3cli::runReportingErrors("tp3-make-textures", kUsage, [&] {
-        const std::string out = parseOutDir(argc, argv);
+    std::string out = TP3_SOURCE_DIR "/textures";
+    tp3cli::OptionReader cli("tp3-make-textures",
+                             "Draws the TP3 textures and writes them as RGBA8 PNGs:\n"
+                             "  DIR/de.png         512x512 die atlas (3x3 cells: [ ][4][ ] / [2][1][5] / [ ][3][6])\n"
+                             "  DIR/echiquier.png  256x256 checkerboard, 8x8 squares, top-left square black",
+                             "Exit status: 0 done, 1 writing failed, 2 bad usage.\n");
+    cli.text("--out", out, "DIR", "where to write them (default " TP3_SOURCE_DIR "/textures)");
+    return tp3cli::runReportingErrors("tp3-make-textures", cli.usage(), [&] {
+        if (!cli.parse(argc, argv)) return 0;
         std::filesystem::create_directories(out);
         write(out + "/de.png", tp3::makeDiceAtlas());
         write(out + "/echiquier.png", tp3::makeCheckerboard());

@@ -30,41 +30,6 @@ namespace {
 using namespace tp3;
 using namespace tp3::bench;
 
-const char* kUsage =
-    "usage: tp3-bench [--out DIR] [--quick] [--only MODEL[,MODEL...]] [--tess N[,N...]]\n"
-    "                 [--size WxH[,WxH...]] [--frames N] [--warmup N] [--maps MODEL]\n"
-    "                 [--no-plots] [--validate] [--device INDEX|NAME] [--help]\n";
-
-const char* kHelp =
-    "Measures, for each model and each illumination model (Lambert, Gouraud, Phong), specular\n"
-    "model (Phong, Blinn) and spot model (OpenGL, Direct3D), over a ladder of tessellations and\n"
-    "resolutions: the frame time (GPU timestamps around the frame, CPU wall time of submit and\n"
-    "wait; median and quartiles), the triangles and fragments, and the error of the rendered\n"
-    "image against the exact one (analytic ray casting of the true shapes; the teapot: the\n"
-    "oracle's Phong on a mesh of 128 segments per patch side).\n\n"
-    "  --out DIR          results.csv, results.md, maps/ and the plots go there (default bench-out)\n"
-    "  --quick            a short run (about a minute): cube, torus, sphere, teapot at 8 and 32\n"
-    "                     segments at 900x600, the sphere at 450x300 and 1800x1200; 10 timed frames\n"
-    "  --only M[,M...]    models: cube torus sphere teapot second-cube cylinder cone\n"
-    "  --tess N[,N...]    segments (default ladder 8 16 32 64 128 256; the teapot gets N/4 per\n"
-    "                     patch side, the cubes have one mesh)\n"
-    "  --size WxH[,...]   frame sizes (default 900x600 for everything, plus 450x300 and\n"
-    "                     1800x1200 for cube, torus, sphere, teapot with Phong specular and\n"
-    "                     OpenGL spot)\n"
-    "                     Any of --only, --tess, --size runs the full cross product of its lists.\n"
-    "  --frames N         timed frames per case (default 30, --quick 10); the lighting\n"
-    "                     variants of one mesh take turns frame by frame\n"
-    "  --warmup N         untimed frames before them (default 5, --quick 2)\n"
-    "  --maps MODEL       the scene whose error maps are written (default sphere, at 900x600)\n"
-    "  --no-plots         do not run tools/bench_plots.py\n"
-    "  --validate         Khronos validation layer on; exit 3 if it reported anything\n"
-    "                     (also TP3_VALIDATE=1)\n"
-    "  --device INDEX|NAME  the Vulkan device (also TP3_DEVICE)\n"
-    "  --help             this text\n\n"
-    "The plots need python3 with matplotlib (Debian: python3-matplotlib); the interpreter is\n"
-    "TP3_PYTHON if set, else the first of /usr/bin/python3 and python3 that has it.\n"
-    "Exit status: 0 done, 1 failed, 2 bad usage, 3 validation messages.\n";
-
 using tp3cli::UsageError;
 
 struct Options {
@@ -100,38 +65,50 @@ int parseModel(const std::string& option, const std::string& v) {
     return m;
 }
 
-Options parseOptions(int argc, char** argv) {
-    Options o;
+void declareOptions(tp3cli::OptionReader& cli, Options& o) {
+    cli.text("--out", o.out, "DIR", "results.csv, results.md, maps/ and the plots go there (default bench-out)");
+    cli.flag("--quick", o.plan.quick,
+             "a short run (about a minute): cube, torus, sphere, teapot at 8 and 32\n"
+             "segments at 900x600, the sphere at 450x300 and 1800x1200; 10 timed frames");
+    cli.value("--only", "MODEL[,MODEL...]", "models: cube torus sphere teapot second-cube cylinder cone",
+              [&o](const std::string& v) {
+                  for (const std::string& m : splitCommas(v)) o.plan.models.push_back(parseModel("--only", m));
+              });
+    cli.value("--tess", "N[,N...]",
+              "segments (default ladder 8 16 32 64 128 256; the teapot gets N/4 per\n"
+              "patch side, the cubes have one mesh)",
+              [&o](const std::string& v) {
+                  for (const std::string& n : splitCommas(v)) o.plan.segments.push_back(tp3cli::parseCount(n, "--tess", 1, 1024));
+              });
+    cli.value("--size", "WxH[,WxH...]",
+              "frame sizes (default 900x600 for everything, plus 450x300 and\n"
+              "1800x1200 for cube, torus, sphere, teapot with Phong specular and\n"
+              "OpenGL spot)\n"
+              "Any of --only, --tess, --size runs the full cross product of its lists.",
+              [&o](const std::string& v) {
+                  for (const std::string& s : splitCommas(v)) {
+                      const auto [w, h] = tp3cli::parseSize(s, "--size");
+                      o.plan.sizes.push_back({w, h});
+                  }
+              });
+    cli.count("--frames", o.frames, 1, 100000,
+              "timed frames per case (default 30, --quick 10); the lighting\n"
+              "variants of one mesh take turns frame by frame");
+    cli.count("--warmup", o.warmup, 0, 100000, "untimed frames before them (default 5, --quick 2)");
+    cli.value("--maps", "MODEL", "the scene whose error maps are written (default sphere, at 900x600)",
+              [&o](const std::string& v) { o.mapsModel = parseModel("--maps", v); });
+    cli.flag("--no-plots", o.plots, "do not run tools/bench_plots.py", false);
+    cli.flag("--validate", o.validate,
+             "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
+    cli.text("--device", o.device, "INDEX|NAME", "the Vulkan device (also TP3_DEVICE)");
+}
+
+// After parsing: the defaults that depend on --quick, and the command for the report.
+void finishOptions(Options& o, int argc, char** argv) {
     for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            std::printf("%s\n%s", kUsage, kHelp);
-            std::exit(0);
-        } else if (a == "--out") o.out = value();
-        else if (a == "--quick") o.plan.quick = true;
-        else if (a == "--only") for (const std::string& m : splitCommas(value())) o.plan.models.push_back(parseModel(a, m));
-        else if (a == "--tess") for (const std::string& n : splitCommas(value())) o.plan.segments.push_back(tp3cli::parseCount(n, a, 1, 1024));
-        else if (a == "--size") for (const std::string& s : splitCommas(value())) {
-            const auto [w, h] = tp3cli::parseSize(s, a);
-            o.plan.sizes.push_back({w, h});
-        }
-        else if (a == "--frames") o.frames = tp3cli::parseCount(value(), a, 1, 100000);
-        else if (a == "--warmup") o.warmup = tp3cli::parseCount(value(), a, 0, 100000);
-        else if (a == "--maps") o.mapsModel = parseModel(a, value());
-        else if (a == "--no-plots") o.plots = false;
-        else if (a == "--validate") o.validate = true;
-        else if (a == "--device") o.device = value();
-        else throw UsageError("unknown option '" + a + "'");
-    }
     if (o.out.empty()) throw UsageError("--out: the folder name is empty");
     if (o.frames < 0) o.frames = o.plan.quick ? 10 : 30;
     if (o.warmup < 0) o.warmup = o.plan.quick ? 2 : 5;
-    return o;
 }
 
 // ---------------------------------------------------------------- the run
@@ -392,5 +369,22 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return tp3cli::runReportingErrors("tp3-bench", kUsage, [&] { return run(parseOptions(argc, argv)); });
+    Options o;
+    tp3cli::OptionReader cli(
+        "tp3-bench",
+        "Measures, for each model and each illumination model (Lambert, Gouraud, Phong), specular\n"
+        "model (Phong, Blinn) and spot model (OpenGL, Direct3D), over a ladder of tessellations and\n"
+        "resolutions: the frame time (GPU timestamps around the frame, CPU wall time of submit and\n"
+        "wait; median and quartiles), the triangles and fragments, and the error of the rendered\n"
+        "image against the exact one (analytic ray casting of the true shapes; the teapot: the\n"
+        "oracle's Phong on a mesh of 128 segments per patch side).",
+        "The plots need python3 with matplotlib (Debian: python3-matplotlib); the interpreter is\n"
+        "TP3_PYTHON if set, else the first of /usr/bin/python3 and python3 that has it.\n"
+        "Exit status: 0 done, 1 failed, 2 bad usage, 3 validation messages.\n");
+    declareOptions(cli, o);
+    return tp3cli::runReportingErrors("tp3-bench", cli.usage(), [&] {
+        if (!cli.parse(argc, argv)) return 0;
+        finishOptions(o, argc, argv);
+        return run(o);
+    });
 }

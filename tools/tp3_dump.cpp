@@ -22,44 +22,6 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: tp3-dump [--out FILE.png] [--size WxH] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
-    "                [--state FILE.json] [--state-out FILE.json] [--frames N] [--validate]\n"
-    "                [--shading uber|specialized|hybrid] [--no-pipeline-cache] [--list-pipelines]\n"
-    "                [--bench] [--exr FILE.exr]\n"
-    "                [--device INDEX|NAME] [--list-devices] [--help]\n";
-
-const char* kHelp =
-    "Renders the INF2705 TP3 scene offscreen (no window, no display) and writes a PNG.\n\n"
-    "  --out FILE.png        where to write the frame (default tp3-dump.png)\n"
-    "  --exr FILE.exr        render into a 32-bit float target instead and write it as\n"
-    "                        OpenEXR (float RGBA, unclamped, NaN and Inf kept), no PNG\n"
-    "  --size WxH            frame size in pixels (default 900x600, or the state file's)\n"
-    "  --keys \"...\"          inputs applied in order through the controls table; keys as in\n"
-    "                        the window (i r s a z ... SPACE ESC LEFT), drags LMB:dx,dy\n"
-    "                        MMB:dx,dy RMB:dx,dy and the wheel WHEEL:n\n"
-    "  --state FILE.json     start from this state (as written by --state-out)\n"
-    "  --state-out FILE.json write the resolved state, with its derived matrices\n"
-    "  --frames N            render N frames with the animation advancing; write the last\n"
-    "  --validate            Khronos validation layer on; exit 3 if it reported anything\n"
-    "                        (also TP3_VALIDATE=1)\n"
-    "  --shading MODE        specialized (default): one pipeline per effect set, built when\n"
-    "                        first needed; uber: one shader reads every switch from uniforms\n"
-    "                        (statement 3.2); hybrid: uber while the variant is being built\n"
-    "  --no-pipeline-cache   do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
-    "                        ~/.cache/tp3)\n"
-    "  --list-pipelines      print the model pipelines the run built\n"
-    "  --bench               measure uber against specialized pipelines (first and steady\n"
-    "                        frame per effect set, worst frame around a mode change) and\n"
-    "                        print Markdown tables; --frames sets the frames timed (default 30).\n"
-    "                        MESA_SHADER_CACHE_DISABLE=true measures lavapipe cold\n"
-    "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
-    "  --list-devices        list the Vulkan devices and exit\n"
-    "  --help                this text, then the key table\n\n"
-    "Textures are read from TP3_TEXTURE_DIR when set, else from the source tree's textures/.\n"
-    "Exit status: 0 done, 1 rendering failed, 2 bad usage or input (options, keys, state file,\n"
-    "texture file), 3 validation messages.\n";
-
 using tp3cli::UsageError;
 
 struct Options {
@@ -79,37 +41,40 @@ struct Options {
     bool listDevices = false;
 };
 
-Options parseOptions(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            std::printf("%s\n%s\nKeys and mouse:\n%s", kUsage, kHelp, tp3::controlsHelp().c_str());
-            std::exit(0);
-        } else if (a == "--out") o.out = value();
-        else if (a == "--exr") o.exr = value();
-        else if (a == "--size") o.size = tp3cli::parseSize(value(), a);
-        else if (a == "--keys") o.keys += " " + value();
-        else if (a == "--state") o.stateIn = value();
-        else if (a == "--state-out") o.stateOut = value();
-        else if (a == "--frames") {
-            o.frames = tp3cli::parseCount(value(), a, 1);
-            o.framesGiven = true;
-        }
-        else if (a == "--validate") o.validate = true;
-        else if (a == "--device") o.device = value();
-        else if (a == "--shading") o.shading = tp3cli::parseShadingOption(value());
-        else if (a == "--no-pipeline-cache") o.pipelineCache = false;
-        else if (a == "--list-pipelines") o.listPipelines = true;
-        else if (a == "--bench") o.bench = true;
-        else if (a == "--list-devices") o.listDevices = true;
-        else throw UsageError("unknown option '" + a + "'");
-    }
-    return o;
+void declareOptions(tp3cli::OptionReader& cli, Options& o) {
+    cli.text("--out", o.out, "FILE.png", "where to write the frame (default tp3-dump.png)");
+    cli.size("--size", o.size, "frame size in pixels (default 900x600, or the state file's)");
+    cli.value("--keys", "\"i r LMB:30,-10 WHEEL:2 ...\"",
+              "inputs applied in order through the controls table; keys as in\n"
+              "the window (i r s a z ... SPACE ESC LEFT), drags LMB:dx,dy\n"
+              "MMB:dx,dy RMB:dx,dy and the wheel WHEEL:n",
+              [&o](const std::string& v) { o.keys += " " + v; });
+    cli.text("--state", o.stateIn, "FILE.json", "start from this state (as written by --state-out)");
+    cli.text("--state-out", o.stateOut, "FILE.json", "write the resolved state, with its derived matrices");
+    cli.value("--frames", "N", "render N frames with the animation advancing; write the last",
+              [&o](const std::string& v) {
+                  o.frames = tp3cli::parseCount(v, "--frames", 1);
+                  o.framesGiven = true;
+              });
+    cli.flag("--validate", o.validate,
+             "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
+    cli.choice("--shading", o.shading, tp3cli::shadingChoices(),
+               "specialized (default): one pipeline per effect set, built when\n"
+               "first needed; uber: one shader reads every switch from uniforms\n"
+               "(statement 3.2); hybrid: uber while the variant is being built");
+    cli.flag("--no-pipeline-cache", o.pipelineCache,
+             "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
+    cli.flag("--list-pipelines", o.listPipelines, "print the model pipelines the run built");
+    cli.flag("--bench", o.bench,
+             "measure uber against specialized pipelines (first and steady\n"
+             "frame per effect set, worst frame around a mode change) and\n"
+             "print Markdown tables; --frames sets the frames timed (default 30).\n"
+             "MESA_SHADER_CACHE_DISABLE=true measures lavapipe cold");
+    cli.text("--exr", o.exr, "FILE.exr",
+             "render into a 32-bit float target instead and write it as\n"
+             "OpenEXR (float RGBA, unclamped, NaN and Inf kept), no PNG");
+    cli.text("--device", o.device, "INDEX|NAME", "pick the Vulkan device (also TP3_DEVICE); see --list-devices");
+    cli.flag("--list-devices", o.listDevices, "list the Vulkan devices and exit");
 }
 
 // Everything the frame depends on, resolved before any Vulkan object exists.
@@ -226,5 +191,13 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return tp3cli::runReportingErrors("tp3-dump", kUsage, [&] { return run(parseOptions(argc, argv)); });
+    Options o;
+    tp3cli::OptionReader cli(
+        "tp3-dump", "Renders the INF2705 TP3 scene offscreen (no window, no display) and writes a PNG.",
+        "Textures are read from TP3_TEXTURE_DIR when set, else from the source tree's textures/.\n"
+        "Exit status: 0 done, 1 rendering failed, 2 bad usage or input (options, keys, state file,\n"
+        "texture file), 3 validation messages.\n\nKeys and mouse:\n" +
+            tp3::controlsHelp());
+    declareOptions(cli, o);
+    return tp3cli::runReportingErrors("tp3-dump", cli.usage(), [&] { return cli.parse(argc, argv) ? run(o) : 0; });
 }

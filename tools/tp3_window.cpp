@@ -142,11 +142,6 @@ void runWindow(App& app, const Options& o, tp3::State s) {
 }
 
 int run(const Options& o) {
-    if (o.help) {
-        std::printf("%s\n%s\nTest aids: %s\n%s\nKeys and mouse:\n%s", tp3w::kUsage, tp3w::kHelp,
-                    tp3w::kSoakUsage, tp3w::kSoakHelp, tp3::controlsHelp().c_str());
-        return 0;
-    }
     if (o.listDevices) {
         for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
         return 0;
@@ -188,5 +183,11 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return tp3cli::runReportingErrors("tp3", tp3w::kUsage, [&] { return run(tp3w::parseOptions(argc, argv)); });
+    Options o;
+    const auto cli = tp3w::optionReader(o);
+    return tp3cli::runReportingErrors("tp3", cli->usage(), [&] {
+        if (!cli->parse(argc, argv)) return 0;
+        tp3w::finishOptions(o);
+        return run(o);
+    });
 }

@@ -3,13 +3,6 @@
 
 namespace tp3 {
 
-Shading parseShading(const std::string& word) {
-    if (word == "uber") return Shading::Uber;
-    if (word == "specialized") return Shading::Specialized;
-    if (word == "hybrid") return Shading::Hybrid;
-    throw std::invalid_argument("--shading: expected uber, specialized or hybrid, got '" + word + "'");
-}
-
 const char* shadingName(Shading s) {
     switch (s) {
         case Shading::Uber: return "uber";

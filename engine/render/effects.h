@@ -13,8 +13,7 @@ enum class Shading {
     Specialized,  // one pipeline per effect set, switches folded by specialization constants
     Hybrid,       // specialized, drawing with the über pipeline while a variant is being built
 };
-// "uber", "specialized", "hybrid"; throws std::invalid_argument naming the word otherwise.
-Shading parseShading(const std::string& word);
+// "uber", "specialized", "hybrid" (the --shading choices, tools/cli_args.cpp).
 const char* shadingName(Shading s);
 
 struct Effects {

@@ -1,39 +1,9 @@
 #include "window/options.h"
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <tuple>
+#include "scene/controls.h"
 
 namespace tp3w {
-
-const char* const kUsage =
-    "usage: tp3 [--size WxH] [--state FILE.json] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
-    "           [--frames N] [--screenshot FILE.png] [--shaders DIR] [--validate]\n"
-    "           [--shading uber|specialized|hybrid] [--no-pipeline-cache]\n"
-    "           [--device INDEX|NAME] [--list-devices] [--help]\n";
-
-const char* const kHelp =
-    "Opens the INF2705 TP3 scene in a window (Vulkan, GLFW). Every change prints one line.\n\n"
-    "  --size WxH            window size (default 900x600, or the state file's)\n"
-    "  --state FILE.json     start from this state (as written by tp3-dump --state-out)\n"
-    "  --keys \"...\"          inputs applied in order before the first frame, as tp3-dump's\n"
-    "  --frames N            render N frames, then exit (default: until the window closes)\n"
-    "  --screenshot FILE.png save the last frame as presented (implies --frames 1 if not given)\n"
-    "  --shaders DIR         GLSL sources that key v recompiles (default: the source tree's\n"
-    "                        shaders/)\n"
-    "  --validate            Khronos validation layer on; exit 3 if it reported anything\n"
-    "                        (also TP3_VALIDATE=1)\n"
-    "  --shading MODE        uber: one shader reads every switch from uniforms (statement 3.2);\n"
-    "                        specialized: one pipeline per effect set, built when first needed;\n"
-    "                        hybrid (default): specialized, drawing with the uber pipeline\n"
-    "                        while a variant is built on a worker thread\n"
-    "  --no-pipeline-cache   do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
-    "                        ~/.cache/tp3)\n"
-    "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
-    "  --list-devices        list the Vulkan devices and exit\n"
-    "  --help                this text, then the key table\n\n"
-    "Exit status: 0 done, 1 failure (no display, Vulkan error), 2 bad usage or input,\n"
-    "3 validation messages.\n";
 
 namespace {
 
@@ -53,33 +23,43 @@ ResizeAt parseResizeAt(const std::string& v) {
 
 }  // namespace
 
-Options parseOptions(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") o.help = true;
-        else if (a == "--size") o.size = parseSize(value(), a);
-        else if (a == "--state") o.stateIn = value();
-        else if (a == "--keys") o.keys += " " + value();
-        else if (a == "--frames") o.frames = parseCount(value(), a, 1);
-        else if (a == "--screenshot") o.screenshot = value();
-        else if (a == "--shaders") o.shaderDir = value();
-        else if (a == "--validate") o.validate = true;
-        else if (a == "--device") o.device = value();
-        else if (a == "--shading") o.shading = tp3cli::parseShadingOption(value());
-        else if (a == "--no-pipeline-cache") o.pipelineCache = false;
-        else if (a == "--list-devices") o.listDevices = true;
-        else if (a == "--resize-at") o.resizeAt = parseResizeAt(value());
-        else if (parseSoakOption(a, value, o.soak, &o.frames)) {}
-        else throw UsageError("unknown option '" + a + "'");
-    }
+std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
+    auto cli = std::make_unique<tp3cli::OptionReader>(
+        "tp3", "Opens the INF2705 TP3 scene in a window (Vulkan, GLFW). Every change prints one line.",
+        "Exit status: 0 done, 1 failure (no display, Vulkan error), 2 bad usage or input,\n"
+        "3 validation messages.\n\nKeys and mouse:\n" +
+            tp3::controlsHelp());
+    cli->size("--size", o.size, "window size (default 900x600, or the state file's)");
+    cli->text("--state", o.stateIn, "FILE.json", "start from this state (as written by tp3-dump --state-out)");
+    cli->value("--keys", "\"i r LMB:30,-10 WHEEL:2 ...\"", "inputs applied in order before the first frame, as tp3-dump's",
+               [&o](const std::string& v) { o.keys += " " + v; });
+    cli->count("--frames", o.frames, 1, 1000000, "render N frames, then exit (default: until the window closes)");
+    cli->text("--screenshot", o.screenshot, "FILE.png",
+              "save the last frame as presented (implies --frames 1 if not given)");
+    cli->text("--shaders", o.shaderDir, "DIR",
+              "GLSL sources that key v recompiles (default: the source tree's\nshaders/)");
+    cli->flag("--validate", o.validate,
+              "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
+    cli->choice("--shading", o.shading, tp3cli::shadingChoices(),
+                "uber: one shader reads every switch from uniforms (statement 3.2);\n"
+                "specialized: one pipeline per effect set, built when first needed;\n"
+                "hybrid (default): specialized, drawing with the uber pipeline\n"
+                "while a variant is built on a worker thread");
+    cli->flag("--no-pipeline-cache", o.pipelineCache,
+              "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
+    cli->text("--device", o.device, "INDEX|NAME", "pick the Vulkan device (also TP3_DEVICE); see --list-devices");
+    cli->flag("--list-devices", o.listDevices, "list the Vulkan devices and exit");
+    cli->section("Test aids", false);
+    declareSoakOptions(*cli, o.soak);
+    cli->hidden();
+    cli->value("--resize-at", "FRAME:WxH", "", [&o](const std::string& v) { o.resizeAt = parseResizeAt(v); });
+    return cli;
+}
+
+void finishOptions(Options& o) {
+    if (o.soak.frames > 0 && o.frames == 0) o.frames = o.soak.frames;
     if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;
     if (o.shaderDir.empty()) o.shaderDir = std::string(TP3_SOURCE_DIR) + "/shaders";
-    return o;
 }
 
 }  // namespace tp3w

@@ -1,6 +1,7 @@
 // tp3's command line: what to open, which inputs to apply first, and the test aids (--frames,
 // --screenshot, the hidden --resize-at).
 #pragma once
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -29,16 +30,14 @@ struct Options {
     tp3::Shading shading = tp3::Shading::Hybrid;
     bool pipelineCache = true;
     bool listDevices = false;
-    bool help = false;
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
     SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/soak.h)
 };
 
-extern const char* const kUsage;
-// The --help text (options; the caller appends the key table).
-extern const char* const kHelp;
-
-// Throws UsageError naming the option.
-Options parseOptions(int argc, char** argv);
+// The command line, each option declared once (tools/cli_args.h): parsing it fills o.
+std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o);
+// After parsing, the defaults that depend on other options: --soak N and --screenshot set the
+// frames when --frames was not given (to N and 1), the shaders are the source tree's.
+void finishOptions(Options& o);
 
 }  // namespace tp3w

@@ -1,5 +1,4 @@
 #include "window/soak.h"
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -7,6 +6,7 @@
 #include <malloc.h>
 #include <vector>
 #include <GLFW/glfw3.h>
+#include "cli_args.h"
 #include "scene/controls.h"
 #include "window/app.h"
 #include "window/input.h"
@@ -14,14 +14,20 @@
 
 namespace tp3w {
 
-const char* const kSoakUsage = "[--soak N [--seed S] [--soak-reloads]] [--report-memory]";
-
-const char* const kSoakHelp =
-    "  --soak N              N frames of seeded random input (every key but q, ESC and v, drags,\n"
-    "                        wheel steps, window resizes), then exit; implies --report-memory\n"
-    "  --soak-reloads        the soak also presses v, after frames 1, 77 and every 2500th\n"
-    "  --seed S              the soak's random seed (default 1)\n"
-    "  --report-memory       print the resident memory after 500 frames and after the last\n";
+void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& o) {
+    cli.value("--soak", "N",
+              "N frames of seeded random input (every key but q, ESC and v, drags,\n"
+              "wheel steps, window resizes), then exit; implies --report-memory",
+              [&o](const std::string& v) {
+                  o.frames = int(tp3cli::parseInteger(v, "--soak", 1LL, 1000000LL));
+                  o.reportMemory = true;
+              });
+    cli.flag("--soak-reloads", o.reloads, "the soak also presses v, after frames 1, 77 and every 2500th");
+    cli.value("--seed", "S", "the soak's random seed (default 1)", [&o](const std::string& v) {
+        o.seed = tp3cli::parseInteger(v, "--seed", 0ULL, std::numeric_limits<unsigned long long>::max());
+    });
+    cli.flag("--report-memory", o.reportMemory, "print the resident memory after 500 frames and after the last");
+}
 
 namespace {
 
@@ -102,37 +108,9 @@ const std::vector<std::string>& soakKeys() {
     return keys;
 }
 
-template <class T>
-T parseNumber(const std::string& v, const std::string& option, T min, T max) {
-    T n{};
-    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-    if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || n < min || n > max)
-        throw UsageError(option + ": expected an integer in " + std::to_string(min) + ".." +
-                         std::to_string(max) + ", got '" + v + "'");
-    return n;
-}
-
 std::string kib(long v) { return v < 0 ? std::string("unknown") : std::to_string(v) + " kB"; }
 
 }  // namespace
-
-bool parseSoakOption(const std::string& arg, const std::function<std::string()>& value,
-                     SoakOptions& o, int* frames) {
-    if (arg == "--soak") {
-        o.frames = parseNumber<int>(value(), arg, 1, 1000000);
-        o.reportMemory = true;
-        if (frames && *frames == 0) *frames = o.frames;
-    } else if (arg == "--seed") {
-        o.seed = parseNumber<uint64_t>(value(), arg, 0, std::numeric_limits<uint64_t>::max());
-    } else if (arg == "--soak-reloads") {
-        o.reloads = true;
-    } else if (arg == "--report-memory") {
-        o.reportMemory = true;
-    } else {
-        return false;
-    }
-    return true;
-}
 
 long residentKiB() {
 #ifdef __GLIBC__

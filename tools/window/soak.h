@@ -14,10 +14,13 @@
 // The sequence depends only on the seed and the frame number, so a run is reproducible.
 #pragma once
 #include <cstdint>
-#include <functional>
 #include <random>
 #include <string>
 #include "scene/state.h"
+
+namespace tp3cli {
+class OptionReader;
+}
 
 namespace tp3w {
 
@@ -30,15 +33,9 @@ struct SoakOptions {
     bool reloads = false;       // --soak-reloads: key v on fixed frames too (soak.cpp)
 };
 
-// The usage line fragment and the --help lines of the three options.
-extern const char* const kSoakUsage;
-extern const char* const kSoakHelp;
-
-// Recognises --soak N, --seed S and --report-memory; value() returns the option's value (and
-// throws UsageError when there is none). Returns false for any other argument. Throws
-// UsageError for a malformed or out-of-range value. --soak N also sets *frames to N when it is 0.
-bool parseSoakOption(const std::string& arg, const std::function<std::string()>& value,
-                     SoakOptions& options, int* frames);
+// Declares --soak N (which implies --report-memory), --seed S, --soak-reloads and
+// --report-memory (a malformed or out-of-range value is a UsageError naming the option).
+void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& options);
 
 // The resident set size of this process, in kB, from /proc/self/status (-1 if unreadable),
 // after malloc_trim (glibc) has handed the allocator's free pages back.
