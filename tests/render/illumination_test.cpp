@@ -205,7 +205,8 @@ TEST_F(ModelsDiffer, TwoSideLightsBackFacesOnly) {
     for (int illumination : {Lambert, Gouraud, Phong}) {
         State outside = litScene(Sphere, illumination, false, false, true), outsideTwo = outside;
         outsideTwo.LightModel.twoSide = true;
-        EXPECT_TRUE(renderFrame(gpu8(), outside).rgba == renderFrame(gpu8(), outsideTwo).rgba)
+        EXPECT_TRUE(sameFrame(renderFrame(gpu8(), outside), renderFrame(gpu8(), outsideTwo), 0,
+                              "outside " + std::to_string(illumination)))
             << illumination << ": the front faces changed";
         State inside = outside;
         insideTheSphere(inside);

@@ -332,7 +332,7 @@ TEST_F(Die, KeyKSlidesTheCheckerboard) {
         stillLater = advanceAnimation(stillLater);
     }
     FrameRGBA8 a = renderFrame(gpu8(), still), b = renderFrame(gpu8(), later);
-    EXPECT_EQ(renderFrame(gpu8(), stillLater).rgba, a.rgba) << "without k nothing moves";
+    EXPECT_TRUE(sameFrame(a, renderFrame(gpu8(), stillLater), 0)) << "without k nothing moves";
     EXPECT_NE(a.rgba, b.rgba) << "with k the board moved";
     const Comparison c = compareToOracle(b, oracleOf(later));
     EXPECT_TRUE(oracleMatch(c));
