@@ -191,6 +191,16 @@ void pickPhysicalDevice(Context& ctx, const ContextOptions& o) {
     vkGetPhysicalDeviceProperties(ctx.physical, &ctx.properties);
 }
 
+bool deviceOffers(VkPhysicalDevice pd, const char* extension) {
+    uint32_t n = 0;
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr));
+    std::vector<VkExtensionProperties> all(n);
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, all.data()));
+    for (const VkExtensionProperties& e : all)
+        if (std::strcmp(e.extensionName, extension) == 0) return true;
+    return false;
+}
+
 void createDevice(Context& ctx, const ContextOptions& o) {
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(ctx.physical, &supported);
@@ -213,6 +223,10 @@ void createDevice(Context& ctx, const ContextOptions& o) {
 
     std::vector<const char*> extensions;
     if (o.swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    if (o.externalMemoryHost && deviceOffers(ctx.physical, VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME)) {
+        extensions.push_back(VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME);
+        ctx.externalMemoryHost = true;
+    }
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features;
     info.queueCreateInfoCount = 1;

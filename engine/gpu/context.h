@@ -14,6 +14,9 @@ struct ContextOptions {
     std::string device;              // index or part of the name; empty: first suitable
     std::vector<const char*> instanceExtensions;  // e.g. what GLFW needs for a surface
     bool swapchain = false;          // enable VK_KHR_swapchain on the device
+    // Enable VK_EXT_external_memory_host where the device offers it (the window's shared-memory
+    // present path imports its X segments with it); Context::externalMemoryHost says if it was.
+    bool externalMemoryHost = false;
 };
 
 // Counts what the validation layer said; tests and --validate fail on any of it.
@@ -32,6 +35,7 @@ struct Context {
     uint32_t queueFamily = 0;
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE;  // for one-time submits on the queue
+    bool externalMemoryHost = false;  // VK_EXT_external_memory_host is enabled
     std::shared_ptr<ValidationLog> log;  // outlives the device: leaks are reported at destruction
 };
 

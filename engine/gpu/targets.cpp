@@ -36,18 +36,21 @@ RenderTarget renderTargetOf(const OffscreenTarget& t) {
             t.depth.image, t.depth.view, t.depth.format, t.colour.extent};
 }
 
-void recordReadback(VkCommandBuffer cmd, const OffscreenTarget& t) {
-    transitionImage(cmd, t.colour.image, VK_IMAGE_ASPECT_COLOR_BIT,
+void recordCopyToHost(VkCommandBuffer cmd, const Image& colour, VkBuffer buffer) {
+    transitionImage(cmd, colour.image, VK_IMAGE_ASPECT_COLOR_BIT,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                     VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {t.colour.extent.width, t.colour.extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, t.colour.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           t.readback.buffer, 1, &region);
-    hostReadBarrier(cmd, t.readback.buffer);
+    region.imageExtent = {colour.extent.width, colour.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, colour.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+    hostReadBarrier(cmd, buffer);
+}
+
+void recordReadback(VkCommandBuffer cmd, const OffscreenTarget& t) {
+    recordCopyToHost(cmd, t.colour, t.readback.buffer);
 }
 
 }  // namespace tp3

@@ -34,5 +34,8 @@ void destroyOffscreenTarget(Context& ctx, OffscreenTarget& t);
 RenderTarget renderTargetOf(const OffscreenTarget& t);
 // After the frame: copy the colour image into the readback buffer, visible to the host.
 void recordReadback(VkCommandBuffer cmd, const OffscreenTarget& t);
+// The same into any buffer of at least width x height x 4 bytes, tightly packed (the window's
+// shared-memory segments); the image goes from COLOR_ATTACHMENT_OPTIMAL to TRANSFER_SRC_OPTIMAL.
+void recordCopyToHost(VkCommandBuffer cmd, const Image& colour, VkBuffer buffer);
 
 }  // namespace tp3
