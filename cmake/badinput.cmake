@@ -158,11 +158,17 @@ tp3_bad_input(badinput_window_texture_while_running EXPECT 0 LABEL window
   CMD ${x} ${tp3} --validate --size 320x240 --soak 400 --seed 3
   ENV TP3_TEXTURE_DIR=${bi}/textures_truncated TIMEOUT 180)
 set_tests_properties(badinput_window_texture_while_running PROPERTIES RESOURCE_LOCK tp3_xvfb)
-# The X server killed under a running tp3: GLFW 3.3 leaves a lost connection to Xlib, whose
-# handler prints "X connection to :N broken" and exits 1; no crash, no hang.
+# The X server killed under a running tp3: GLFW 3.3 leaves a lost connection to Xlib, whose I/O
+# error handler (tp3's, window/x11_glfw.h) prints "X connection to :N broken" and exits 1; no
+# crash, no hang.
+# On both present paths: lavapipe's default, shm (its own X connection breaks too: it lets Xlib
+# report it, window/x11_shm.h), and the swapchain.
 tp3_bad_input(badinput_display_lost EXPECT 0 LABEL window
-  PATTERN "X connection to :[0-9]+ broken.*tp3 exit code: 1[^0-9]"
+  PATTERN "present: shm.*X connection to :[0-9]+ broken.*tp3 exit code: 1[^0-9]"
   CMD bash ${bi}/display_lost.sh ${tp3} --validate --size 320x240 TIMEOUT 180)
+tp3_bad_input(badinput_display_lost_swapchain EXPECT 0 LABEL window
+  PATTERN "present: swapchain.*X connection to :[0-9]+ broken.*tp3 exit code: 1[^0-9]"
+  CMD bash ${bi}/display_lost.sh ${tp3} --validate --present swapchain --size 320x240 TIMEOUT 180)
 
 # ---- soak (label soak) ----
 # 10,000 frames of seeded random keys, drags, wheel steps and resizes at 320x240, validation on;
@@ -186,4 +192,18 @@ add_test(NAME soak COMMAND ${CMAKE_COMMAND}
   -DFRAMES=${TP3_SOAK_FRAMES} -DCHECK_MEMORY=${check} -DTOLERANCE=5
   -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
 set_tests_properties(soak PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
+                     RESOURCE_LOCK tp3_xvfb TIMEOUT 900)
+# The soak above runs on lavapipe's default present path (shm: offscreen image, MIT-SHM
+# segments recreated at each resize); this one, shorter, on the swapchain (recreated at each
+# resize, command buffers reset with RELEASE_RESOURCES), with the same memory check.
+if(TP3_SANITIZE)
+  set(TP3_SOAK_SWAPCHAIN_FRAMES 1000 CACHE STRING "Frames of the swapchain soak test")
+else()
+  set(TP3_SOAK_SWAPCHAIN_FRAMES 3000 CACHE STRING "Frames of the swapchain soak test")
+endif()
+add_test(NAME soak_swapchain COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${x};${tp3};--validate;--present;swapchain;--shading;uber;--size;320x240;--soak;${TP3_SOAK_SWAPCHAIN_FRAMES};--seed;2"
+  -DFRAMES=${TP3_SOAK_SWAPCHAIN_FRAMES} -DCHECK_MEMORY=${check} -DTOLERANCE=5
+  -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
+set_tests_properties(soak_swapchain PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
                      RESOURCE_LOCK tp3_xvfb TIMEOUT 900)

@@ -7,13 +7,19 @@ target_link_libraries(tp3_engine PUBLIC
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 
 find_package(glfw3 REQUIRED)
+# The shared-memory present path (tools/window/x11_shm.cpp): a connection of its own through
+# libxcb with MIT-SHM (libxcb-shm0-dev); Xlib (libx11-dev) only for GLFW's display handle
+# (GLFW/glfw3native.h also includes Xrandr.h: libxrandr-dev).
+pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
 set(TP3_WINDOW_SOURCES
-  tools/window/app.cpp tools/window/input.cpp tools/window/options.cpp
-  tools/window/presenter.cpp tools/window/soak.cpp tools/window/title.cpp)
+  tools/window/app.cpp tools/window/bench.cpp tools/window/input.cpp tools/window/main_loop.cpp
+  tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
+  tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
+  tools/window/x11_glfw.cpp tools/window/x11_shm.cpp tools/window/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp tools/cli_args.cpp ${TP3_WINDOW_SOURCES})
 target_include_directories(tp3 PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
-target_link_libraries(tp3 PRIVATE tp3_engine glfw)
+target_link_libraries(tp3 PRIVATE tp3_engine glfw PkgConfig::X11SHM)
 
 # ---- tests (label "window") ----
 # tests/CMakeLists.txt is added after this file, so its tp3_cli_test is not visible here:
@@ -23,13 +29,19 @@ if(TP3_BUILD_TESTS)
   include(GoogleTest)
   set(TP3_WINDOW_TEST_ENV ${TP3_TEST_ENV})
 
-  # The window's event-to-token mapping, without a display.
-  add_executable(tp3_window_input_tests tests/window/input_test.cpp tools/window/input.cpp)
+  # The window's event-to-token mapping and its pacing rule, without a display.
+  add_executable(tp3_window_input_tests tests/window/input_test.cpp tests/window/pacing_test.cpp
+                 tools/window/input.cpp tools/window/pacing.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_window_input_tests PRIVATE tp3_engine glfw GTest::gtest_main)
   gtest_discover_tests(tp3_window_input_tests PROPERTIES LABELS "window;${TP3_ASAN_LABEL}"
                        DISCOVERY_TIMEOUT 60)
+
+  # Stands in for a window manager: minimises and restores a window (tests/window/minimise.sh).
+  add_executable(tp3_wm_state tests/window/wm_state.cpp)
+  target_compile_options(tp3_wm_state PRIVATE ${TP3_WARNINGS})
+  target_link_libraries(tp3_wm_state PRIVATE PkgConfig::X11SHM)
 
   add_executable(tp3_png_compare tests/window/png_compare.cpp)
   target_compile_options(tp3_png_compare PRIVATE ${TP3_WARNINGS})
@@ -70,6 +82,15 @@ if(TP3_BUILD_TESTS)
     WINDOW ${tp3} --keys "i Z9" --frames 1)
   tp3_window_test(window_no_display EXPECT 1 PATTERN "cannot open a window"
     WINDOW ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${tp3} --frames 1)
+  tp3_window_test(window_bad_present EXPECT 2
+    PATTERN "--present: expected auto, swapchain or shm, got 'gpu'.*usage: tp3"
+    WINDOW ${tp3} --present gpu --frames 1)
+  tp3_window_test(window_bad_max_fps EXPECT 2
+    PATTERN "--max-fps: expected a count in 0..10000, got '-1'.*usage: tp3"
+    WINDOW ${tp3} --max-fps -1 --frames 1)
+  tp3_window_test(window_bad_bench_frames EXPECT 2
+    PATTERN "--bench-frames: expected A,B with 1 <= A < B, got '9,3'.*usage: tp3"
+    WINDOW ${tp3} --bench --bench-frames 9,3)
 
   find_program(TP3_XVFB_RUN xvfb-run)
   if(NOT TP3_XVFB_RUN)
@@ -82,30 +103,82 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
   set(keys "i m p LMB:30,-10 MMB:5,5 RMB:-20,10 WHEEL:3 a d j SPACE")
 
-  tp3_window_test(window_default_frame PATTERN "wrote [^ ]*default.png \\(900x600"
-    WINDOW ${x} ${tp3} --validate --frames 3 --screenshot ${w}/default.png
-    DUMP ${dump} --validate --out ${w}/default_dump.png
-    COMPARE ${w}/default.png ${w}/default_dump.png)
-  tp3_window_test(window_keys PATTERN "model = torus.*animate = true.*wrote"
-    WINDOW ${x} ${tp3} --validate --keys ${keys} --frames 5 --screenshot ${w}/keys.png
-    DUMP ${dump} --validate --keys ${keys} --frames 5 --out ${w}/keys_dump.png
-    COMPARE ${w}/keys.png ${w}/keys_dump.png)
-  tp3_window_test(window_resize PATTERN "wrote [^ ]*resize.png \\(640x480"
-    WINDOW ${x} ${tp3} --validate --resize-at 2:640x480 --frames 4 --screenshot ${w}/resize.png
-    DUMP ${dump} --validate --size 640x480 --out ${w}/resize_dump.png
-    COMPARE ${w}/resize.png ${w}/resize_dump.png)
-  tp3_window_test(window_reload_shaders PATTERN "shaders reloaded.*wrote"
-    WINDOW ${x} ${tp3} --validate --keys v --frames 2 --screenshot ${w}/reload.png
-    DUMP ${dump} --validate --out ${w}/reload_dump.png
-    COMPARE ${w}/reload.png ${w}/reload_dump.png)
-  # The script breaks line @LINE@ of the copy's lighting.glsl (appended after the last line).
-  tp3_window_test(window_reload_broken_shaders
-    PATTERN "lighting.glsl:@LINE@:.*previous shaders stay in use"
-    BREAK_SHADERS ${w}/broken_shaders
-    WINDOW ${x} ${tp3} --validate --shaders ${w}/broken_shaders --keys "v i" --frames 2
-           --screenshot ${w}/broken.png
-    DUMP ${dump} --validate --keys i --out ${w}/broken_dump.png
-    COMPARE ${w}/broken.png ${w}/broken_dump.png)
+  # The screenshot tests on both present paths: auto (lavapipe on Xvfb: shm, the pixels through
+  # MIT-SHM) and the swapchain; each frame must equal tp3-dump's byte for byte.
+  foreach(path auto swapchain)
+    if(path STREQUAL auto)
+      set(sfx "")
+      set(p "")
+      set(uses "present: shm \\(MIT-SHM.*")
+    else()
+      set(sfx _${path})
+      set(p --present ${path})
+      set(uses "present: ${path}.*")
+    endif()
+    tp3_window_test(window_default_frame${sfx}
+      PATTERN "${uses}pacing: none \\(--frames\\).*wrote [^ ]*default${sfx}.png \\(900x600"
+      WINDOW ${x} ${tp3} ${p} --validate --frames 3 --screenshot ${w}/default${sfx}.png
+      DUMP ${dump} --validate --out ${w}/default_dump${sfx}.png
+      COMPARE ${w}/default${sfx}.png ${w}/default_dump${sfx}.png)
+    tp3_window_test(window_keys${sfx} PATTERN "${uses}model = torus.*animate = true.*wrote"
+      WINDOW ${x} ${tp3} ${p} --validate --keys ${keys} --frames 5 --screenshot ${w}/keys${sfx}.png
+      DUMP ${dump} --validate --keys ${keys} --frames 5 --out ${w}/keys_dump${sfx}.png
+      COMPARE ${w}/keys${sfx}.png ${w}/keys_dump${sfx}.png)
+    tp3_window_test(window_resize${sfx} PATTERN "${uses}wrote [^ ]*resize${sfx}.png \\(640x480"
+      WINDOW ${x} ${tp3} ${p} --validate --resize-at 2:640x480 --frames 4
+             --screenshot ${w}/resize${sfx}.png
+      DUMP ${dump} --validate --size 640x480 --out ${w}/resize_dump${sfx}.png
+      COMPARE ${w}/resize${sfx}.png ${w}/resize_dump${sfx}.png)
+    tp3_window_test(window_reload_shaders${sfx} PATTERN "${uses}shaders reloaded.*wrote"
+      WINDOW ${x} ${tp3} ${p} --validate --keys v --frames 2 --screenshot ${w}/reload${sfx}.png
+      DUMP ${dump} --validate --out ${w}/reload_dump${sfx}.png
+      COMPARE ${w}/reload${sfx}.png ${w}/reload_dump${sfx}.png)
+    # The script breaks line @LINE@ of the copy's lighting.glsl (appended after the last line).
+    tp3_window_test(window_reload_broken_shaders${sfx}
+      PATTERN "${uses}lighting.glsl:@LINE@:.*previous shaders stay in use"
+      BREAK_SHADERS ${w}/broken_shaders${sfx}
+      WINDOW ${x} ${tp3} ${p} --validate --shaders ${w}/broken_shaders${sfx} --keys "v i" --frames 2
+             --screenshot ${w}/broken${sfx}.png
+      DUMP ${dump} --validate --keys i --out ${w}/broken_dump${sfx}.png
+      COMPARE ${w}/broken${sfx}.png ${w}/broken_dump${sfx}.png)
+    # Minimised for 1.5 s (by tp3_wm_state, as a window manager would), paced at 10 frames a
+    # second: no frame is drawn until it is restored, then the run ends as usual.
+    tp3_window_test(window_minimise${sfx}
+      PATTERN "${uses}minimised after [0-9]+ frames.*restored after.*no frame drawn while minimised"
+      WINDOW ${x} bash ${CMAKE_SOURCE_DIR}/tests/window/minimise.sh $<TARGET_FILE:tp3_wm_state>
+             ${tp3} ${p} --validate --frames 30 --max-fps 10 --screenshot ${w}/minimise${sfx}.png
+      DUMP ${dump} --validate --out ${w}/minimise_dump${sfx}.png
+      COMPARE ${w}/minimise${sfx}.png ${w}/minimise_dump${sfx}.png)
+  endforeach()
+
+  # The shared-memory path refused: the X server has no MIT-SHM. auto falls back to the
+  # swapchain in its one "present:" line and draws the same frame; an explicit shm exits 2.
+  set(noshm ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24 -extension MIT-SHM")
+  tp3_window_test(window_present_auto_without_mit_shm
+    PATTERN "present: swapchain[^\n]*; no shm: the X server :[0-9]+ has no MIT-SHM extension.*wrote"
+    WINDOW ${noshm} ${tp3} --validate --frames 2 --screenshot ${w}/noshm.png
+    DUMP ${dump} --validate --out ${w}/noshm_dump.png
+    COMPARE ${w}/noshm.png ${w}/noshm_dump.png)
+  tp3_window_test(window_present_shm_without_mit_shm EXPECT 2
+    PATTERN "tp3: --present shm: the X server :[0-9]+ has no MIT-SHM extension.*usage: tp3"
+    WINDOW ${noshm} ${tp3} --validate --present shm --frames 2)
+  # The X server cannot attach the segments (its own IPC namespace, as behind a sandbox).
+  add_test(NAME window_present_foreign_ipc
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/window/foreign_ipc.sh ${tp3} --validate)
+  set_tests_properties(window_present_foreign_ipc PROPERTIES LABELS window
+    ENVIRONMENT "${TP3_WINDOW_TEST_ENV}" SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+  # tp3 --bench, briefly (tiny frame counts, one small size): it starts its own Xvfb without a
+  # display and prints the table for every model. Its figures are not checked: a benchmark.
+  string(CONCAT pattern
+    "X server :[0-9]+ \\(Xvfb, started by the bench\\).*"
+    "\\| model \\| size \\| headless \\| swapchain window \\| ratio \\| X server CPU \\| shm window.*"
+    "\\| cube \\| 160x120 \\| [0-9.]+ ms \\| [0-9.]+ ms \\| [0-9.]+x \\| [0-9.]+ ms \\| [0-9.]+ ms \\| [0-9.]+x \\| [0-9.]+ ms \\|.*"
+    "\\| torus \\| 160x120 .*\\| sphere \\| 160x120 .*\\| teapot \\| 160x120 ")
+  tp3_window_test(window_bench PATTERN "${pattern}"
+    WINDOW ${CMAKE_COMMAND} -E env --unset=DISPLAY
+           ${tp3} --validate --bench --bench-frames 2,5 --bench-size 160x120)
+  set_tests_properties(window_bench PROPERTIES TIMEOUT 300)
 
   # Real X events through GLFW's callbacks (xdotool types, drags and scrolls into the window).
   # tools/install-deps.sh installs xdotool: a missing one is a broken set-up, not a skip.
@@ -121,7 +194,18 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
       "spotDirection = \\(-5.6, -2.3, -10\\).*spotCutoff = 18.*shaders reloaded.*quit.*"
       "title: tp3 - cube \\| Gouraud \\| specular Phong \\| spot OpenGL \\| cutoff [0-9.]+ "
       "\\| exponent 1.3 \\|.*fps")
-    tp3_window_test(window_interactive PATTERN "${pattern}"
-      WINDOW ${x} bash ${CMAKE_SOURCE_DIR}/tests/window/interactive.sh ${tp3} --validate)
+    # Interactive (no --frames): paced at the monitor's refresh rate.
+    foreach(path auto swapchain)
+      if(path STREQUAL auto)
+        tp3_window_test(window_interactive
+          PATTERN "present: shm.*pacing: at most [0-9]+ frames a second.*${pattern}"
+          WINDOW ${x} bash ${CMAKE_SOURCE_DIR}/tests/window/interactive.sh ${tp3} --validate)
+      else()
+        tp3_window_test(window_interactive_${path}
+          PATTERN "present: ${path}.*pacing: at most [0-9]+ frames a second.*${pattern}"
+          WINDOW ${x} bash ${CMAKE_SOURCE_DIR}/tests/window/interactive.sh ${tp3} --validate
+                 --present ${path})
+      endif()
+    endforeach()
   endif()
 endif()

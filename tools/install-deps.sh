@@ -6,7 +6,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev
-  libglfw3-dev libglm-dev libstb-dev nlohmann-json3-dev libspng-dev libtinyexr-dev
+  libglfw3-dev libx11-dev libxrandr-dev libxcb1-dev libxcb-shm0-dev libglm-dev libstb-dev nlohmann-json3-dev libspng-dev libtinyexr-dev
   libgtest-dev xvfb xdotool python3-matplotlib
   clang-14 libclang-rt-14-dev
 )

@@ -97,4 +97,43 @@ TEST(WindowInput, DragsAndWheelMatchTheirKeysTokens) {
     EXPECT_FALSE(tp3w::dragToken(GLFW_MOUSE_BUTTON_4, 1, 1));
 }
 
+// REVIEW R10: a frame's pointer motion is one token per button, applied and printed once.
+std::vector<std::string> texts(const tp3w::InputQueue& q) {
+    std::vector<std::string> t;
+    for (const tp3w::InputEvent& e : q.events) t.push_back(e.text);
+    return t;
+}
+
+TEST(WindowInput, AFramesMotionIsOneDragPerButton) {
+    tp3w::InputQueue q;
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 3, -1);
+    q.drag(GLFW_MOUSE_BUTTON_RIGHT, 1, 1);
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 4, 2);
+    q.drag(GLFW_MOUSE_BUTTON_RIGHT, -2, 0.5);
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 1, 0);
+    EXPECT_EQ(texts(q), (std::vector<std::string>{"LMB:8,1", "RMB:-1,1.5"}));
+}
+
+TEST(WindowInput, AKeyBetweenDragsKeepsTheOrder) {
+    tp3w::InputQueue q;
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 3, 0);
+    q.token("0");  // resets the rotation: the drags before and after it must not merge
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 5, 0);
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 1, 1);
+    EXPECT_EQ(texts(q), (std::vector<std::string>{"LMB:3,0", "0", "LMB:6,1"}));
+}
+
+TEST(WindowInput, AMergedDragMovesAsItsParts) {
+    tp3w::InputQueue q;
+    tp3::State parts;
+    for (int i = 0; i < 7; ++i) {
+        q.drag(GLFW_MOUSE_BUTTON_LEFT, 3, -6);
+        parts = tp3::applyInput(parts, *tp3w::dragToken(GLFW_MOUSE_BUTTON_LEFT, 3, -6)).state;
+    }
+    ASSERT_EQ(q.events.size(), 1u);
+    const tp3::State merged = tp3::applyInput(tp3::State{}, q.events[0].text).state;
+    EXPECT_NEAR(merged.theta, parts.theta, 1e-4);
+    EXPECT_NEAR(merged.phi, parts.phi, 1e-4);
+}
+
 }  // namespace

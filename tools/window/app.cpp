@@ -4,9 +4,13 @@
 #include <stdexcept>
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include "cli_args.h"
 #include "gpu/check.h"
 #include "gpu/shader_compiler.h"
 #include "gpu/swapchain.h"
+#include "window/shm_presenter.h"
+#include "window/swapchain_presenter.h"
+#include "window/x11_glfw.h"
 
 namespace tp3w {
 namespace {
@@ -15,10 +19,22 @@ void onGlfwError(int code, const char* description) {
     std::fprintf(stderr, "tp3: GLFW error 0x%x: %s\n", code, description);
 }
 
+// The shared-memory path's X side when it is to be used, or why not ("" and an open x: use it).
+std::string tryShm(App& app, PresentPath path, X11Shm& x) {
+    if (path == PresentPath::Swapchain) return "not asked for";
+    if (path == PresentPath::Auto && app.ctx.properties.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU)
+        return "not a CPU device";
+    const X11Window w = x11WindowOf(app.window);
+    if (w.display.empty()) return "the window is not on an X11 display";
+    std::string why = openX11Shm(x, w.display.c_str(), w.window);
+    x.lost = syncGlfwDisplay;
+    return why;
+}
+
 }  // namespace
 
 void App::close() {
-    destroyPresenter(presenter);  // waits for the device, then the swapchain goes
+    presenter.reset();  // waits for the device, then the swapchain or the segments go
     tp3::destroyRenderer(renderer);
     if (surface) vkDestroySurfaceKHR(ctx.instance, surface, nullptr);  // before the instance
     surface = VK_NULL_HANDLE;
@@ -30,12 +46,13 @@ void App::close() {
 }
 
 void openApp(App& app, int width, int height, tp3::ContextOptions options,
-             const tp3::RendererOptions& rendererOptions) {
+             const tp3::RendererOptions& rendererOptions, PresentPath path) {
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit())
         throw std::runtime_error("cannot open a window (no display?); tp3-dump renders without one, "
                                  "or run under xvfb-run");
     app.glfwStarted = true;
+    installXlibIoErrorHandler();
     if (!glfwVulkanSupported()) throw std::runtime_error("GLFW found no Vulkan loader");
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);  // Vulkan draws; no OpenGL context
     app.window = glfwCreateWindow(width, height, "tp3", nullptr, nullptr);
@@ -47,13 +64,35 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     if (!extensions) throw std::runtime_error("GLFW cannot make Vulkan surfaces on this display");
     options.instanceExtensions.assign(extensions, extensions + count);
     options.swapchain = true;
+    options.externalMemoryHost = true;  // used by the shared-memory path where offered
     tp3::createContext(app.ctx, options);
-    VK_CHECK(glfwCreateWindowSurface(app.ctx.instance, app.window, nullptr, &app.surface));
-    const VkFormat format = tp3::chooseSwapchainFormat(app.ctx, app.surface);
-    tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
-    if (rendererOptions.shading == tp3::Shading::Hybrid)
-        tp3::setWarmup(app.renderer, tp3::makeWarmup(options, format, app.ctx.log));
-    createPresenter(app.presenter, app.ctx, app.surface, format);
+
+    X11Shm x;
+    const std::string noShm = tryShm(app, path, x);
+    if (!noShm.empty() && path == PresentPath::Shm) throw tp3cli::UsageError("--present shm: " + noShm);
+    const bool shm = noShm.empty();
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    if (shm) {
+        format = shmColourFormat(x.order);
+    } else {
+        VK_CHECK(glfwCreateWindowSurface(app.ctx.instance, app.window, nullptr, &app.surface));
+        format = tp3::chooseSwapchainFormat(app.ctx, app.surface);
+    }
+    try {
+        tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
+        if (rendererOptions.shading == tp3::Shading::Hybrid)
+            tp3::setWarmup(app.renderer, tp3::makeWarmup(options, format, app.ctx.log));
+    } catch (...) {
+        closeX11Shm(x);
+        throw;
+    }
+    if (shm) app.presenter = std::make_unique<ShmPresenter>(app.ctx, std::move(x));
+    else app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format);
+    std::string line = "present: " + app.presenter->describe();
+    // Auto on a CPU device that could not have shared memory says why, in the same line.
+    if (!shm && path == PresentPath::Auto && noShm != "not a CPU device") line += "; no shm: " + noShm;
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
 }
 
 bool reloadShaders(App& app, const std::string& dir) {

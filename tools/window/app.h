@@ -1,6 +1,7 @@
 // Everything the window program holds, created in order and destroyed in reverse: the GLFW
-// window, the Vulkan context, the surface, the renderer and the presenter.
+// window, the Vulkan context, the surface (swapchain path only), the renderer and the presenter.
 #pragma once
+#include <memory>
 #include <string>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
@@ -18,7 +19,7 @@ struct App {
     tp3::Context ctx;  // the renderer and presenter point at it: App never moves
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     tp3::Renderer renderer;
-    Presenter presenter;
+    std::unique_ptr<Presenter> presenter;
     InputQueue input;
 
     App() = default;
@@ -28,10 +29,13 @@ struct App {
     void close();
 };
 
-// Opens a width x height window (screen coordinates) and everything that draws into it.
-// Throws std::runtime_error when there is no display, tp3::VulkanError for Vulkan failures.
+// Opens a width x height window (screen coordinates) and everything that draws into it, on the
+// present path asked for: Auto takes the shared-memory path on a CPU device on X11 when MIT-SHM
+// works there, else the swapchain, saying why in the one "present: ..." line it prints.
+// Throws tp3cli::UsageError when Shm was asked for and cannot work (naming why),
+// std::runtime_error when there is no display, tp3::VulkanError for Vulkan failures.
 void openApp(App& app, int width, int height, tp3::ContextOptions options,
-             const tp3::RendererOptions& rendererOptions);
+             const tp3::RendererOptions& rendererOptions, PresentPath path = PresentPath::Auto);
 
 // Key v: recompiles the GLSL in dir at run time and swaps the pipelines. On a compile (or
 // pipeline) error it prints glslang's log and keeps the previous pipelines; never throws for a

@@ -87,14 +87,21 @@ void onCursor(GLFWwindow* w, double x, double y) {
     q.haveCursor = true;
     if (!moved) return;
     for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE, GLFW_MOUSE_BUTTON_RIGHT})
-        if (glfwGetMouseButton(w, button) == GLFW_PRESS) q.token(*dragToken(button, dx, dy));
+        if (glfwGetMouseButton(w, button) == GLFW_PRESS) q.drag(button, dx, dy);
 }
 
 void onScroll(GLFWwindow* w, double, double yoffset) {
     if (yoffset != 0) queueOf(w).token(wheelToken(yoffset));
 }
 
-void onFramebufferSize(GLFWwindow* w, int, int) { queueOf(w).framebufferResized = true; }
+void onFramebufferSize(GLFWwindow* w, int width, int height) {
+    InputQueue& q = queueOf(w);
+    q.framebufferResized = true;
+    q.framebufferWidth = width;
+    q.framebufferHeight = height;
+}
+
+void onIconify(GLFWwindow* w, int iconified) { queueOf(w).iconified = iconified == GLFW_TRUE; }
 
 }  // namespace
 
@@ -106,6 +113,19 @@ void installInputCallbacks(GLFWwindow* window, InputQueue* queue) {
     glfwSetCursorPosCallback(window, onCursor);
     glfwSetScrollCallback(window, onScroll);
     glfwSetFramebufferSizeCallback(window, onFramebufferSize);
+    glfwSetWindowIconifyCallback(window, onIconify);
+    glfwGetFramebufferSize(window, &queue->framebufferWidth, &queue->framebufferHeight);
+}
+
+void InputQueue::drag(int button, double dx, double dy) {
+    for (auto e = events.rbegin(); e != events.rend() && e->dragButton >= 0; ++e)
+        if (e->dragButton == button) {
+            e->dx += dx;
+            e->dy += dy;
+            e->text = *dragToken(button, e->dx, e->dy);
+            return;
+        }
+    if (const auto t = dragToken(button, dx, dy)) events.push_back({*t, false, button, dx, dy});
 }
 
 std::optional<std::string> charToken(unsigned codepoint) {

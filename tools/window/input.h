@@ -16,19 +16,31 @@ namespace tp3w {
 struct InputEvent {
     std::string text;
     bool note = false;
+    int dragButton = -1;  // a drag's GLFW button, and its motion so far
+    double dx = 0, dy = 0;
 };
 
 struct InputQueue {
     std::vector<InputEvent> events;  // in the order the events came
     void token(std::string t) { events.push_back({std::move(t), false}); }
     void note(std::string line) { events.push_back({std::move(line), true}); }
+    // Pointer motion with a button held: added to that button's drag when the events after it
+    // are only drags (of other buttons, which commute with it), else queued as a new drag. The
+    // main loop drains the queue once a frame, so a frame's motion is one token per button
+    // (applied and printed once) however many motion events the X server sent.
+    void drag(int glfwButton, double dx, double dy);
     bool framebufferResized = false;
+    // The framebuffer's size in pixels, read once and then kept by the callback, so a frame
+    // costs no X round trip (glfwGetFramebufferSize asks the server every time).
+    int framebufferWidth = 0, framebufferHeight = 0;
+    bool iconified = false;  // minimised: the loop draws nothing until it is restored
     double cursorX = 0, cursorY = 0;  // last cursor position, window coordinates
     bool haveCursor = false;
 };
 
-// Installs the key, char, mouse button, cursor, scroll and framebuffer-size callbacks; the
-// queue must outlive the window (it is the window's user pointer).
+// Installs the key, char, mouse button, cursor, scroll, framebuffer-size and iconify callbacks
+// and reads the framebuffer size; the queue must outlive the window (it is the window's user
+// pointer).
 void installInputCallbacks(GLFWwindow* window, InputQueue* queue);
 
 // The pure parts of the mapping (tested without a display):

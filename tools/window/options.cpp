@@ -10,7 +10,9 @@ const char* const kUsage =
     "usage: tp3 [--size WxH] [--state FILE.json] [--keys \"i r LMB:30,-10 WHEEL:2 ...\"]\n"
     "           [--frames N] [--screenshot FILE.png] [--shaders DIR] [--validate]\n"
     "           [--shading uber|specialized|hybrid] [--no-pipeline-cache]\n"
-    "           [--device INDEX|NAME] [--list-devices] [--help]\n";
+    "           [--present auto|swapchain|shm] [--max-fps N] [--bench [--bench-frames A,B]\n"
+    "           [--bench-repeat N] [--bench-size WxH]...] [--device INDEX|NAME] [--list-devices]\n"
+    "           [--help]\n";
 
 const char* const kHelp =
     "Opens the INF2705 TP3 scene in a window (Vulkan, GLFW). Every change prints one line.\n\n"
@@ -29,6 +31,17 @@ const char* const kHelp =
     "                        while a variant is built on a worker thread\n"
     "  --no-pipeline-cache   do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
     "                        ~/.cache/tp3)\n"
+    "  --present PATH        how frames reach the window: swapchain (Vulkan's), shm (drawn\n"
+    "                        offscreen, shown through X shared memory: MIT-SHM), or auto\n"
+    "                        (default): shm on a CPU device (lavapipe) on X11, else swapchain\n"
+    "  --max-fps N           draw at most N frames a second; 0: as fast as possible (default:\n"
+    "                        the monitor's refresh rate; unpaced with --frames)\n"
+    "  --bench               time the window against the headless renderer on both present\n"
+    "                        paths, four models, two sizes (an Xvfb of its own if there is no\n"
+    "                        display); --bench-frames A,B: steady frame = (time of B frames -\n"
+    "                        time of A) / (B - A), default 21,321; --bench-repeat N: medians of\n"
+    "                        N runs, default 3; --bench-size WxH (repeatable): default 900x600\n"
+    "                        and 1800x1200\n"
     "  --device INDEX|NAME   pick the Vulkan device (also TP3_DEVICE); see --list-devices\n"
     "  --list-devices        list the Vulkan devices and exit\n"
     "  --help                this text, then the key table\n\n"
@@ -49,6 +62,13 @@ ResizeAt parseResizeAt(const std::string& v) {
     r.frame = parseCount(v.substr(0, colon), "--resize-at", 0);
     std::tie(r.width, r.height) = parseSize(v.substr(colon + 1), "--resize-at");
     return r;
+}
+
+PresentPath parsePresentPath(const std::string& v) {
+    if (v == "auto") return PresentPath::Auto;
+    if (v == "swapchain") return PresentPath::Swapchain;
+    if (v == "shm") return PresentPath::Shm;
+    throw UsageError("--present: expected auto, swapchain or shm, got '" + v + "'");
 }
 
 }  // namespace
@@ -74,6 +94,9 @@ Options parseOptions(int argc, char** argv) {
         else if (a == "--no-pipeline-cache") o.pipelineCache = false;
         else if (a == "--list-devices") o.listDevices = true;
         else if (a == "--resize-at") o.resizeAt = parseResizeAt(value());
+        else if (a == "--present") o.present = parsePresentPath(value());
+        else if (a == "--max-fps") o.maxFps = parseCount(value(), a, 0, 10000);
+        else if (parseBenchOption(a, value, o.bench)) {}
         else if (parseSoakOption(a, value, o.soak, &o.frames)) {}
         else throw UsageError("unknown option '" + a + "'");
     }

@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 #include "cli_args.h"
+#include "window/bench.h"
+#include "window/presenter.h"
 #include "window/soak.h"
 
 namespace tp3w {
@@ -30,6 +32,11 @@ struct Options {
     bool pipelineCache = true;
     bool listDevices = false;
     bool help = false;
+    PresentPath present = PresentPath::Auto;
+    // --max-fps N; 0 is unpaced. Unset: the monitor's refresh rate, or unpaced with --frames
+    // (window/pacing.h).
+    std::optional<int> maxFps;
+    BenchOptions bench;  // --bench and its options (window/bench.h)
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
     SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/soak.h)
 };

@@ -1,4 +1,4 @@
-#include "window/presenter.h"
+#include "window/swapchain_presenter.h"
 #include <cstring>
 #include <stdexcept>
 #include "gpu/check.h"
@@ -44,114 +44,123 @@ Capture readCapture(const Buffer& readback, VkExtent2D extent, VkFormat format) 
     return c;
 }
 
-void submit(tp3::Context& ctx, const FrameSync& f, VkSemaphore renderFinished) {
+void submit(tp3::Context& ctx, VkCommandBuffer cmd, VkFence done, VkSemaphore acquired,
+            VkSemaphore renderFinished) {
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    wait.semaphore = f.acquired;
+    wait.semaphore = acquired;
     // The renderer's first use of the image is its layout change at colour-attachment output.
     wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     signal.semaphore = renderFinished;
     signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
     VkCommandBufferSubmitInfo c{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    c.commandBuffer = f.cmd;
+    c.commandBuffer = cmd;
     VkSubmitInfo2 s{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     s.waitSemaphoreInfoCount = 1;
     s.pWaitSemaphoreInfos = &wait;
-    s.commandBufferInfoCount = 1;
+    s.commandBufferInfoCount = cmd ? 1 : 0;
     s.pCommandBufferInfos = &c;
-    s.signalSemaphoreInfoCount = 1;
+    s.signalSemaphoreInfoCount = renderFinished ? 1 : 0;
     s.pSignalSemaphoreInfos = &signal;
-    VK_CHECK(vkResetFences(ctx.device, 1, &f.done));
-    VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &s, f.done));
+    VK_CHECK(vkResetFences(ctx.device, 1, &done));
+    VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &s, done));
 }
 
 }  // namespace
 
-void createPresenter(Presenter& p, tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format) {
-    p.ctx = &ctx;
-    p.surface = surface;
-    p.format = format;
+SwapchainPresenter::SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format)
+    : ctx_(ctx), surface_(surface), format_(format) {
     try {
-        for (FrameSync& f : p.frames) {
-            VkCommandBufferAllocateInfo a{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-            a.commandPool = ctx.commandPool;  // created with RESET_COMMAND_BUFFER
-            a.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-            a.commandBufferCount = 1;
-            VK_CHECK(vkAllocateCommandBuffers(ctx.device, &a, &f.cmd));
+        for (InFlight& f : frames_) {
+            tp3::createFrameCommands(ctx, f.commands, true);  // the first wait must not block
             VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
             VK_CHECK(vkCreateSemaphore(ctx.device, &si, nullptr, &f.acquired));
-            VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-            fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first wait must not block
-            VK_CHECK(vkCreateFence(ctx.device, &fi, nullptr, &f.done));
         }
     } catch (...) {
-        destroyPresenter(p);
+        destroy();
         throw;
     }
 }
 
-void destroyPresenter(Presenter& p) {
-    if (!p.ctx) return;
-    VkDevice dev = p.ctx->device;
+SwapchainPresenter::~SwapchainPresenter() { destroy(); }
+
+void SwapchainPresenter::destroy() {
+    VkDevice dev = ctx_.device;
+    // Without VK_EXT_swapchain_maintenance1 (lavapipe 22.3 has none) nothing says when a present
+    // has finished waiting on its renderFinished semaphore (Vulkan-Docs issues 152, 1678, 2007).
+    // Idling the device is the accepted practice, which the validation layer also takes as
+    // retiring them, and on Mesa it is exact: its present waits on them with a queue submit.
     vkDeviceWaitIdle(dev);
-    for (FrameSync& f : p.frames) {
-        if (f.done) vkDestroyFence(dev, f.done, nullptr);
+    for (InFlight& f : frames_) {
         if (f.acquired) vkDestroySemaphore(dev, f.acquired, nullptr);
-        if (f.cmd) vkFreeCommandBuffers(dev, p.ctx->commandPool, 1, &f.cmd);
+        tp3::destroyFrameCommands(ctx_, f.commands);
+        f = InFlight{};
     }
-    tp3::destroySwapchain(*p.ctx, p.swapchain);
-    p = Presenter{};
+    tp3::destroySwapchain(ctx_, swapchain_);
 }
 
-FrameResult drawFrame(Presenter& p, tp3::Renderer& r, const tp3::State& s, VkExtent2D framebuffer,
-                      Capture* capture) {
-    tp3::Context& ctx = *p.ctx;
-    if (p.stale || !p.swapchain.handle) {
-        if (framebuffer.width == 0 || framebuffer.height == 0) return FrameResult::Skipped;
+std::string SwapchainPresenter::describe() const {
+    return "swapchain (VK_KHR_swapchain, FIFO)";
+}
+
+void SwapchainPresenter::abandonAcquire(InFlight& f) {
+    // The acquire left a signal pending on f.acquired: waiting for it in an empty batch (fenced,
+    // so the slot's next wait still works) makes the semaphore reusable and destroyable. The
+    // acquired image is never presented, so the swapchain is recreated before the next frame.
+    submit(ctx_, VK_NULL_HANDLE, f.commands.done, f.acquired, VK_NULL_HANDLE);
+    stale_ = true;
+}
+
+FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
+                                          VkExtent2D framebuffer, Capture* capture) {
+    tp3::Context& ctx = ctx_;
+    if (stale_ || !swapchain_.handle) {
+        if (framebuffer.width == 0 || framebuffer.height == 0) return FrameResult::NotReady;
         VK_CHECK(vkDeviceWaitIdle(ctx.device));  // no frame may still use the old images
-        if (!tp3::createSwapchain(ctx, p.surface, p.format, framebuffer, p.swapchain))
-            return FrameResult::Skipped;
-        p.stale = false;
+        if (!tp3::createSwapchain(ctx, surface_, format_, framebuffer, swapchain_))
+            return FrameResult::NotReady;
+        stale_ = false;
     }
-    tp3::Swapchain& sc = p.swapchain;
+    tp3::Swapchain& sc = swapchain_;
     if (capture && !sc.transferSrc)
         throw std::runtime_error("this surface's images cannot be copied: no screenshot possible");
 
     tp3::State frame = s;  // the camera's aspect follows the image actually drawn
     frame.width = int(sc.extent.width);
     frame.height = int(sc.extent.height);
-    // Uploads and pipeline builds happen here, outside any command buffer.
+    // Uploads and pipeline builds happen here, outside any command buffer and before the
+    // acquire, so what can fail for want of a file fails with nothing acquired.
     const tp3::FramePlan plan = tp3::prepareFrame(r, frame);
 
-    FrameSync& f = p.frames[p.current];
+    InFlight& f = frames_[current_];
     // The slot's uniforms and command buffer are reused: its previous frame must be done.
-    VK_CHECK(vkWaitForFences(ctx.device, 1, &f.done, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
     uint32_t image = 0;
     const VkResult acquired =
         vkAcquireNextImageKHR(ctx.device, sc.handle, UINT64_MAX, f.acquired, VK_NULL_HANDLE, &image);
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
-        p.stale = true;
-        return FrameResult::Skipped;
+        stale_ = true;
+        return FrameResult::Retry;
     }
-    if (acquired == VK_SUBOPTIMAL_KHR) p.stale = true;  // still presentable: draw, then recreate
+    if (acquired == VK_SUBOPTIMAL_KHR) stale_ = true;  // still presentable: draw, then recreate
     else if (acquired != VK_SUCCESS) tp3::throwVulkanError("vkAcquireNextImageKHR", acquired);
 
     Buffer readback;
-    if (capture)
-        readback = tp3::createBuffer(ctx, VkDeviceSize(sc.extent.width) * sc.extent.height * 4,
-                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    bool submitted = false;
     try {
-        VK_CHECK(vkResetCommandBuffer(f.cmd, 0));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        VK_CHECK(vkBeginCommandBuffer(f.cmd, &begin));
-        tp3::recordFrame(r, f.cmd, frame, plan, tp3::renderTargetOf(sc, image), p.current);
-        if (capture) recordCapture(f.cmd, sc.images[image], sc.extent, readback);
-        else toPresent(f.cmd, sc.images[image]);
-        VK_CHECK(vkEndCommandBuffer(f.cmd));
-        submit(ctx, f, sc.renderFinished[image]);
+        if (capture)
+            readback = tp3::createBuffer(ctx, VkDeviceSize(sc.extent.width) * sc.extent.height * 4,
+                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+        VkCommandBuffer cmd = tp3::beginFrameCommands(f.commands);
+        tp3::recordFrame(r, cmd, frame, plan, tp3::renderTargetOf(sc, image), current_);
+        if (capture) recordCapture(cmd, sc.images[image], sc.extent, readback);
+        else toPresent(cmd, sc.images[image]);
+        VK_CHECK(vkEndCommandBuffer(cmd));
+        submitted = true;  // from here the fence and the semaphore belong to the submit
+        submit(ctx, cmd, f.commands.done, f.acquired, sc.renderFinished[image]);
     } catch (...) {
         tp3::destroyBuffer(ctx, readback);  // the frame was never submitted
+        if (!submitted) abandonAcquire(f);
         throw;
     }
 
@@ -162,15 +171,15 @@ FrameResult drawFrame(Presenter& p, tp3::Renderer& r, const tp3::State& s, VkExt
     present.pSwapchains = &sc.handle;
     present.pImageIndices = &image;
     const VkResult presented = vkQueuePresentKHR(ctx.queue, &present);
-    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) p.stale = true;
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) stale_ = true;
     else if (presented != VK_SUCCESS) tp3::throwVulkanError("vkQueuePresentKHR", presented);
 
     if (capture) {
-        VK_CHECK(vkWaitForFences(ctx.device, 1, &f.done, VK_TRUE, UINT64_MAX));
+        VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
         *capture = readCapture(readback, sc.extent, sc.format);
         tp3::destroyBuffer(ctx, readback);
     }
-    p.current = (p.current + 1) % kFramesInFlight;
+    current_ = (current_ + 1) % kFramesInFlight;
     return FrameResult::Presented;
 }
 

@@ -1,0 +1,35 @@
+// How often the window draws (tools/window/pacing.h): the rule, not the clock.
+#include <gtest/gtest.h>
+#include "window/pacing.h"
+
+namespace {
+
+using tp3w::frameInterval;
+
+TEST(WindowPacing, InteractiveFollowsTheMonitor) {
+    EXPECT_DOUBLE_EQ(frameInterval(std::nullopt, 0, 75), 1.0 / 75);
+    EXPECT_DOUBLE_EQ(frameInterval(std::nullopt, 0, 0), 1.0 / tp3w::kDefaultRefreshRate);  // unknown
+    EXPECT_EQ(tp3w::describePacing(std::nullopt, 0, 75),
+              "pacing: at most 75 frames a second (the monitor's refresh rate)");
+}
+
+TEST(WindowPacing, FramesAreUnpacedUnlessMaxFpsSays) {
+    EXPECT_EQ(frameInterval(std::nullopt, 321, 60), 0.0);
+    EXPECT_DOUBLE_EQ(frameInterval(10, 321, 60), 0.1);
+    EXPECT_EQ(tp3w::describePacing(std::nullopt, 321, 60), "pacing: none (--frames)");
+}
+
+TEST(WindowPacing, MaxFpsZeroIsUnpaced) {
+    EXPECT_EQ(frameInterval(0, 0, 60), 0.0);
+    EXPECT_DOUBLE_EQ(frameInterval(30, 0, 60), 1.0 / 30);
+    EXPECT_EQ(tp3w::describePacing(0, 0, 60), "pacing: none (--max-fps 0)");
+}
+
+TEST(WindowPacing, DueTimesKeepTheRateAndNeverCatchUp) {
+    const double interval = 0.1;
+    EXPECT_DOUBLE_EQ(tp3w::nextDue(1.0, 1.02, interval), 1.1);  // on time: one interval on
+    EXPECT_DOUBLE_EQ(tp3w::nextDue(1.0, 1.35, interval), 1.35);  // late: now, not 1.1 then 1.2
+    EXPECT_DOUBLE_EQ(tp3w::nextDue(1.0, 1.35, 0.0), 1.35);       // unpaced: always now
+}
+
+}  // namespace

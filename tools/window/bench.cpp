@@ -1,0 +1,221 @@
+#include "window/bench.h"
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iterator>
+#include <memory>
+#include <vector>
+#include "gpu/context.h"
+#include "render/headless.h"
+#include "scene/controls.h"
+#include "window/app.h"
+#include "window/main_loop.h"
+#include "window/options.h"
+#include "window/x_server.h"
+
+namespace tp3w {
+namespace {
+
+struct Model {
+    const char* name;
+    const char* keys;  // from the default state
+};
+constexpr Model kModels[] = {{"cube", ""}, {"torus", "m"}, {"sphere", "m m"}, {"teapot", "m m m"}};
+constexpr PresentPath kPaths[] = {PresentPath::Swapchain, PresentPath::Shm};
+
+struct Steady {
+    double frameMs = -1;
+    double serverCpuMs = -1;  // the X server's CPU per frame; -1: not measured
+    std::string unavailable;  // why the path could not run, if it could not
+};
+
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Reads the wall clock (and the X server's CPU) after frames `first` and `last` of one run.
+struct Stopwatch {
+    const BenchOptions& b;
+    pid_t server = -1;
+    double t0 = 0, t1 = 0, cpu0 = -1, cpu1 = -1;
+
+    void after(int frame) {
+        if (frame != b.first && frame != b.last) return;
+        const double t = now(), cpu = server > 0 ? processCpuSeconds(server) : -1;
+        (frame == b.first ? t0 : t1) = t;
+        (frame == b.first ? cpu0 : cpu1) = cpu;
+    }
+    Steady result() const {
+        const double frames = b.last - b.first;
+        Steady s;
+        s.frameMs = 1000 * (t1 - t0) / frames;
+        if (cpu0 >= 0 && cpu1 >= 0) s.serverCpuMs = 1000 * (cpu1 - cpu0) / frames;
+        return s;
+    }
+};
+
+tp3::State sceneOf(const Model& m, int width, int height) {
+    tp3::State s;
+    for (const std::string& token : tp3::splitInputs(m.keys)) s = tp3::applyInput(s, token).state;
+    s.width = width;
+    s.height = height;
+    return s;
+}
+
+Steady headlessFrame(tp3::Headless& h, const tp3::State& s, const BenchOptions& b) {
+    Stopwatch clock{b};
+    tp3::FrameRGBA8 out;  // as tp3-dump: render, read back, copy out
+    for (int frame = 1; frame <= b.last; ++frame) {
+        tp3::renderFrameInto(h, s, out);
+        clock.after(frame);
+    }
+    return clock.result();
+}
+
+Steady windowFrame(const Options& o, const tp3::ContextOptions& co, const tp3::RendererOptions& ro,
+                   PresentPath path, const tp3::State& s, pid_t server,
+                   const std::shared_ptr<tp3::ValidationLog>& log) {
+    App app;
+    app.ctx.log = log;  // one count for the whole bench
+    try {
+        openApp(app, s.width, s.height, co, ro, path);
+    } catch (const tp3cli::UsageError& e) {
+        Steady unavailable;
+        unavailable.unavailable = e.what();
+        return unavailable;
+    }
+    Options run;  // the loop as tp3 --frames runs it: unpaced, no inputs
+    run.frames = o.bench.last;
+    run.shaderDir = o.shaderDir;
+    Stopwatch clock{o.bench, server};
+    runWindow(app, run, s, [&](int presented) { clock.after(presented); });
+    return clock.result();
+}
+
+// The median of each figure over the repeats (the machine is shared: one run can be slow).
+Steady median(std::vector<Steady> runs) {
+    if (!runs.empty() && !runs[0].unavailable.empty()) return runs[0];
+    auto mid = [&](double Steady::*field) {
+        std::vector<double> v;
+        for (const Steady& r : runs) v.push_back(r.*field);
+        std::sort(v.begin(), v.end());
+        return v.empty() ? -1.0 : v[v.size() / 2];
+    };
+    Steady m;
+    m.frameMs = mid(&Steady::frameMs);
+    m.serverCpuMs = mid(&Steady::serverCpuMs);
+    return m;
+}
+
+std::string ms(double v) {
+    if (v < 0) return "n/a";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f ms", v);
+    return buf;
+}
+
+std::string ratio(double window, double headless) {
+    if (window < 0 || headless <= 0) return "n/a";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2fx", window / headless);
+    return buf;
+}
+
+}  // namespace
+
+bool parseBenchOption(const std::string& arg, const std::function<std::string()>& value, BenchOptions& b) {
+    if (arg == "--bench") {
+        b.on = true;
+    } else if (arg == "--bench-frames") {
+        const std::string v = value();
+        const size_t comma = v.find(',');
+        if (comma == std::string::npos)
+            throw tp3cli::UsageError("--bench-frames: expected A,B with 1 <= A < B, got '" + v + "'");
+        b.first = tp3cli::parseCount(v.substr(0, comma), arg, 1);
+        b.last = tp3cli::parseCount(v.substr(comma + 1), arg, 1);
+        if (b.last <= b.first)
+            throw tp3cli::UsageError("--bench-frames: expected A,B with 1 <= A < B, got '" + v + "'");
+    } else if (arg == "--bench-repeat") {
+        b.repeats = tp3cli::parseCount(value(), arg, 1, 100);
+    } else if (arg == "--bench-size") {
+        b.sizes.push_back(tp3cli::parseSize(value(), arg));
+    } else {
+        return false;
+    }
+    return true;
+}
+
+int runBench(const Options& o) {
+    BenchOptions b = o.bench;
+    if (b.sizes.empty()) b.sizes = {{900, 600}, {1800, 1200}};
+    XServer own;
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) {
+        int width = 1920, height = 1280;  // as issue 14's measurements; larger if a size needs it
+        for (const auto& [w, h] : b.sizes) {
+            width = std::max(width, w);
+            height = std::max(height, h);
+        }
+        own = startXvfb(width, height);
+        setenv("DISPLAY", own.display.c_str(), 1);
+    }
+    struct XServerGuard {
+        XServer& x;
+        ~XServerGuard() { stopXServer(x); }
+    } guard{own};
+
+    tp3::ContextOptions co;
+    co.validate = o.validate;
+    co.device = o.device;
+    co = tp3::contextOptionsFromEnvironment(co);
+    tp3::RendererOptions ro;
+    ro.shading = tp3::Shading::Specialized;  // the same pipelines in the window and headless
+    if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
+    auto log = std::make_shared<tp3::ValidationLog>();
+
+    std::string device, rows;
+    {
+        tp3::Headless h;
+        h.ctx.log = log;
+        tp3::createHeadless(h, co, VK_FORMAT_R8G8B8A8_UNORM, ro);
+        device = h.ctx.properties.deviceName;
+        for (const auto& [w, hgt] : b.sizes)
+            for (const Model& m : kModels) {
+                const tp3::State s = sceneOf(m, w, hgt);
+                // Interleaved, so a slow spell of the machine falls on every column alike.
+                std::vector<Steady> headlessRuns, windowRuns[std::size(kPaths)];
+                for (int r = 0; r < b.repeats; ++r) {
+                    headlessRuns.push_back(headlessFrame(h, s, b));
+                    for (size_t p = 0; p < std::size(kPaths); ++p)
+                        windowRuns[p].push_back(windowFrame(o, co, ro, kPaths[p], s, own.pid, log));
+                }
+                const Steady headless = median(headlessRuns);
+                std::string row = std::string("| ") + m.name + " | " + std::to_string(w) + "x" +
+                                  std::to_string(hgt) + " | " + ms(headless.frameMs);
+                for (size_t p = 0; p < std::size(kPaths); ++p) {
+                    const Steady win = median(windowRuns[p]);
+                    if (!win.unavailable.empty()) std::printf("bench: %s\n", win.unavailable.c_str());
+                    row += " | " + ms(win.frameMs) + " | " + ratio(win.frameMs, headless.frameMs) +
+                           " | " + ms(win.serverCpuMs);
+                }
+                rows += row + " |\n";
+                std::fflush(stdout);
+            }
+        tp3::destroyHeadless(h);
+    }
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("\n%s; X server %s; LP_NUM_THREADS=%s; shading specialized; steady frame = (time "
+                "after %d frames - time after %d) / %d, median of %d runs\n\n",
+                device.c_str(),
+                own.pid > 0 ? (own.display + " (Xvfb, started by the bench)").c_str()
+                            : (std::string(display) + " (not ours: its CPU is not measured)").c_str(),
+                threads ? threads : "unset", b.last, b.first, b.last - b.first, b.repeats);
+    std::printf("| model | size | headless | swapchain window | ratio | X server CPU | shm window | "
+                "ratio | X server CPU |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n%s",
+                rows.c_str());
+    std::fflush(stdout);
+    return tp3::validationExitCode(*log, co.validate, "tp3");
+}
+
+}  // namespace tp3w

@@ -1,0 +1,146 @@
+#include "window/main_loop.h"
+#include <cstdio>
+#include <string>
+#include <vector>
+#include <GLFW/glfw3.h>
+#include "scene/controls.h"
+#include "scene/image_io.h"
+#include "scene/texture_io.h"
+#include "window/pacing.h"
+#include "window/soak.h"
+#include "window/title.h"
+
+namespace tp3w {
+namespace {
+
+constexpr double kTitleInterval = 0.25;  // seconds: the title changes a few times a second
+
+void say(const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+}
+
+// Applies one token; returns false if it asks to quit. A texture the new state shows is
+// uploaded before the state is taken, so a file that cannot be used refuses the key that asked
+// for it (this throws TextureError and the state stays) rather than a later frame.
+bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) {
+    const tp3::InputResult r = tp3::applyInput(s, token);
+    if (r.state.varsUnif.texnumero != s.varsUnif.texnumero)
+        tp3::prepareTexture(app.renderer, r.state.varsUnif.texnumero);
+    s = r.state;
+    say(r.message);
+    if (r.reloadShaders) reloadShaders(app, o.shaderDir);
+    return !r.quit;
+}
+
+// Interactive input: a key that fails (unknown, not available yet, a drag out of range) says
+// why and leaves the state as it was.
+bool drainInput(App& app, const Options& o, tp3::State& s) {
+    std::vector<InputEvent> events;
+    events.swap(app.input.events);  // leaves the queue empty for the next events
+    for (const InputEvent& event : events) {
+        if (event.note) {
+            say(event.text);
+            continue;
+        }
+        try {
+            if (!apply(app, o, s, event.text)) return false;
+        } catch (const tp3::InputError& e) {
+            say(e.what());
+        } catch (const tp3::TextureError& e) {
+            say(std::string(e.what()) + "; the texture stays as it was");
+        }
+    }
+    return true;
+}
+
+// Test aid: resizes the window and waits (boundedly) until the window system has applied it,
+// so the frames after it are drawn at the new size.
+void resizeWindow(App& app, int width, int height) {
+    glfwSetWindowSize(app.window, width, height);
+    const double deadline = glfwGetTime() + 3.0;
+    int w = 0, h = 0;
+    while (glfwGetTime() < deadline) {
+        glfwWaitEventsTimeout(0.05);
+        glfwGetWindowSize(app.window, &w, &h);
+        if (w == width && h == height) return;
+    }
+    say("the window system did not resize the window to " + std::to_string(width) + "x" +
+        std::to_string(height));
+}
+
+void saveScreenshot(const Options& o, const Capture& c) {
+    tp3::writePng(o.screenshot, c.width, c.height, c.rgba);
+    say("wrote " + o.screenshot + " (" + std::to_string(c.width) + "x" + std::to_string(c.height) +
+        ", " + std::to_string(o.frames) + " frame" + (o.frames > 1 ? "s" : "") + ")");
+}
+
+}  // namespace
+
+void runWindow(App& app, const Options& o, tp3::State s,
+               const std::function<void(int presented)>& afterFrame) {
+    tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
+    for (const std::string& token : tp3::splitInputs(o.keys))
+        if (!apply(app, o, s, token)) return;
+    int presented = 0, titleFrames = 0;
+    double titleStart = glfwGetTime();
+    setTitle(app, windowTitle(s, 0.0));
+    bool resized = false, minimised = false;
+    Soak soak(o.soak, o.frames);
+    const int refreshRate = monitorRefreshRate();
+    const double interval = frameInterval(o.maxFps, o.frames, refreshRate);
+    say(describePacing(o.maxFps, o.frames, refreshRate));
+    double due = glfwGetTime();
+    while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
+        waitUntil(due);  // handles the events meanwhile; the callbacks queue them
+        soak.beforeFrame(app, s, presented);
+        if (!drainInput(app, o, s)) return;
+        if (o.resizeAt && !resized && presented == o.resizeAt->frame) {
+            resizeWindow(app, o.resizeAt->width, o.resizeAt->height);
+            resized = true;
+        }
+        if (app.input.framebufferResized) {
+            app.presenter->framebufferResized();
+            app.input.framebufferResized = false;
+        }
+        if (app.input.iconified != minimised) {
+            minimised = app.input.iconified;
+            say(std::string(minimised ? "minimised" : "restored") + " after " + std::to_string(presented) +
+                " frames" + (minimised ? ": nothing is drawn until the window comes back" : ""));
+        }
+        const int fw = app.input.framebufferWidth, fh = app.input.framebufferHeight;  // pixels
+        if (minimised || fw == 0 || fh == 0) {
+            glfwWaitEvents();  // sleep until the window comes back
+            due = glfwGetTime();
+            continue;
+        }
+        // As tp3-dump --frames: the first frame shows the state as given, each later one a step on.
+        tp3::State next = presented > 0 ? tp3::advanceAnimation(s) : s;
+        next.width = fw;  // the frame's size is the framebuffer's, in pixels
+        next.height = fh;
+        const bool capture = !o.screenshot.empty() && presented + 1 == o.frames;
+        Capture shot;
+        const FrameResult result =
+            app.presenter->drawFrame(app.renderer, next, {uint32_t(fw), uint32_t(fh)}, capture ? &shot : nullptr);
+        if (result == FrameResult::Retry) continue;
+        if (result == FrameResult::NotReady) {
+            glfwWaitEventsTimeout(0.05);  // no surface to draw on yet: wait a little, not spin
+            continue;
+        }
+        s = next;
+        ++presented;
+        ++titleFrames;
+        soak.afterFrame(presented);
+        if (afterFrame) afterFrame(presented);
+        if (capture) saveScreenshot(o, shot);
+        const double now = glfwGetTime();
+        due = nextDue(due, now, interval);
+        if (now - titleStart >= kTitleInterval) {
+            setTitle(app, windowTitle(s, titleFrames / (now - titleStart)));
+            titleStart = now;
+            titleFrames = 0;
+        }
+    }
+}
+
+}  // namespace tp3w

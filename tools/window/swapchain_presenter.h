@@ -1,0 +1,43 @@
+// The swapchain present path: acquire, record through the renderer, submit, present, and
+// recreate the swapchain when the surface changes. The path for every GPU; on lavapipe under an
+// X server without DRI3 (Xvfb) Mesa sends each frame with xcb_put_image (README, "Presenting").
+#pragma once
+#include <array>
+#include <memory>
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+#include "gpu/frame_commands.h"
+#include "gpu/swapchain.h"
+#include "window/presenter.h"
+
+namespace tp3w {
+
+class SwapchainPresenter final : public Presenter {
+public:
+    // format: chooseSwapchainFormat(ctx, surface), the renderer's colour format.
+    SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format);
+    ~SwapchainPresenter() override;
+    std::string describe() const override;
+    FrameResult drawFrame(tp3::Renderer& r, const tp3::State& s, VkExtent2D framebuffer,
+                          Capture* capture) override;
+    void framebufferResized() override { stale_ = true; }
+
+private:
+    struct InFlight {
+        tp3::FrameCommands commands;  // reset with RELEASE_RESOURCES; its fence: the slot is free
+        VkSemaphore acquired = VK_NULL_HANDLE;  // acquire signals it, the frame's submit waits
+    };
+    void destroy();
+    // A throw between acquire and submit: the acquire's signal is consumed by an empty submit.
+    void abandonAcquire(InFlight& f);
+
+    tp3::Context& ctx_;
+    VkSurfaceKHR surface_;
+    VkFormat format_;
+    tp3::Swapchain swapchain_;
+    std::array<InFlight, kFramesInFlight> frames_{};
+    uint32_t current_ = 0;  // the frame in flight to record next (also the renderer's slot)
+    bool stale_ = true;     // recreate the swapchain before the next frame
+};
+
+}  // namespace tp3w
