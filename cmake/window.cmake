@@ -177,7 +177,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     "\\| torus \\| 160x120 .*\\| sphere \\| 160x120 .*\\| teapot \\| 160x120 ")
   tp3_window_test(window_bench PATTERN "${pattern}"
     WINDOW ${CMAKE_COMMAND} -E env --unset=DISPLAY
-           ${tp3} --validate --bench --bench-frames 2,5 --bench-size 160x120)
+           ${tp3} --validate --bench --bench-frames 2,5 --bench-repeat 1 --bench-size 160x120)
   set_tests_properties(window_bench PROPERTIES TIMEOUT 300)
 
   # Real X events through GLFW's callbacks (xdotool types, drags and scrolls into the window).

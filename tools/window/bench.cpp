@@ -183,18 +183,23 @@ int runBench(const Options& o) {
         for (const auto& [w, hgt] : b.sizes)
             for (const Model& m : kModels) {
                 const tp3::State s = sceneOf(m, w, hgt);
-                // Interleaved, so a slow spell of the machine falls on every column alike.
-                std::vector<Steady> headlessRuns, windowRuns[std::size(kPaths)];
-                for (int r = 0; r < b.repeats; ++r) {
-                    headlessRuns.push_back(headlessFrame(h, s, b));
-                    for (size_t p = 0; p < std::size(kPaths); ++p)
-                        windowRuns[p].push_back(windowFrame(o, co, ro, kPaths[p], s, own.pid, log));
-                }
+                // Interleaved, each repeat in a rotated order (headless, swapchain, shm; then
+                // swapchain, shm, headless; ...), so that a slow spell of the shared machine, or
+                // what one run leaves behind for the next, falls on every column alike.
+                constexpr size_t kColumns = 1 + std::size(kPaths);
+                std::vector<Steady> runs[kColumns];
+                for (int r = 0; r < b.repeats; ++r)
+                    for (size_t i = 0; i < kColumns; ++i) {
+                        const size_t c = (i + size_t(r)) % kColumns;
+                        runs[c].push_back(c == 0 ? headlessFrame(h, s, b)
+                                                 : windowFrame(o, co, ro, kPaths[c - 1], s, own.pid, log));
+                    }
+                const std::vector<Steady>& headlessRuns = runs[0];
                 const Steady headless = median(headlessRuns);
                 std::string row = std::string("| ") + m.name + " | " + std::to_string(w) + "x" +
                                   std::to_string(hgt) + " | " + ms(headless.frameMs);
                 for (size_t p = 0; p < std::size(kPaths); ++p) {
-                    const Steady win = median(windowRuns[p]);
+                    const Steady win = median(runs[1 + p]);
                     if (!win.unavailable.empty()) std::printf("bench: %s\n", win.unavailable.c_str());
                     row += " | " + ms(win.frameMs) + " | " + ratio(win.frameMs, headless.frameMs) +
                            " | " + ms(win.serverCpuMs);
