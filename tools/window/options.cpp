@@ -47,6 +47,16 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                 "while a variant is built on a worker thread");
     cli->flag("--no-pipeline-cache", o.pipelineCache,
               "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
+    cli->choice("--present", o.present,
+                {{"auto", PresentPath::Auto}, {"swapchain", PresentPath::Swapchain}, {"shm", PresentPath::Shm}},
+                "how frames reach the window: swapchain (Vulkan's), shm (drawn\n"
+                "offscreen, shown through X shared memory: MIT-SHM), or auto\n"
+                "(default): shm on a CPU device (lavapipe) on X11, else swapchain");
+    cli->value("--max-fps", "N",
+               "draw at most N frames a second; 0: as fast as possible (default:\n"
+               "the monitor's refresh rate; unpaced with --frames)",
+               [&o](const std::string& v) { o.maxFps = parseCount(v, "--max-fps", 0, 10000); });
+    declareBenchOptions(*cli, o.bench);
     cli->text("--device", o.device, "INDEX|NAME", "pick the Vulkan device (also TP3_DEVICE); see --list-devices");
     cli->flag("--list-devices", o.listDevices, "list the Vulkan devices and exit");
     cli->section("Test aids", false);
