@@ -6,8 +6,8 @@ packages=(
   g++ cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev
-  libglfw3-dev libglm-dev libstb-dev nlohmann-json3-dev libspng-dev libtinyexr-dev
-  libgtest-dev xvfb xdotool python3-matplotlib
+  libglfw3-dev libx11-dev libxrandr-dev libxcb1-dev libxcb-shm0-dev libglm-dev libstb-dev nlohmann-json3-dev libspng-dev libtinyexr-dev libcli11-dev
+  libgtest-dev xvfb xdotool python3-matplotlib python3-yaml
   clang-14 libclang-rt-14-dev
 )
 missing=()

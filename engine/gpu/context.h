@@ -17,6 +17,9 @@ struct ContextOptions {
     // Leave geometryShader off, as on a device without it (MoltenVK, many mobile GPUs): for
     // the tests of that path on lavapipe. Also TP3_NO_GEOMETRY_SHADER=1.
     bool withoutGeometryShader = false;
+    // Enable VK_EXT_external_memory_host where the device offers it (the window's shared-memory
+    // present path imports its X segments with it); Context::externalMemoryHost says if it was.
+    bool externalMemoryHost = false;
 };
 
 // Counts what the validation layer said; tests and --validate fail on any of it.
@@ -35,6 +38,7 @@ struct Context {
     uint32_t queueFamily = 0;
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE;  // for one-time submits on the queue
+    bool externalMemoryHost = false;  // VK_EXT_external_memory_host is enabled
     std::shared_ptr<ValidationLog> log;  // outlives the device: leaks are reported at destruction
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <set>
+#include "compare.h"
 #include "gpu_fixture.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/shaders.h"
@@ -121,12 +122,12 @@ TEST_P(EveryEffectSet, DrawsTheSameImageSpecializedAndUber) {
     int different = 0;
     const std::vector<State> states = everyEffectSet(GetParam());
     for (const State& s : states) {
-        const FrameRGBA8 a = renderFrame(gpu8(), s), b = renderFrame(gpu8Uber(), s);
-        int worst = 0;
-        for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-        if (worst > 0) {
+        // The über shader is the statement's reference: expected.png, if they differ.
+        const FrameRGBA8 specialized = renderFrame(gpu8(), s), uber = renderFrame(gpu8Uber(), s);
+        const ::testing::AssertionResult same = sameFrame(uber, specialized, 0, describe(effectsOf(s)));
+        if (!same) {
             ++different;
-            ADD_FAILURE() << describe(effectsOf(s)) << ": differs by up to " << worst << "/255";
+            ADD_FAILURE() << describe(effectsOf(s)) << ": " << same.message();
         }
     }
     std::printf("%zu effect sets compared\n", states.size());
@@ -199,7 +200,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, 1) << "the variant is used once ready";
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
-    EXPECT_EQ(first.rgba, second.rgba) << "über and specialized draw the same image";
+    EXPECT_TRUE(sameFrame(first, second, 0)) << "über and specialized draw the same image";
     EXPECT_NE(std::find(built.begin(), built.end(), "specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]"), built.end());
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
@@ -253,7 +254,7 @@ TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
     EXPECT_EQ(h.renderer.modelPipelines.failed.size(), 1u);
     FrameRGBA8 again;
     EXPECT_NO_THROW(again = renderFrame(h, gouraud));
-    EXPECT_EQ(again.rgba, first.rgba) << "über keeps drawing the failed variant";
+    EXPECT_TRUE(sameFrame(first, again, 0)) << "über keeps drawing the failed variant";
     EXPECT_NO_THROW(renderFrame(h, phong));  // another variant: built in the background
     // The teardown waits for that worker before the modules and the cache go.
     destroyHeadless(h);

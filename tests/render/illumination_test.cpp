@@ -59,7 +59,7 @@ TEST_P(OracleMatch, WithinTolerance) {
     const Comparison c = gpuAgainstOracle(s, s);
     double& worst = worstByModel()[modelName(model)];
     worst = std::max(worst, c.maxDiff);
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
     EXPECT_GT(c.compared, 20000u) << "the model must fill a good part of the frame";
 }
 
@@ -92,7 +92,7 @@ TEST_P(LambertWays, MatchTheOracle) {
     State s = litScene(model, Lambert, false, false, perspective);
     s.lambertByDerivatives = derivatives;
     const Comparison c = gpuAgainstOracle(s, s);
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
     EXPECT_GT(c.compared, 10000u);
 }
 
@@ -128,7 +128,7 @@ TEST_P(LambertInside, BackFacesMatchTheOracle) {
     for (bool twoSide : {false, true}) {
         s.LightModel.twoSide = twoSide;
         const Comparison c = gpuAgainstOracle(s, s);
-        EXPECT_TRUE(matchesOracle(c)) << (twoSide ? "two-sided: " : "one-sided: ") << c.summary();
+        EXPECT_TRUE(oracleMatch(c, twoSide ? "two-sided" : "one-sided"));
     }
 }
 
@@ -173,7 +173,8 @@ TEST_P(LightingInputs, ChangeTheImageAndMatchTheOracle) {
         State after = before;
         input.set(after);
         const Comparison c = gpuAgainstOracle(after, after);
-        EXPECT_TRUE(matchesOracle(c)) << input.name << " " << illumination << ": " << c.summary();
+        EXPECT_TRUE(oracleMatch(c, std::string(input.name) + " " + std::to_string(illumination)))
+            << input.name << " " << illumination;
         EXPECT_FALSE(matchesOracle(gpuAgainstOracle(after, before)))
             << input.name << " " << illumination << " made no difference";
     }
@@ -197,19 +198,19 @@ State coarseSphere(int illumination) {
 
 TEST_F(ModelsDiffer, E1_PhongIsNotGouraud) {
     State phong = coarseSphere(Phong), gouraud = coarseSphere(Gouraud);
-    EXPECT_TRUE(matchesOracle(gpuAgainstOracle(phong, phong)));
+    EXPECT_TRUE(oracleMatch(gpuAgainstOracle(phong, phong)));
     EXPECT_FALSE(matchesOracle(gpuAgainstOracle(phong, gouraud)));
 }
 
 TEST_F(ModelsDiffer, E2_GouraudSpotIsPerVertex) {
     State phong = coarseSphere(Phong), gouraud = coarseSphere(Gouraud);
-    EXPECT_TRUE(matchesOracle(gpuAgainstOracle(gouraud, gouraud)));
+    EXPECT_TRUE(oracleMatch(gpuAgainstOracle(gouraud, gouraud)));
     EXPECT_FALSE(matchesOracle(gpuAgainstOracle(gouraud, phong)));
 }
 
 TEST_F(ModelsDiffer, E3_LambertHasOneNormalPerTriangle) {
     State lambert = coarseSphere(Lambert), phong = coarseSphere(Phong);
-    EXPECT_TRUE(matchesOracle(gpuAgainstOracle(lambert, lambert)));
+    EXPECT_TRUE(oracleMatch(gpuAgainstOracle(lambert, lambert)));
     EXPECT_FALSE(matchesOracle(gpuAgainstOracle(lambert, phong)));
 }
 
@@ -252,7 +253,8 @@ TEST_F(ModelsDiffer, TwoSideLightsBackFacesOnly) {
     for (int illumination : {Lambert, Gouraud, Phong}) {
         State outside = litScene(Sphere, illumination, false, false, true), outsideTwo = outside;
         outsideTwo.LightModel.twoSide = true;
-        EXPECT_TRUE(renderFrame(gpu8(), outside).rgba == renderFrame(gpu8(), outsideTwo).rgba)
+        EXPECT_TRUE(sameFrame(renderFrame(gpu8(), outside), renderFrame(gpu8(), outsideTwo), 0,
+                              "outside " + std::to_string(illumination)))
             << illumination << ": the front faces changed";
         State inside = outside;
         insideTheSphere(inside);
@@ -277,7 +279,7 @@ TEST_P(SpotControls, E7_ChangeIsVisibleAndExact) {
     EXPECT_FALSE(matchesOracle(unchanged)) << "'" << GetParam() << "' did not change the image: "
                                            << unchanged.summary();
     const Comparison c = gpuAgainstOracle(after, after);
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
 }
 
 std::string inputName(const ::testing::TestParamInfo<const char*>& info) {

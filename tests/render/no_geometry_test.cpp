@@ -26,7 +26,7 @@ TEST_P(NoGeometryShader, LambertByDerivativesMatchesTheOracle) {
         s.varsUnif.typeIllumination = Lambert;  // as asked, by a geometry stage: not here
         s.LightSource.spotCutoff = 30;
         const Comparison c = compareToOracle(renderFrame(h, s), renderOracle(s, makeModelMesh(model, 0)));
-        EXPECT_TRUE(matchesOracle(c)) << modelName(model) << ": " << c.summary();
+        EXPECT_TRUE(oracleMatch(c, modelName(model)));
     }
     finishBuilding(h.ctx, h.renderer.modelPipelines);
     for (const std::string& line : builtPipelines(h.renderer))

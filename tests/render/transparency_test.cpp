@@ -60,11 +60,13 @@ TEST_P(TransparentLayers, MatchTheCompositedOracle) {
     const FrameRGBA8 gpu = renderFrame(gpu8(), s);
     const OracleImage oracle = compositedOracleOf(s, gpu8().ctx.properties.limits);
     const Comparison c = compareToOracle(gpu, oracle);
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
     // The torus and the teapot overlap themselves: three or more surfaces under many pixels.
     size_t deep = 0;
     for (uint16_t n : oracle.fragments) deep += n >= 3;
-    if (v.model == Torus || v.model == Teapot) EXPECT_GT(deep, 50u) << v.name;
+    if (v.model == Torus || v.model == Teapot) {
+        EXPECT_GT(deep, 50u) << v.name;
+    }
 }
 
 std::string viewName(const ::testing::TestParamInfo<Params>& info) {
@@ -92,9 +94,7 @@ TEST_F(GpuTest, TransparentLayersDoNotDependOnTriangleOrder) {
         for (bool perspective : {false, true}) {
             const State s = transparentScene(v.model, perspective, v.theta, v.phi, v.zoom);
             const FrameRGBA8 a = renderFrame(gpu8(), s), b = renderFrame(reversed, s);
-            size_t differing = 0;
-            for (size_t i = 0; i < a.rgba.size(); ++i) differing += a.rgba[i] != b.rgba[i];
-            EXPECT_EQ(differing, 0u) << v.name << (perspective ? " perspective" : " orthographic");
+            EXPECT_TRUE(sameFrame(a, b, 0, std::string(v.name) + (perspective ? " perspective" : " orthographic")));
             ++compared;
         }
     destroyHeadless(reversed);
@@ -121,7 +121,7 @@ TEST_F(GpuTest, TransparentLayersGrowWhenFull) {
     EXPECT_GT(capacity, uint32_t(s.width * s.height)) << "the lists did not grow";
     destroyHeadless(h);
     const Comparison c = compareToOracle(gpu, compositedOracleOf(s, gpu8().ctx.properties.limits));
-    EXPECT_TRUE(matchesOracle(c)) << c.summary();
+    EXPECT_TRUE(oracleMatch(c));
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 

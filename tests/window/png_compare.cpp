@@ -1,24 +1,27 @@
 // png_compare A.png B.png [TOLERANCE]: exit 0 when the two images have the same size and no
 // channel of any pixel differs by more than TOLERANCE (default 2); prints the statistics.
-// Exit 1 when they differ, 2 when an image cannot be read.
+// Exit 1 when they differ, 2 when an image cannot be read. When they differ, B is the expected
+// image and A the actual one (the window tests compare the window's frame A with tp3-dump's B):
+// both and their difference go to the test's artifact folder (tests/artifacts.h), named by
+// $TP3_TEST_NAME, and the folder is printed.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <stb_image.h>
+#include "artifacts.h"
+#include "scene/texture_io.h"
 
 namespace {
 
-struct Png {
-    int width = 0, height = 0;
-    unsigned char* rgba = nullptr;
-    ~Png() { stbi_image_free(rgba); }
-};
+using Png = tp3::ImageRGBA8;
 
 bool load(const char* path, Png& p) {
-    int channels = 0;
-    p.rgba = stbi_load(path, &p.width, &p.height, &channels, 4);
-    if (!p.rgba) std::fprintf(stderr, "png_compare: cannot read %s: %s\n", path, stbi_failure_reason());
-    return p.rgba != nullptr;
+    try {
+        p = tp3::loadTexture(path);
+        return true;
+    } catch (const tp3::TextureError& e) {
+        std::fprintf(stderr, "png_compare: cannot read %s\n", e.what());
+        return false;
+    }
 }
 
 }  // namespace
@@ -31,9 +34,15 @@ int main(int argc, char** argv) {
     const int tolerance = argc == 4 ? std::atoi(argv[3]) : 2;
     Png a, b;
     if (!load(argv[1], a) || !load(argv[2], b)) return 2;
+    auto saveImages = [&] {
+        const auto saved = tp3::test::writeComparisonArtifacts(tp3::test::testNameFromEnvironment("png_compare"),
+                                                               "", b, a);
+        std::printf("png_compare: %s\n", saved.note.c_str());
+    };
     if (a.width != b.width || a.height != b.height) {
         std::printf("png_compare: sizes differ: %dx%d and %dx%d\n", a.width, a.height, b.width,
                     b.height);
+        saveImages();
         return 1;
     }
     int maxDiff = 0;
@@ -48,5 +57,7 @@ int main(int argc, char** argv) {
     }
     std::printf("png_compare: %dx%d, max channel difference %d, %ld pixel(s) differ, %ld beyond %d\n",
                 a.width, a.height, maxDiff, differing, beyond, tolerance);
-    return maxDiff <= tolerance ? 0 : 1;
+    if (maxDiff <= tolerance) return 0;
+    saveImages();
+    return 1;
 }
