@@ -89,6 +89,9 @@ if(TP3_BUILD_TESTS)
   tp3_window_test(window_bad_max_fps EXPECT 2
     PATTERN "--max-fps: expected a count in 0..10000, got '-1'.*usage: tp3"
     WINDOW ${tp3} --max-fps -1 --frames 1)
+  tp3_window_test(window_bad_lambert EXPECT 2
+    PATTERN "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3"
+    WINDOW ${tp3} --lambert flat --frames 1)
   tp3_window_test(window_bad_bench_frames EXPECT 2
     PATTERN "--bench-frames: expected A,B with 1 <= A < B, got '9,3'.*usage: tp3"
     WINDOW ${tp3} --bench --bench-frames 9,3)
@@ -106,6 +109,13 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
 
   # The screenshot tests on both present paths: auto (lavapipe on Xvfb: shm, the pixels through
   # MIT-SHM) and the swapchain; each frame must equal tp3-dump's byte for byte.
+  # --lambert derivatives reaches the window's renderer: its Lambert frame equals tp3-dump's.
+  tp3_window_test(window_lambert_derivatives PATTERN "wrote [^ ]*lambert_derivatives.png"
+    WINDOW ${x} ${tp3} --validate --lambert derivatives --keys "i m m" --frames 2
+           --screenshot ${w}/lambert_derivatives.png
+    DUMP ${dump} --validate --lambert derivatives --keys "i m m" --frames 2 --out ${w}/lambert_derivatives_dump.png
+    COMPARE ${w}/lambert_derivatives.png ${w}/lambert_derivatives_dump.png)
+
   foreach(path auto swapchain)
     if(path STREQUAL auto)
       set(sfx "")

@@ -56,7 +56,28 @@ set_property(TEST dump_missing_texture APPEND PROPERTY ENVIRONMENT TP3_TEXTURE_D
 tp3_cli_test(dump_out_is_a_directory 2 "--out: .* is a directory.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out})
 tp3_cli_test(dump_out_folder_missing 2 "--state-out: the folder .* does not exist.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out}/x.png --state-out ${out}/no/such/dir/s.json)
 tp3_cli_test(dump_bad_shading 2 "--shading: expected uber, specialized or hybrid.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --shading fast)
-tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*hybrid.*uber" $<TARGET_FILE:tp3-dump> --bench --frames 2)
+# --lambert: the geometry shader by default, derivatives on request or where the device has no
+# geometry shader (TP3_NO_GEOMETRY_SHADER=1 stands for one), with a console line saying so.
+tp3_cli_test(dump_lambert_default_geometry 0 "specialized\\[0,[^]]*\\]\\+geometry"
+             $<TARGET_FILE:tp3-dump> --validate --keys i --list-pipelines --out ${out}/lambert_geometry.png)
+add_test(NAME dump_lambert_derivatives COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--lambert;derivatives;--keys;i;--list-pipelines;--out;${out}/lambert_derivatives.png"
+         -DEXPECT=0 "-DPATTERN=specialized\\[0,[0-9,-]*\\]" "-DABSENT=\\+geometry"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(dump_lambert_derivatives PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+tp3_cli_test(dump_bad_lambert 2 "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3-dump"
+             $<TARGET_FILE:tp3-dump> --lambert flat --out ${out}/x.png)
+tp3_cli_test(bench_bad_lambert 2 "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3-bench"
+             $<TARGET_FILE:tp3-bench> --lambert flat)
+tp3_cli_test(figures_bad_lambert 2 "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3-make-figures"
+             $<TARGET_FILE:tp3-make-figures> --lambert flat)
+add_test(NAME dump_no_geometry_shader COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--keys;i;--list-pipelines;--out;${out}/no_geometry.png"
+         -DEXPECT=0 "-DPATTERN=has no geometry shader: Lambert's face normal comes from derivatives"
+         "-DABSENT=\\+geometry" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(dump_no_geometry_shader PROPERTIES LABELS cli
+                     ENVIRONMENT "${TP3_TEST_ENV};TP3_NO_GEOMETRY_SHADER=1")
+tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*hybrid.*uber.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)

@@ -101,6 +101,16 @@ std::vector<std::pair<std::string, tp3::Shading>> shadingChoices() {
     return choices;
 }
 
+std::vector<std::pair<std::string, std::optional<bool>>> lambertChoices() {
+    return {{"geometry", false}, {"derivatives", true}};
+}
+
+const char* const kLambertHelp =
+    "Lambert's face normal: geometry (default, from a geometry shader,\n"
+    "as the statement asks) or derivatives (dFdx/dFdy in the fragment\n"
+    "shader, no geometry stage); overrides the state file. A device\n"
+    "without geometry shaders always uses derivatives";
+
 OptionReader::OptionReader(std::string program, std::string description, std::string footer)
     : app_(std::make_unique<CLI::App>(description, program)), program_(std::move(program)) {
     app_->set_help_flag();  // ours below: answered in order, and in this project's layout

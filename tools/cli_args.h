@@ -33,6 +33,10 @@ unsigned long long parseInteger(const std::string& v, const std::string& option,
                                 unsigned long long max);
 // --shading's choices: uber, specialized, hybrid (tp3::shadingName).
 std::vector<std::pair<std::string, tp3::Shading>> shadingChoices();
+// --lambert's choices: geometry (false) or derivatives (true), State::lambertByDerivatives;
+// unset keeps the state file's (or the default, geometry).
+std::vector<std::pair<std::string, std::optional<bool>>> lambertChoices();
+extern const char* const kLambertHelp;
 
 class OptionReader {
 public:

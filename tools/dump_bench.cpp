@@ -109,6 +109,28 @@ void safetyTable(const tp3::ContextOptions& o, int frames) {
     }
 }
 
+// What exact transparency costs: the per-pixel lists (alpha-0 texels discarded, the partly
+// transparent ones sorted per pixel) against the two blended passes they replace.
+void transparencyTable(const tp3::ContextOptions& o, int frames) {
+    struct Row {
+        const char* name;
+        const char* keys;
+    };
+    const Row rows[] = {{"cube, die", "t o o"},         {"cube, checkerboard", "t t o o"},
+                        {"torus, checkerboard", "m t t o o"}, {"sphere, checkerboard", "m m t t o o"},
+                        {"teapot, checkerboard", "m m m t t o o"}};
+    std::printf("\nWhat exact transparency costs (black texels transparent, specialized, steady frame):\n\n");
+    std::printf("| scene | two blended passes | per-pixel lists | lists cost |\n|---|---:|---:|---:|\n");
+    for (const Row& row : rows) {
+        const tp3::State s = withKeys(row.keys);
+        tp3::RendererOptions passes;
+        passes.transparencyLists = false;
+        const double two = time(o, passes, s, frames).steady, lists = time(o, {}, s, frames).steady;
+        std::printf("| %s | %.2f ms | %.2f ms | %+.0f%% |\n", row.name, two, lists, 100.0 * (lists / two - 1.0));
+        std::fflush(stdout);
+    }
+}
+
 }  // namespace
 
 int runShadingBench(const tp3::ContextOptions& o, int frames) {
@@ -142,6 +164,7 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
         std::printf("| %s | %.2f ms | %.1f ms |\n", m.name, median, worst);
     }
     safetyTable(o, frames);
+    transparencyTable(o, frames);
     return 0;
 }
 

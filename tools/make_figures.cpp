@@ -125,6 +125,7 @@ struct Options {
     std::string dump;
     std::string out = "docs/figures";
     bool validate = false;
+    std::optional<bool> lambertByDerivatives;  // passed to every tp3-dump run
 };
 
 std::string figureList() {
@@ -147,6 +148,8 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
     cli.text("--dump", o.dump, "PATH/tp3-dump", "the tp3-dump executable (default: tp3-dump next to this program)");
     cli.text("--out", o.out, "DIR", "where to write (default docs/figures); created if missing");
     cli.flag("--validate", o.validate, "pass --validate to tp3-dump: any validation message fails the figure");
+    cli.choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(),
+               "pass --lambert geometry|derivatives to tp3-dump (default: its own,\ngeometry)");
 }
 
 // After parsing: tp3-dump found and runnable, before anything is rendered.
@@ -344,6 +347,10 @@ int run(const Options& o) {
         std::vector<std::string> args{o.dump, "--size", std::to_string(f.width) + "x" + std::to_string(f.height),
                                       "--keys", f.keys, "--out", o.out + "/" + f.name + ".png"};
         if (o.validate) args.push_back("--validate");
+        if (o.lambertByDerivatives) {
+            args.push_back("--lambert");
+            args.push_back(*o.lambertByDerivatives ? "derivatives" : "geometry");
+        }
         const RunResult r = runProgram(args);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (r.status != 0) {

@@ -97,6 +97,10 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
     cli.count("--warmup", o.warmup, 0, 100000, "untimed frames before them (default 5, --quick 2)");
     cli.value("--maps", "MODEL", "the scene whose error maps are written (default sphere, at 900x600)",
               [&o](const std::string& v) { o.mapsModel = parseModel("--maps", v); });
+    cli.choice("--lambert", o.plan.lambertByDerivatives, tp3cli::lambertChoices(),
+               "measure Lambert one way only: geometry (geometry shader) or\n"
+               "derivatives (dFdx/dFdy); default both, derivatives with the\n"
+               "default specular and spot only");
     cli.flag("--no-plots", o.plots, "do not run tools/bench_plots.py", false);
     cli.flag("--validate", o.validate,
              "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
@@ -372,8 +376,9 @@ int main(int argc, char** argv) {
     Options o;
     tp3cli::OptionReader cli(
         "tp3-bench",
-        "Measures, for each model and each illumination model (Lambert, Gouraud, Phong), specular\n"
-        "model (Phong, Blinn) and spot model (OpenGL, Direct3D), over a ladder of tessellations and\n"
+        "Measures, for each model and each illumination model (Lambert by geometry shader and by\n"
+        "derivatives, Gouraud, Phong), specular model (Phong, Blinn) and spot model (OpenGL,\n"
+        "Direct3D), over a ladder of tessellations and\n"
         "resolutions: the frame time (GPU timestamps around the frame, CPU wall time of submit and\n"
         "wait; median and quartiles), the triangles and fragments, and the error of the rendered\n"
         "image against the exact one (analytic ray casting of the true shapes; the teapot: the\n"

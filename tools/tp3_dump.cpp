@@ -35,6 +35,7 @@ struct Options {
     bool validate = false;
     std::string device;
     tp3::Shading shading = tp3::Shading::Specialized;
+    std::optional<bool> lambertByDerivatives;
     bool pipelineCache = true;
     bool listPipelines = false;
     bool bench = false;
@@ -62,6 +63,7 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
                "specialized (default): one pipeline per effect set, built when\n"
                "first needed; uber: one shader reads every switch from uniforms\n"
                "(statement 3.2); hybrid: uber while the variant is being built");
+    cli.choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
     cli.flag("--no-pipeline-cache", o.pipelineCache,
              "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
     cli.flag("--list-pipelines", o.listPipelines, "print the model pipelines the run built");
@@ -85,6 +87,7 @@ tp3::State resolveState(const Options& o) {
         s.width = o.size->first;
         s.height = o.size->second;
     }
+    if (o.lambertByDerivatives) s.lambertByDerivatives = *o.lambertByDerivatives;
     for (const std::string& token : tp3::splitInputs(o.keys)) {
         tp3::InputResult r = tp3::applyInput(s, token);
         s = r.state;

@@ -40,6 +40,7 @@ int run(const Options& o) {
     if (o.bench.on) return tp3w::runBench(o);
     tp3::State s;
     if (!o.stateIn.empty()) s = tp3::loadStateFile(o.stateIn);
+    if (o.lambertByDerivatives) s.lambertByDerivatives = *o.lambertByDerivatives;
     // The window's size in screen coordinates: --size, else the state file's frame size. From
     // here on the state's width and height are each frame's size in pixels (window/main_loop.h).
     const auto [windowWidth, windowHeight] = o.size ? *o.size : std::pair{s.width, s.height};

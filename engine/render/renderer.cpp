@@ -412,7 +412,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     auto pipeline = [&](ModelLayer layer) {
         return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe, layer}, &s);
     };
-    if (transparent && layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height))) {
+    if (transparent && r.options.transparencyLists &&
+        layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height))) {
         prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height));
         // The opaque layer's front faces before its back faces: where the two meet at a fold
         // of the surface their float depths can be equal, and then the front face wins

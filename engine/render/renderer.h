@@ -50,6 +50,9 @@ struct RendererOptions {
     // for a closed mesh seen from outside); false draws all in one pass, in the mesh's order,
     // for the test that this changes no surface pixel and for the benchmark.
     bool cullHiddenBackFaces = true;
+    // false: transparent texels by two blended passes (back faces, then front faces), as on a
+    // device that cannot keep per-pixel lists; for the benchmark that prices the lists.
+    bool transparencyLists = true;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.

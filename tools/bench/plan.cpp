@@ -17,7 +17,7 @@ bool isCube(int model) { return model == Cube || model == SecondCube; }
 
 // Every illumination, specular and spot model for one model and size, over the ladder.
 void addCross(std::vector<BenchCase>& plan, int model, const std::vector<int>& ladder, Size size,
-              bool allLightModels) {
+              bool allLightModels, std::optional<bool> lambertWay) {
     // The cubes' mesh does not change with the tessellation: measure it once.
     const std::vector<int> segments = isCube(model) ? std::vector<int>{0} : ladder;
     for (int seg : segments)
@@ -25,11 +25,17 @@ void addCross(std::vector<BenchCase>& plan, int model, const std::vector<int>& l
             for (bool blinn : {false, true})
                 for (bool direct : {false, true}) {
                     if (!allLightModels && (blinn || direct)) continue;
-                    plan.push_back({model, seg, tessellationFor(model, seg), illumination, false, blinn, direct, size});
-                    // Lambert without a geometry shader costs the same whatever the specular
-                    // and spot models: measured with the default lights only.
-                    if (illumination == Lambert && !blinn && !direct)
-                        plan.push_back({model, seg, tessellationFor(model, seg), illumination, true, blinn, direct, size});
+                    const int tess = tessellationFor(model, seg);
+                    if (illumination != Lambert) {
+                        plan.push_back({model, seg, tess, illumination, false, blinn, direct, size});
+                    } else if (lambertWay) {
+                        plan.push_back({model, seg, tess, illumination, *lambertWay, blinn, direct, size});
+                    } else {
+                        plan.push_back({model, seg, tess, illumination, false, blinn, direct, size});
+                        // Lambert without a geometry shader costs the same whatever the
+                        // specular and spot models: measured with the default lights only.
+                        if (!blinn && !direct) plan.push_back({model, seg, tess, illumination, true, blinn, direct, size});
+                    }
                 }
 }
 
@@ -53,14 +59,14 @@ std::vector<BenchCase> makePlan(const PlanRequest& r) {
         const std::vector<int> ladder = r.segments.empty() ? kLadder : r.segments;
         const std::vector<Size> sizes = r.sizes.empty() ? std::vector<Size>{kMiddle} : r.sizes;
         for (Size size : sizes)
-            for (int m : models) addCross(plan, m, ladder, size, true);
+            for (int m : models) addCross(plan, m, ladder, size, true, r.lambertByDerivatives);
     } else if (r.quick) {
-        for (int m : {Cube, Torus, Sphere, Teapot}) addCross(plan, m, {8, 32}, kMiddle, true);
-        for (Size size : kResolutionLadder) addCross(plan, Sphere, {8, 32}, size, false);
+        for (int m : {Cube, Torus, Sphere, Teapot}) addCross(plan, m, {8, 32}, kMiddle, true, r.lambertByDerivatives);
+        for (Size size : kResolutionLadder) addCross(plan, Sphere, {8, 32}, size, false, r.lambertByDerivatives);
     } else {
-        for (int m : kAllModels) addCross(plan, m, kLadder, kMiddle, true);
+        for (int m : kAllModels) addCross(plan, m, kLadder, kMiddle, true, r.lambertByDerivatives);
         for (Size size : kResolutionLadder)
-            for (int m : kLadderModels) addCross(plan, m, kLadder, size, false);
+            for (int m : kLadderModels) addCross(plan, m, kLadder, size, false, r.lambertByDerivatives);
     }
     std::sort(plan.begin(), plan.end(), [](const BenchCase& a, const BenchCase& b) { return sortKey(a) < sortKey(b); });
     plan.erase(std::unique(plan.begin(), plan.end(),

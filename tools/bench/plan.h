@@ -1,5 +1,6 @@
 // What a run measures: the list of cases, in an order that lets one reference serve many.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 #include "scene/state.h"
@@ -28,6 +29,7 @@ struct PlanRequest {
     std::vector<int> segments;  // empty: the mode's own ladder
     std::vector<Size> sizes;    // empty: the mode's own (cross product at the middle size,
                                 // a resolution ladder for a subset)
+    std::optional<bool> lambertByDerivatives;  // set: Lambert measured that way only
 };
 
 // Lambert is measured both ways (geometry shader; derivatives, with the default lights only).

@@ -45,6 +45,7 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                 "specialized: one pipeline per effect set, built when first needed;\n"
                 "hybrid (default): specialized, drawing with the uber pipeline\n"
                 "while a variant is built on a worker thread");
+    cli->choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
     cli->flag("--no-pipeline-cache", o.pipelineCache,
               "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
     cli->choice("--present", o.present,

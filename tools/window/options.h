@@ -30,6 +30,7 @@ struct Options {
     bool validate = false;
     std::string device;
     tp3::Shading shading = tp3::Shading::Hybrid;
+    std::optional<bool> lambertByDerivatives;  // --lambert; unset: the state file's
     bool pipelineCache = true;
     bool listDevices = false;
     PresentPath present = PresentPath::Auto;
