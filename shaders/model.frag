@@ -9,8 +9,10 @@ layout(location = 0) out vec4 outColour;
 layout(constant_id = 14) const int SC_LAYER = 0;  // 0 everything, 1 the opaque fragments only
 
 void main() {
-    outColour = surfaceFragment();
+    SurfaceInputs i = surfaceInputs();
     // Partly or fully transparent: not in the opaque layer (a fully transparent fragment is in
     // no layer: it writes nothing, so what lies behind it shows whatever the triangle order).
-    if (SC_LAYER == 1 && !(outColour.a >= 1.0)) discard;
+    // Decided before the lighting: llvmpipe skips the rest of a block whose lanes all left.
+    if (SC_LAYER == 1 && !(surfaceAlpha(i) >= 1.0)) discard;
+    outColour = surfaceFragment(i);
 }

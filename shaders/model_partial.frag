@@ -8,8 +8,12 @@ layout(early_fragment_tests) in;
 #include "layers.glsl"
 
 void main() {
-    vec4 colour = surfaceFragment();
-    if (!(colour.a > 0.0 && colour.a < 1.0)) return;  // opaque (drawn already) or fully transparent
+    SurfaceInputs i = surfaceInputs();
+    // Opaque (drawn already) or fully transparent: decided before the lighting, and by discard,
+    // which lets llvmpipe skip the rest of a block whose lanes all left (a return does not).
+    float alpha = surfaceAlpha(i);
+    if (!(alpha > 0.0 && alpha < 1.0)) discard;
+    vec4 colour = surfaceFragment(i);
     uint node = atomicAdd(count, 1u);
     if (node >= capacity) return;  // counted: the CPU grows the buffer and, headless, draws again
     uint next = atomicExchange(heads[pixelIndex()], node);

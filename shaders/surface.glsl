@@ -10,18 +10,42 @@ layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 gouraudColour;
 layout(location = 4) in vec4 gouraudBack;
 
-// What the fragment shows, before any blending.
-vec4 surfaceFragment() {
+// What the fragment's colour needs from its quad (derivatives, the implicit texture LOD),
+// taken first, in uniform control flow, so that a layer may discard before the lighting.
+struct SurfaceInputs {
+    vec3 dPdx, dPdy;
+    vec4 texel;  // (1,1,1,1) when untextured or showing normals: no fetch then
+    bool back;   // lit as the back side (two-sided lighting)
+};
+
+SurfaceInputs surfaceInputs() {
+    SurfaceInputs i;
     // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
     // side of the surface; one-sided, it is lit like the front.
-    bool back = twoSided() && !gl_FrontFacing;
+    i.back = twoSided() && !gl_FrontFacing;
     // Lambert without a geometry stage (E3, the report's question 1): the face's plane from the
-    // screen derivatives of the position, taken here, in uniform control flow.
-    vec3 dPdx = dFdx(eyePosition), dPdy = dFdy(eyePosition);
+    // screen derivatives of the position.
+    i.dPdx = dFdx(eyePosition);
+    i.dPdy = dFdy(eyePosition);
+    i.texel = textured() && !normalsAsColour() ? texture(laTexture, texCoord) : vec4(1.0);
+    return i;
+}
+
+// The alpha surfaceFragment(i) will have, by the same operations, without the lighting: the
+// lit alpha is a material constant (Phong, Lambert), the interpolated vertex alpha (Gouraud)
+// or 1 (normals), times the texel's opacity in the transparent mode.
+float surfaceAlpha(SurfaceInputs i) {
+    float lit = illuminationModel() == 1 ? clamp(i.back ? gouraudBack : gouraudColour, 0.0, 1.0).a
+                                         : (normalsAsColour() ? 1.0 : FrontMaterial.diffuseProduct.a);
+    return textured() && !normalsAsColour() ? textureColour(vec4(0.0, 0.0, 0.0, lit), i.texel).a : lit;
+}
+
+// What the fragment shows, before any blending.
+vec4 surfaceFragment(SurfaceInputs i) {
     vec4 colour;
     if (illuminationModel() == 1) {
         // interpolation overshoots [0,1] by ~1e-4
-        colour = clamp(back ? gouraudBack : gouraudColour, 0.0, 1.0);
+        colour = clamp(i.back ? gouraudBack : gouraudColour, 0.0, 1.0);
     } else {
         // Phong (E1) renormalises the interpolated normal; Lambert's is constant per face.
         vec3 N = unitOr(eyeNormal, vec3(0.0, 0.0, 1.0));
@@ -29,13 +53,12 @@ vec4 surfaceFragment() {
             // Window y grows downward, so dPdx x dPdy points away from the eye: a front face's
             // outward normal is its opposite, a back face's the product itself. A zero-area
             // triangle has none: the vertex normal stays, as in model.geom.
-            vec3 face = normalizeScaled(cross(dPdx, dPdy), vec3(0.0));
+            vec3 face = normalizeScaled(cross(i.dPdx, i.dPdy), vec3(0.0));
             if (face != vec3(0.0)) N = gl_FrontFacing ? -face : face;
         }
-        colour = surfaceColour(eyePosition, back ? -N : N);
+        colour = surfaceColour(eyePosition, i.back ? -N : N);
     }
-    // No texture fetch when there is no texture (nor when showing normals).
-    if (textured() && !normalsAsColour()) colour = textureColour(colour, texture(laTexture, texCoord));
+    if (textured() && !normalsAsColour()) colour = textureColour(colour, i.texel);
     return colour;
 }
 
