@@ -91,6 +91,11 @@ layout(constant_id = 11) const int SC_SCENE_COLOUR = -1; // 0 no emission nor sc
 layout(constant_id = 12) const int SC_LAMBERT_DERIVATIVES = -1;  // 1 face normal from dFdx/dFdy
 // Not an effect: 0 compiles the numerical guards out, for the benchmark that prices them.
 layout(constant_id = 13) const int SC_GUARDS = -1;
+// Not an effect: 1 in every pipeline with model.geom, whose fragment stage then takes the facing
+// from it rather than from gl_FrontFacing. (14 is model.frag's SC_LAYER.) Mesa 22.3's llvmpipe
+// draws wrong vertices for a geometry stage in polygon mode LINE when the fragment shader reads
+// gl_FrontFacing (README, "Soak"; tests/render/wireframe_test.cpp).
+layout(constant_id = 15) const int SC_GEOMETRY_FACING = 0;
 
 int illuminationModel() { return SC_ILLUMINATION >= 0 ? SC_ILLUMINATION : varsUnif.typeIllumination; }
 bool blinnSpecular() { return SC_BLINN >= 0 ? SC_BLINN == 1 : varsUnif.utiliseBlinn; }

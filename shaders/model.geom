@@ -12,12 +12,19 @@ layout(location = 1) in vec3 inEyeNormal[];
 layout(location = 2) in vec2 inTexCoord[];
 layout(location = 3) in vec4 inGouraudColour[];
 layout(location = 4) in vec4 inGouraudBack[];
+layout(location = 5) flat in uint inGeometryFrontFacing[];  // model.vert's placeholder: unused
 
 layout(location = 0) out vec3 eyePosition;
 layout(location = 1) out vec3 eyeNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 gouraudColour;
 layout(location = 4) out vec4 gouraudBack;
+// The triangle's facing, for the fragment stage in place of gl_FrontFacing (blocks.glsl,
+// SC_GEOMETRY_FACING): the sign of the determinant of the clip-space (x, y, w) of its corners,
+// which is the sign of its area after the perspective divide, and stays right for a triangle
+// cut by the near plane. Counter-clockwise in the flipped viewport (renderer.cpp) is front, as
+// the pipelines' frontFace says; a zero determinant is a back face, as in Mesa's rasterizer.
+layout(location = 5) flat out uint geometryFrontFacing;
 
 void main() {
     // A zero-area triangle (a repeated or collinear corner) has no face normal (0 marks it):
@@ -26,6 +33,8 @@ void main() {
     vec3 edge1 = inEyePosition[1] - inEyePosition[0], edge2 = inEyePosition[2] - inEyePosition[0];
     vec3 face = normalizeScaled(cross(edge1, edge2), vec3(0.0));
     bool hasFace = face != vec3(0.0);
+    vec4 p0 = gl_in[0].gl_Position, p1 = gl_in[1].gl_Position, p2 = gl_in[2].gl_Position;
+    uint front = determinant(mat3(p0.xyw, p1.xyw, p2.xyw)) > 0.0 ? 1u : 0u;
     for (int i = 0; i < 3; ++i) {
         eyePosition = inEyePosition[i];
         eyeNormal = hasFace ? face : inEyeNormal[i];
@@ -33,6 +42,7 @@ void main() {
         // Lambert draws no Gouraud colour; the über fragment shader still reads one.
         if (writesGouraud()) gouraudColour = inGouraudColour[i];
         if (writesGouraudBack()) gouraudBack = inGouraudBack[i];
+        geometryFrontFacing = front;
         gl_Position = gl_in[i].gl_Position;
         EmitVertex();
     }

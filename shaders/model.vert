@@ -11,6 +11,9 @@ layout(location = 1) out vec3 eyeNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 gouraudColour;
 layout(location = 4) out vec4 gouraudBack;  // two-sided: the back side, lit with -N
+// Read only after a geometry stage, which writes its own (model.geom); declared here so that
+// the stages' interfaces match in every pipeline.
+layout(location = 5) flat out uint geometryFrontFacing;
 
 void main() {
     vec4 P = draw.matrVisuModel * vec4(inPosition, 1.0);
@@ -32,5 +35,6 @@ void main() {
         gouraudColour = gouraud ? surfaceColour(P.xyz, N) : vec4(0.0);
         if (writesGouraudBack()) gouraudBack = gouraud && twoSided() ? surfaceColour(P.xyz, -N) : vec4(0.0);
     }
+    geometryFrontFacing = 1u;
     gl_Position = draw.matrProj * P;
 }

@@ -35,10 +35,12 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.colourFormat = s.colourFormat;
     d.depthFormat = s.depthFormat;
     d.cache = s.cache;
-    // Constant 14 (model.frag's SC_LAYER) is the pass, not a switch: über pipelines set it too.
-    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque) {
+    // Constant 14 (model.frag's SC_LAYER) is the pass, not a switch: über pipelines set it too;
+    // so is 15 (SC_GEOMETRY_FACING): with the geometry stage, the facing comes from it.
+    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque || key.lambert) {
         d.specialization.assign(key.constants.begin(), key.constants.end());
         d.specialization.push_back(key.layer == ModelLayer::Opaque ? 1 : 0);
+        d.specialization.push_back(key.lambert ? 1 : 0);
     }
     return createGraphicsPipeline(ctx, s.layout, d);
 }
