@@ -14,7 +14,7 @@ pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
 set(TP3_WINDOW_SOURCES
   tools/window/app.cpp tools/window/bench.cpp tools/window/input.cpp tools/window/main_loop.cpp
   tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
-  tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
+  tools/window/frame_times.cpp tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp tools/window/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})

@@ -130,7 +130,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
         s = next;
         ++presented;
         ++titleFrames;
-        soak.afterFrame(presented);
+        soak.afterFrame(presented, s);
         if (afterFrame) afterFrame(presented);
         if (capture) saveScreenshot(o, shot);
         const double now = glfwGetTime();

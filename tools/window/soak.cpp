@@ -8,6 +8,8 @@
 #include <GLFW/glfw3.h>
 #include "cli_args.h"
 #include "scene/controls.h"
+#include "scene/state_json.h"
+#include "render/model_pipelines.h"
 #include "window/app.h"
 #include "window/input.h"
 #include "window/options.h"
@@ -16,22 +18,25 @@ namespace tp3w {
 
 void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& o) {
     cli.value("--soak", "N",
-              "N frames of seeded random input (every key but q, ESC and v, drags,\n"
+              "N frames of seeded random input (every key but q and ESC, drags,\n"
               "wheel steps, window resizes), then exit; implies --report-memory",
               [&o](const std::string& v) {
                   o.frames = int(tp3cli::parseInteger(v, "--soak", 1LL, 1000000LL));
                   o.reportMemory = true;
               });
-    cli.flag("--soak-reloads", o.reloads, "the soak also presses v, after frames 1, 77 and every 2500th");
+    cli.text("--soak-log", o.log, "FILE", "the soak writes each frame's number, time in ms and inputs to FILE");
     cli.value("--seed", "S", "the soak's random seed (default 1)", [&o](const std::string& v) {
         o.seed = tp3cli::parseInteger(v, "--seed", 0ULL, std::numeric_limits<unsigned long long>::max());
     });
-    cli.flag("--report-memory", o.reportMemory, "print the resident memory after 500 frames and after the last");
+    cli.flag("--report-memory", o.reportMemory, "print the resident memory after 500 and 1000 frames and after the last");
 }
 
 namespace {
 
-constexpr int kMemoryFrame = 500;  // the reference point: pipelines, meshes, textures all made
+// The reference point: pipelines (every reachable variant, in hybrid mode), meshes, textures
+// all made, after the two warm-up tours.
+constexpr int kMemoryFrame = 1000;
+constexpr int kEarlyMemoryFrame = 500;  // also printed, within the second tour
 // The resizes stay within a small range (the soak test opens 320x240): each one recreates the
 // swapchain, which is the path under test, not the cost of large frames.
 constexpr int kMinWidth = 240, kMaxWidth = 400, kMinHeight = 180, kMaxHeight = 300;
@@ -59,12 +64,15 @@ constexpr int kReloadEvery = 2500;
 // every model with every texture (the renderer keeps one mesh per model and texture). Without
 // it, combinations seen for the first time late in a random run grow the memory like a leak
 // would (measured: +3% by frame 3000 with the models toured under one texture only), and the
-// memory after frame 500 would not be a steady state to compare the end with.
+// memory after frame 1000 would not be a steady state to compare the end with.
 struct Dial {
     const char* key;
     int positions;  // presses that bring it back where it was
 };
-constexpr Dial kDrawStateDials[] = {{"g", 2}, {"i", 3}, {"o", 3}, {"t", 3}};
+// Every key that changes the effect set (render/effects.h) the soak can reach: the others
+// (attenuation, two-sided, local viewer, scene colour, no spot, no specular) are the scene's
+// constants, which no key changes. So in hybrid mode every reachable variant exists after a tour.
+constexpr Dial kDrawStateDials[] = {{"g", 2}, {"i", 3}, {"o", 3}, {"t", 3}, {"r", 2}, {"s", 2}, {"n", 2}};
 constexpr Dial kMeshDials[] = {{"t", 3}, {"m", 7}};
 template <size_t N>
 constexpr int combinations(const Dial (&dials)[N]) {
@@ -72,23 +80,25 @@ constexpr int combinations(const Dial (&dials)[N]) {
     for (const Dial& d : dials) n *= d.positions;
     return n;
 }
-constexpr int kDrawStates = combinations(kDrawStateDials);          // 54
-constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 75, after the frame of the v
+constexpr int kDrawStates = combinations(kDrawStateDials);          // 432
+constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 453, after the frame of the v
 constexpr int kReloads[] = {1, 1 + kTourFrames + 1};
-constexpr int kTourStart = 1;  // without --soak-reloads: one tour, from frame 2
-static_assert(kReloads[1] + kTourFrames < 500, "the warm-up ends before the memory reference");
+static_assert(kReloads[1] + kTourFrames < kMemoryFrame - kStill, "the warm-up ends before the memory reference");
+// The frames after kMemoryFrame are timed against the stall limits (window/frame_times.h): the
+// two first tours compile every pipeline and driver variant for the first time, which is the
+// start-up's cost, not a stall. The later tours (after each v) are checked.
 
-// Step step of an odometer over dials: queues the keys of the dials that turn; returns how many.
+// Step step of an odometer over dials: the keys of the dials that turn.
 template <size_t N>
-int turnDials(InputQueue& input, const Dial (&dials)[N], int step) {
-    int period = 1, pressed = 0;
+std::vector<const char*> turnDials(const Dial (&dials)[N], int step) {
+    std::vector<const char*> keys;
+    int period = 1;
     for (const Dial& d : dials) {
-        input.token(d.key);
-        ++pressed;
+        keys.push_back(d.key);
         period *= d.positions;
         if ((step + 1) % period != 0) break;  // this dial has not come round: the next stays
     }
-    return pressed;
+    return keys;
 }
 
 void say(const std::string& line) {
@@ -97,7 +107,7 @@ void say(const std::string& line) {
 }
 
 // The keys a soak presses at random: every token (aliases too) of the keys that neither quit nor
-// reload the shaders (v has its own frames: kFirstReload, kReloadEvery).
+// reload the shaders (v has its own frames: kReloads, kReloadEvery).
 const std::vector<std::string>& soakKeys() {
     static const std::vector<std::string> keys = [] {
         std::vector<std::string> k;
@@ -128,8 +138,9 @@ long residentKiB() {
 
 Soak::Soak(const SoakOptions& options, int frames)
     : options_(options), frames_(frames), rng_(options.seed) {
-    if (options_.frames > 0)
-        say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed));
+    if (options_.frames == 0) return;
+    times_ = std::make_unique<FrameTimes>(options_.log);
+    say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed));
 }
 
 Soak::~Soak() {
@@ -141,6 +152,12 @@ Soak::~Soak() {
         std::to_string(options_.seed) + ": " + std::to_string(keys_) + " keys, " +
         std::to_string(drags_) + " drags, " + std::to_string(wheels_) + " wheel steps, " +
         std::to_string(resizes_) + " resizes, " + std::to_string(reloads_) + " shader reloads");
+    say("soak: " + times_->summary());
+}
+
+void Soak::press(App& app, const std::string& token) {
+    app.input.token(token);
+    times_->input(token);
 }
 
 uint32_t Soak::draw(uint32_t n) { return uint32_t(rng_() % n); }
@@ -155,55 +172,90 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         glfwGetWindowSize(app.window, &referenceWidth_, &referenceHeight_);
     }
     const bool finalStill = frames_ > kMemoryFrame && presented >= frames_ - kStill;
+    if (presented == kMemoryFrame - kStill || (finalStill && presented == frames_ - kStill)) {
+        // Hybrid: the variants the tour asked for are built on a worker; both readings wait for
+        // them, so that each sees every variant made (this frame is slow, and not checked).
+        tp3::finishBuilding(app.ctx, app.renderer.modelPipelines);
+        pipelines_ = app.renderer.modelPipelines.ready.size();
+        times_->restartFrame();
+    }
     if (finalStill && presented == frames_ - kStill) {
         s = reference_;
         glfwSetWindowSize(app.window, referenceWidth_, referenceHeight_);
+        times_->input("state-of-frame-" + std::to_string(kMemoryFrame - kStill) + " resize " +
+                      std::to_string(referenceWidth_) + "x" + std::to_string(referenceHeight_));
     }
     if (finalStill || (presented >= kMemoryFrame - kStill && presented < kMemoryFrame)) return;
-    if (presented == kTourStart) tourStart_ = presented;
-    if (options_.reloads && (presented == kReloads[0] || presented == kReloads[1] ||
-                             (presented > kMemoryFrame && presented % kReloadEvery == 0))) {
-        app.input.token("v");
+    if (presented == kReloads[0] || presented == kReloads[1] ||
+        (presented > kMemoryFrame && presented % kReloadEvery == 0)) {
+        press(app, "v");
+        reloadFrame_ = presented + 1;
         ++reloads_;
         tourStart_ = presented;  // new pipelines: the driver's variants are compiled again
         return;
     }
     const int step = presented - tourStart_ - 1;
     if (tourStart_ >= 0 && step < kTourFrames) {
-        keys_ += step < kDrawStates ? turnDials(app.input, kDrawStateDials, step)
-                                    : turnDials(app.input, kMeshDials, step - kDrawStates);
+        for (const char* key : step < kDrawStates ? turnDials(kDrawStateDials, step)
+                                                  : turnDials(kMeshDials, step - kDrawStates)) {
+            press(app, key);
+            ++keys_;
+        }
         return;
     }
     const uint32_t r = draw(100);
     if (r < 35) {
         const auto& keys = soakKeys();
-        app.input.token(keys[draw(uint32_t(keys.size()))]);
+        press(app, keys[draw(uint32_t(keys.size()))]);
         ++keys_;
     } else if (r < 47) {
         static const int buttons[] = {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE,
                                       GLFW_MOUSE_BUTTON_RIGHT};
         const int button = buttons[draw(3)];
         const int dx = between(-kMaxDrag, kMaxDrag), dy = between(-kMaxDrag, kMaxDrag);
-        app.input.token(*dragToken(button, dx, dy));
+        press(app, *dragToken(button, dx, dy));
         ++drags_;
     } else if (r < 53) {
         int steps = between(-kMaxWheel, kMaxWheel - 1);
         if (steps >= 0) ++steps;  // never 0: a wheel event always turns
-        app.input.token(wheelToken(steps));
+        press(app, wheelToken(steps));
         ++wheels_;
     } else if (r < 56) {
         const int w = between(kMinWidth, kMaxWidth), h = between(kMinHeight, kMaxHeight);
         glfwSetWindowSize(app.window, w, h);
+        times_->input("resize " + std::to_string(w) + "x" + std::to_string(h));
         ++resizes_;
     }
 }
 
-void Soak::afterFrame(int presented) {
+void Soak::afterFrame(int presented, const tp3::State& s) {
     endFrame_ = presented;
+    if (times_) {
+        const FrameTimes::Check check = presented <= kMemoryFrame    ? FrameTimes::Check::None
+                                        : presented == reloadFrame_ ? FrameTimes::Check::Reload
+                                                                    : FrameTimes::Check::Frame;
+        if (const auto stall = times_->presented(presented, s, check)) {
+            say(*stall);
+            if (!options_.log.empty()) {
+                std::string files;
+                for (const auto& [frame, state] : times_->recentStates()) {
+                    const std::string path = options_.log + "." + std::to_string(frame) + ".json";
+                    tp3::saveStateFile(path, state);
+                    files += " " + path;
+                }
+                say("soak: the last frames' states (tp3-dump --state FILE draws one):" + files);
+            }
+            throw std::runtime_error("soak: frame " + std::to_string(presented) + " stalled");
+        }
+    }
     if (!options_.reportMemory) return;
     if (presented == kMemoryFrame) {
-        rssAt500_ = residentKiB();
-        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAt500_));
+        rssAtReference_ = residentKiB();
+        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAtReference_) +
+            " (the reference: " + std::to_string(pipelines_) + " model pipelines)");
+    } else if (presented == kEarlyMemoryFrame) {
+        say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(residentKiB()) +
+            " (in the second warm-up tour)");
     } else if (presented % kMemoryEvery == 0 && presented != frames_) {
         say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(residentKiB()));
     }
@@ -211,11 +263,14 @@ void Soak::afterFrame(int presented) {
         rssAtEnd_ = residentKiB();
         std::string line =
             "memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAtEnd_);
-        if (rssAt500_ > 0 && rssAtEnd_ > 0) {
+        if (rssAtReference_ > 0 && rssAtEnd_ > 0) {
             char buf[64];
             std::snprintf(buf, sizeof buf, " (%+.2f%% from frame %d)",
-                          100.0 * double(rssAtEnd_ - rssAt500_) / double(rssAt500_), kMemoryFrame);
+                          100.0 * double(rssAtEnd_ - rssAtReference_) / double(rssAtReference_), kMemoryFrame);
             line += buf;
+        }
+        if (frames_ > kMemoryFrame) {
+            line += "; " + std::to_string(pipelines_) + " model pipelines";
         }
         say(line);
     }

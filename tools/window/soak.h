@@ -1,22 +1,28 @@
 // tp3's soak mode, a test aid: --soak N drives the window for N frames with a seeded random
-// sequence of inputs (every key of the controls table except those that quit and v, the three
-// drags, wheel steps, and window resizes); --soak-reloads adds v (recompile the shaders) after
-// frames 1 and 77 and every 2500th; --report-memory prints the resident memory (VmRSS) after
-// 500 frames and after the last one.
+// sequence of inputs (every key of the controls table except those that quit, the three drags,
+// wheel steps, and window resizes; v, which recompiles the shaders, on fixed frames: soak.cpp);
+// --report-memory prints the resident memory (VmRSS) after 500 and 1000 frames (the reference)
+// and after the last one;
+// every frame is timed and a stall fails the run (window/frame_times.h), --soak-log FILE
+// writes the time and inputs of every frame.
 //
 // The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
 // the controls table by the main loop, exactly as the GLFW callbacks' tokens), the resizes
 // through glfwSetWindowSize (so the X server's ConfigureNotify, GLFW's framebuffer callback and
 // the presenter's swapchain recreation all run). From frame 2 (and after each v) comes a
-// warm-up tour of every combination of texture, black-texel mode, illumination and wireframe,
-// then of model and texture (so the caches of the renderer and of the driver are full by frame
-// 500, where the memory is first read); after that, each frame draws one event at random.
+// warm-up tour of every combination of the keys that change the effect set (texture,
+// black-texel mode, illumination, wireframe, Blinn, spot style, normals), then of model and
+// texture (so the caches of the renderer and of the driver are full, and in hybrid mode every
+// reachable variant built, by frame 1000, the memory reference); after that, each frame draws
+// one event at random.
 // The sequence depends only on the seed and the frame number, so a run is reproducible.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <string>
 #include "scene/state.h"
+#include "window/frame_times.h"
 
 namespace tp3cli {
 class OptionReader;
@@ -30,10 +36,10 @@ struct SoakOptions {
     int frames = 0;            // --soak N: 0 is off
     uint64_t seed = 1;         // --seed S
     bool reportMemory = false;  // --report-memory (implied by --soak)
-    bool reloads = false;       // --soak-reloads: key v on fixed frames too (soak.cpp)
+    std::string log;            // --soak-log FILE: one line per frame (window/frame_times.h)
 };
 
-// Declares --soak N (which implies --report-memory), --seed S, --soak-reloads and
+// Declares --soak N (which implies --report-memory), --seed S, --soak-log FILE and
 // --report-memory (a malformed or out-of-range value is a UsageError naming the option).
 void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& options);
 
@@ -52,13 +58,17 @@ public:
     // Before the window's input is drained, once per loop turn with the frames presented so
     // far: queues this frame's inputs and may resize the window (once per frame number, so a
     // frame that is skipped and retried does not get a second helping). Before the two memory
-    // readings it holds still: it keeps the state (and window size) of frame 490 and, 10 frames
-    // before the end, puts them back (s), so that both readings see the same scene.
+    // readings it holds still: it keeps the state (and window size) of frame 990 and, 10 frames
+    // before the end, puts them back (s), so that both readings see the same scene; at both it
+    // waits for the pipelines being built (hybrid).
     void beforeFrame(App& app, tp3::State& s, int presented);
-    // After each presented frame: reads the memory at frame 500 and at the last frame.
-    void afterFrame(int presented);
+    // After each presented frame (s: the state it drew): times it, and reads the memory at
+    // frames 500 and 1000 and at the last frame. Throws std::runtime_error on a stall, having printed
+    // the report and, with --soak-log FILE, written the last frames' states to FILE.<frame>.json.
+    void afterFrame(int presented, const tp3::State& s);
 
 private:
+    void press(App& app, const std::string& token);
     uint32_t draw(uint32_t n);  // uniform in [0, n), platform independent
     int between(int lo, int hi);
 
@@ -67,11 +77,14 @@ private:
     std::mt19937_64 rng_;
     int lastFrame_ = -1;
     int tourStart_ = -1;  // the frame of the last v, which starts a tour
-    tp3::State reference_;  // the state of frame 490 (kMemoryFrame - kStill)
+    tp3::State reference_;  // the state of frame 990 (kMemoryFrame - kStill)
     int referenceWidth_ = 0, referenceHeight_ = 0;  // and the window's size then
-    long rssAt500_ = -1, rssAtEnd_ = -1;
+    long rssAtReference_ = -1, rssAtEnd_ = -1;
     int endFrame_ = 0;
     int keys_ = 0, drags_ = 0, wheels_ = 0, resizes_ = 0, reloads_ = 0;
+    std::unique_ptr<FrameTimes> times_;  // with --soak only
+    size_t pipelines_ = 0;  // model pipelines at the last memory reading's wait
+    int reloadFrame_ = -1;  // the frame drawn after the last v (its time holds the reload)
 };
 
 }  // namespace tp3w
