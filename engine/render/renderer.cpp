@@ -277,8 +277,12 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
         overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
         initModelPipelines(r, spirv, r.modelPipelines, fresh);
-        // What was in use (now, not in the background), plus every über stage layout.
-        for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
+        // Every über stage layout, plus what was in use, now, except in hybrid mode: there the
+        // über pipelines draw while the workers build the variants again as frames ask for
+        // them. Rebuilding a long session's variants here froze the window (the hybrid soak:
+        // 7 s for 152 variants, issue 17).
+        if (r.modelPipelines.shading != Shading::Hybrid)
+            for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
         buildUberPipelines(r, fresh, true);
     } catch (...) {
         destroyModelPipelines(ctx, fresh);

@@ -231,6 +231,43 @@ TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
+// Issue 17: in hybrid mode a reload builds the über pipelines only, not again every variant of
+// the session (152 in the hybrid soak: the frame of the v took 7 s); the variants come back in
+// the background when frames ask for them, über drawing meanwhile.
+TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
+    Headless h;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    auto variants = [&h] {
+        size_t n = 0;
+        for (const auto& [key, p] : h.renderer.modelPipelines.ready) n += key.constants != kUberSpecialization;
+        return n;
+    };
+    State s;
+    s.width = 96;
+    s.height = 64;
+    for (const char* keys : {"i", "i i", "r", "t"}) {
+        renderFrame(h, withKeys(s, keys));
+        finishBuilding(h.ctx, h.renderer.modelPipelines);
+    }
+    ASSERT_EQ(variants(), 4u);
+    std::vector<std::vector<uint32_t>> spirv;
+    for (const std::string& name : shaderStageNames())
+        spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
+    replaceShaders(h.renderer, spirv);
+    EXPECT_EQ(variants(), 0u) << "the reload rebuilt variants";
+    const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
+    renderFrame(h, withKeys(s, "i"));
+    EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, fallbacks + 1) << "über draws while it is rebuilt";
+    finishBuilding(h.ctx, h.renderer.modelPipelines);
+    EXPECT_EQ(variants(), 1u);
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
 // REVIEW R2: a variant whose background build fails is drawn by über from then on; later
 // frames, other variants and the teardown are not affected.
 TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
