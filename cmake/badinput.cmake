@@ -171,39 +171,38 @@ tp3_bad_input(badinput_display_lost_swapchain EXPECT 0 LABEL window
   CMD bash ${bi}/display_lost.sh ${tp3} --validate --present swapchain --size 320x240 TIMEOUT 180)
 
 # ---- soak (label soak) ----
-# 10,000 frames of seeded random keys, drags, wheel steps and resizes at 320x240, validation on;
-# the resident memory at the end within 5% of the memory after 500 frames. Under the sanitizers
-# the memory check is off (their allocator holds freed memory back on purpose) and the run
-# shorter (each frame is several times slower).
-# --shading uber: in hybrid mode (the default) every effect set the random sequence meets for the
-# first time adds a specialized pipeline (up to one per effect set and fill mode), a cache that
-# grows by design for thousands of frames (+141% between frames 500 and 3,000, seed 1), which
-# would hide a leak rather than show one; with the über pipelines the set of pipelines is fixed
-# after the warm-up tour (tools/window/soak.cpp), so what grows after frame 500 is a leak.
+# Three soaks, each its own seed, at 320x240 with validation on: seeded random keys (every key of
+# the table but q and ESC; v after frames 1 and 455 and every 2,500th), drags, wheel steps and
+# resizes, after two warm-up tours (tools/window/soak.cpp). Each frame's time and inputs go to
+# build/soak/<test>.log; after the warm-up (frame 1,000) a frame over the larger of 1 s and 50
+# times the median stops the run (window/frame_times.h); the median and worst frame are printed.
+# The resident memory after the last frame must be within 5% of the memory at frame 1,000.
+#   soak            --shading uber, lavapipe's default present path (shm), 10,000 frames
+#   soak_hybrid     hybrid (the default shading), shm, 10,000 frames: by frame 1,000 every variant
+#                   the soak can reach exists (152 model pipelines), and none is added later
+#   soak_swapchain  --shading uber on the swapchain path, 3,000 frames (its resize path)
+# Under the sanitizers the memory check is off (their allocator holds freed memory back on
+# purpose) and the runs shorter (each frame is several times slower).
 if(TP3_SANITIZE)
-  set(TP3_SOAK_FRAMES 2000 CACHE STRING "Frames of the soak test")
+  set(TP3_SOAK_FRAMES 2000 CACHE STRING "Frames of the uber and hybrid soak tests")
+  set(TP3_SOAK_SWAPCHAIN_FRAMES 1500 CACHE STRING "Frames of the swapchain soak test")
   set(check OFF)
 else()
-  set(TP3_SOAK_FRAMES 10000 CACHE STRING "Frames of the soak test")
+  set(TP3_SOAK_FRAMES 10000 CACHE STRING "Frames of the uber and hybrid soak tests")
+  set(TP3_SOAK_SWAPCHAIN_FRAMES 3000 CACHE STRING "Frames of the swapchain soak test")
   set(check ON)
 endif()
-add_test(NAME soak COMMAND ${CMAKE_COMMAND}
-  "-DCMD=${x};${tp3};--validate;--shading;uber;--size;320x240;--soak;${TP3_SOAK_FRAMES};--seed;1"
-  -DFRAMES=${TP3_SOAK_FRAMES} -DCHECK_MEMORY=${check} -DTOLERANCE=5
-  -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
-set_tests_properties(soak PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
-                     RESOURCE_LOCK tp3_xvfb TIMEOUT 900)
-# The soak above runs on lavapipe's default present path (shm: offscreen image, MIT-SHM
-# segments recreated at each resize); this one, shorter, on the swapchain (recreated at each
-# resize, command buffers reset with RELEASE_RESOURCES), with the same memory check.
-if(TP3_SANITIZE)
-  set(TP3_SOAK_SWAPCHAIN_FRAMES 1000 CACHE STRING "Frames of the swapchain soak test")
-else()
-  set(TP3_SOAK_SWAPCHAIN_FRAMES 3000 CACHE STRING "Frames of the swapchain soak test")
-endif()
-add_test(NAME soak_swapchain COMMAND ${CMAKE_COMMAND}
-  "-DCMD=${x};${tp3};--validate;--present;swapchain;--shading;uber;--size;320x240;--soak;${TP3_SOAK_SWAPCHAIN_FRAMES};--seed;2"
-  -DFRAMES=${TP3_SOAK_SWAPCHAIN_FRAMES} -DCHECK_MEMORY=${check} -DTOLERANCE=5
-  -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
-set_tests_properties(soak_swapchain PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
-                     RESOURCE_LOCK tp3_xvfb TIMEOUT 900)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/soak)
+# tp3_soak(name frames seed pipelines tp3-options...)
+function(tp3_soak name frames seed pipelines)
+  string(REPLACE ";" "\\;" options "${ARGN}")
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${x};${tp3};--validate;${ARGN};--size;320x240;--soak;${frames};--seed;${seed};--soak-log;${CMAKE_BINARY_DIR}/soak/${name}.log"
+    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DTOLERANCE=5
+    -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
+                       RESOURCE_LOCK tp3_xvfb TIMEOUT 900)
+endfunction()
+tp3_soak(soak ${TP3_SOAK_FRAMES} 1 OFF --shading uber)
+tp3_soak(soak_hybrid ${TP3_SOAK_FRAMES} 2 ON --shading hybrid)
+tp3_soak(soak_swapchain ${TP3_SOAK_SWAPCHAIN_FRAMES} 3 OFF --present swapchain --shading uber)

@@ -1,10 +1,13 @@
 # The soak test, with cmake -P (cmake/badinput.cmake): runs CMD (tp3 --soak N ... under
 # xvfb-run, validation on) and checks that
-#   - it exits 0 (no crash, and --validate's exit 3 means a validation message) having presented
-#     all FRAMES frames, with no validation or sanitizer message in its output, each press of v
-#     having reloaded the shaders;
+#   - it exits 0 (no crash, no stall: tp3 stops at the first and exits 1, window/frame_times.h;
+#     --validate's exit 3 means a validation message) having presented all FRAMES frames, with
+#     no validation or sanitizer message in its output, each press of v having reloaded the
+#     shaders, and printed its median and worst frame;
 #   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
-#     percent of its resident memory after frame 500 (both printed).
+#     percent of its resident memory at the reference (frame 1000, both printed);
+#   - when CHECK_PIPELINES is on (hybrid), the model pipelines at the end are those of the
+#     reference: every variant the soak reaches existed there.
 # Under AddressSanitizer CHECK_MEMORY is off: the allocator's quarantine (freed memory held back
 # to catch use-after-free) grows the RSS by design.
 list(REMOVE_ITEM CMD "")
@@ -14,7 +17,7 @@ string(TIMESTAMP end "%s")
 math(EXPR seconds "${end} - ${start}")
 set(all "${out}${err}")
 # The inputs' console lines are thousands: show the soak's own lines, and any problem.
-string(REGEX MATCHALL "(soak|memory|device|tp3)[^\n]*" summary "${all}")
+string(REGEX MATCHALL "(soak|memory|device|tp3|  [0-9]+  )[^\n]*" summary "${all}")
 string(REPLACE ";" "\n" summary "${summary}")
 message("${summary}\n(${seconds} s)")
 if(NOT rc EQUAL 0)
@@ -41,25 +44,34 @@ if(all MATCHES "shader reload failed")
 endif()
 string(REGEX MATCHALL "shaders reloaded from" reloads "${all}")
 list(LENGTH reloads reloaded)
-if(NOT all MATCHES " ${reloaded} shader reloads")
+if(reloaded EQUAL 0 OR NOT all MATCHES " ${reloaded} shader reloads")
   message(FATAL_ERROR "the soak pressed v and ${reloaded} reloads were reported")
 endif()
-if(NOT all MATCHES "memory: VmRSS after 500 frames = ([0-9]+) kB")
-  message(FATAL_ERROR "no memory reading at frame 500")
+if(NOT all MATCHES "soak: median frame [0-9.]+ ms, worst frame [0-9]+: [0-9.]+ ms")
+  message(FATAL_ERROR "no median and worst frame printed")
 endif()
-set(at500 ${CMAKE_MATCH_1})
-if(NOT all MATCHES "memory: VmRSS after ${FRAMES} frames = ([0-9]+) kB")
+if(NOT all MATCHES "memory: VmRSS after ([0-9]+) frames = ([0-9]+) kB \\(the reference: ([0-9]+) model pipelines\\)")
+  message(FATAL_ERROR "no memory reading at the reference frame")
+endif()
+set(reference ${CMAKE_MATCH_1})
+set(atReference ${CMAKE_MATCH_2})
+set(pipelines ${CMAKE_MATCH_3})
+if(NOT all MATCHES "memory: VmRSS after ${FRAMES} frames = ([0-9]+) kB[^\n]*; ([0-9]+) model pipelines")
   message(FATAL_ERROR "no memory reading at frame ${FRAMES}")
 endif()
 set(atEnd ${CMAKE_MATCH_1})
-math(EXPR growth "${atEnd} - ${at500}")
-math(EXPR permille "1000 * ${growth} / ${at500}")
-message("soak: resident memory ${at500} kB after 500 frames, ${atEnd} kB after ${FRAMES} "
+if(CHECK_PIPELINES AND NOT CMAKE_MATCH_2 EQUAL pipelines)
+  message(FATAL_ERROR "${pipelines} model pipelines at frame ${reference}, ${CMAKE_MATCH_2} at the end: "
+                      "the warm-up tour did not reach every variant")
+endif()
+math(EXPR growth "${atEnd} - ${atReference}")
+math(EXPR permille "1000 * ${growth} / ${atReference}")
+message("soak: resident memory ${atReference} kB after ${reference} frames, ${atEnd} kB after ${FRAMES} "
         "(${growth} kB, ${permille} per mille)")
 if(CHECK_MEMORY)
   math(EXPR limit "${TOLERANCE} * 10")
   if(permille GREATER limit OR permille LESS -${limit})
-    message(FATAL_ERROR "the resident memory moved by more than ${TOLERANCE}% between frame 500 "
-                        "and frame ${FRAMES}")
+    message(FATAL_ERROR "the resident memory moved by more than ${TOLERANCE}% between frame "
+                        "${reference} and frame ${FRAMES}")
   endif()
 endif()
