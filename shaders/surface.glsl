@@ -9,6 +9,11 @@ layout(location = 1) in vec3 eyeNormal;
 layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 gouraudColour;
 layout(location = 4) in vec4 gouraudBack;
+layout(location = 5) flat in uint geometryFrontFacing;  // model.geom's: 1 front, 0 back
+
+// With a geometry stage the facing comes from it (blocks.glsl, SC_GEOMETRY_FACING): the
+// specialized fragment shader then does not read gl_FrontFacing at all.
+bool frontFacing() { return SC_GEOMETRY_FACING == 1 ? geometryFrontFacing != 0u : gl_FrontFacing; }
 
 // What the fragment's colour needs from its quad (derivatives, the implicit texture LOD),
 // taken first, in uniform control flow, so that a layer may discard before the lighting.
@@ -22,7 +27,7 @@ SurfaceInputs surfaceInputs() {
     SurfaceInputs i;
     // Two-sided lighting (OpenGL's GL_LIGHT_MODEL_TWO_SIDE): a back face is lit as the other
     // side of the surface; one-sided, it is lit like the front.
-    i.back = twoSided() && !gl_FrontFacing;
+    i.back = twoSided() && !frontFacing();
     // Lambert without a geometry stage (E3, the report's question 1): the face's plane from the
     // screen derivatives of the position.
     i.dPdx = dFdx(eyePosition);
@@ -54,7 +59,7 @@ vec4 surfaceFragment(SurfaceInputs i) {
             // outward normal is its opposite, a back face's the product itself. A zero-area
             // triangle has none: the vertex normal stays, as in model.geom.
             vec3 face = normalizeScaled(cross(i.dPdx, i.dPdy), vec3(0.0));
-            if (face != vec3(0.0)) N = gl_FrontFacing ? -face : face;
+            if (face != vec3(0.0)) N = frontFacing() ? -face : face;
         }
         colour = surfaceColour(eyePosition, i.back ? -N : N);
     }
