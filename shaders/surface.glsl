@@ -15,6 +15,20 @@ layout(location = 5) flat in uint geometryFrontFacing;  // model.geom's: 1 front
 // specialized fragment shader then does not read gl_FrontFacing at all.
 bool frontFacing() { return SC_GEOMETRY_FACING == 1 ? geometryFrontFacing != 0u : gl_FrontFacing; }
 
+// Texture coordinates this far from the origin (in repeats) are wrapped before the fetch. The
+// course's are within a few repeats; Mesa 22.3's llvmpipe interpolates values of huge magnitude
+// at a few pixels of sliver triangles (the cone's apex seen edge-on), and its anisotropic
+// sampler then took most of a second for one 361x228 frame (README, "Soak"). REPEAT makes the
+// wrap invisible; every other pixel samples exactly as before. A select, not a branch, and the
+// fetch in uniform control flow (its implicit derivatives).
+const float kFarCoordinate = 1024.0;
+
+vec4 texel(vec2 uv) {
+    bool far = !(max(abs(uv.x), abs(uv.y)) < kFarCoordinate);  // NaN included
+    vec2 wrapped = any(isnan(uv)) ? vec2(0.0) : fract(uv);
+    return texture(laTexture, far ? wrapped : uv);
+}
+
 // What the fragment's colour needs from its quad (derivatives, the implicit texture LOD),
 // taken first, in uniform control flow, so that a layer may discard before the lighting.
 struct SurfaceInputs {
@@ -32,7 +46,7 @@ SurfaceInputs surfaceInputs() {
     // screen derivatives of the position.
     i.dPdx = dFdx(eyePosition);
     i.dPdy = dFdy(eyePosition);
-    i.texel = textured() && !normalsAsColour() ? texture(laTexture, texCoord) : vec4(1.0);
+    i.texel = textured() && !normalsAsColour() ? texel(texCoord) : vec4(1.0);
     return i;
 }
 
