@@ -116,7 +116,7 @@ def plot_error_vs_tess(rows, out):
     if not data:
         return
     models = models_in(data)
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7), squeeze=False)
+    fig, axes = plt.subplots(2, len(ILLUMINATIONS), figsize=(4.4 * len(ILLUMINATIONS), 7), squeeze=False)
     for col, ill in enumerate(ILLUMINATIONS):
         for model in models:
             pts = sorted((r for r in data if r["model"] == model and r["illumination"] == ill),
