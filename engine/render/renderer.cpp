@@ -265,6 +265,13 @@ const std::vector<std::string>& shaderStageNames() {
     return names;
 }
 
+std::vector<std::vector<uint32_t>> builtShaderSpirv() {
+    std::vector<std::vector<uint32_t>> spirv;
+    for (const std::string& name : shaderStageNames())
+        spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
+    return spirv;
+}
+
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
     if (spirv.size() != shaderStageNames().size())
         throw std::invalid_argument("replaceShaders: one SPIR-V blob per stage is needed");
@@ -330,9 +337,7 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
                         ctx.properties.deviceName);
         r.layout = createScenePipelineLayout(ctx, r.setLayout, r.layers.setLayout);
         r.pool = createScenePool(ctx, framesInFlight);
-        std::vector<std::vector<uint32_t>> spirv;
-        for (const std::string& name : shaderStageNames())
-            spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
+        const std::vector<std::vector<uint32_t>> spirv = builtShaderSpirv();
         r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
         ModelPipelines like;

@@ -107,6 +107,8 @@ std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
 // "line.vert", "line.frag", "model_partial.frag", "fullscreen.vert", "layers_resolve.frag").
 const std::vector<std::string>& shaderStageNames();
+// The build's SPIR-V (spirvDirectory()) of every stage of shaderStageNames(), in that order.
+std::vector<std::vector<uint32_t>> builtShaderSpirv();
 // Live reload (key v): new SPIR-V for every stage of shaderStageNames(), in that order. The
 // device must be idle. Builds everything first and swaps only if all of it succeeded, so a
 // failure leaves the previous shaders and pipelines in use; throws with the reason. The

@@ -113,6 +113,17 @@ TEST(Effects, SceneConstantsSelectTheirSwitches) {
 
 class SpecializedVsUber : public GpuTest {};
 
+// A headless renderer in hybrid mode with validation on; returns its context options (for a
+// warm-up device made alike).
+ContextOptions createHybrid(Headless& h) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    return o;
+}
+
 // Exact equality: llvmpipe folds the constants without reordering the remaining float
 // operations (if a driver did reorder, 1/255 would be the bound to allow). One test per
 // illumination model, so that ctest runs them side by side.
@@ -183,11 +194,7 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
 // builds (and warms, on its own device) the variant; later frames use the variant.
 TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     Headless h;
-    ContextOptions o = contextOptionsFromEnvironment({});
-    o.validate = true;
-    RendererOptions ro;
-    ro.shading = Shading::Hybrid;
-    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    const ContextOptions o = createHybrid(h);
     setWarmup(h.renderer, makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log));
     State s;
     s.width = 96;
@@ -208,17 +215,10 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
 // REVIEW R1: a shader reload keeps the warm-up device, and the warm-up compiles the new shaders.
 TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
     Headless h;
-    ContextOptions o = contextOptionsFromEnvironment({});
-    o.validate = true;
-    RendererOptions ro;
-    ro.shading = Shading::Hybrid;
-    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    const ContextOptions o = createHybrid(h);
     std::shared_ptr<Warmup> warmup = makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
     setWarmup(h.renderer, warmup);
-    std::vector<std::vector<uint32_t>> spirv;
-    for (const std::string& name : shaderStageNames())
-        spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
-    replaceShaders(h.renderer, spirv);
+    replaceShaders(h.renderer, builtShaderSpirv());
     EXPECT_EQ(h.renderer.modelPipelines.warm, warmup) << "the reload dropped the warm-up device";
     State s;
     s.width = 96;
@@ -236,11 +236,7 @@ TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
 // the background when frames ask for them, über drawing meanwhile.
 TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
     Headless h;
-    ContextOptions o = contextOptionsFromEnvironment({});
-    o.validate = true;
-    RendererOptions ro;
-    ro.shading = Shading::Hybrid;
-    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    createHybrid(h);
     auto variants = [&h] {
         size_t n = 0;
         for (const auto& [key, p] : h.renderer.modelPipelines.ready) n += key.constants != kUberSpecialization;
@@ -254,10 +250,7 @@ TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
         finishBuilding(h.ctx, h.renderer.modelPipelines);
     }
     ASSERT_EQ(variants(), 4u);
-    std::vector<std::vector<uint32_t>> spirv;
-    for (const std::string& name : shaderStageNames())
-        spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
-    replaceShaders(h.renderer, spirv);
+    replaceShaders(h.renderer, builtShaderSpirv());
     EXPECT_EQ(variants(), 0u) << "the reload rebuilt variants";
     const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
     renderFrame(h, withKeys(s, "i"));
@@ -272,11 +265,7 @@ TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
 // frames, other variants and the teardown are not affected.
 TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
     Headless h;
-    ContextOptions o = contextOptionsFromEnvironment({});
-    o.validate = true;
-    RendererOptions ro;
-    ro.shading = Shading::Hybrid;
-    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    createHybrid(h);
     const SpecializationValues doomed = specializationOf(effectsOf(withKeys(State{}, "i i")));
     h.renderer.modelPipelines.beforeBuild = [doomed](const PipelineKey& key) {
         if (key.constants == doomed) throw std::runtime_error("injected failure");
