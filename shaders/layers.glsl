@@ -1,4 +1,4 @@
-// The per-pixel lists of partly transparent fragments (engine/render/transparency.h): each
+// The per-pixel lists of partly transparent fragments (engine/render/layers.h): each
 // pixel's head, and the nodes, appended by model_partial.frag and composited in depth order by
 // layers_resolve.frag.
 #ifndef TP3_LAYERS_GLSL

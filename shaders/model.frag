@@ -4,7 +4,7 @@
 
 layout(location = 0) out vec4 outColour;
 
-// Transparent texels (E12) are drawn in layers (engine/render/transparency.h): this pass
+// Transparent texels (E12) are drawn in layers (engine/render/layers.h): this pass
 // draws what the layer keeps and leaves the rest out, colour and depth alike.
 layout(constant_id = 14) const int SC_LAYER = 0;  // 0 everything, 1 the opaque fragments only
 

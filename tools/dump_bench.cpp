@@ -87,16 +87,12 @@ std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading 
 // shaders/lighting.glsl compiled out (a variant for this table only), and with the hidden back
 // faces drawn.
 void safetyTable(const tp3::ContextOptions& o, int frames) {
-    struct Row {
-        const char* name;
-        const char* keys;
-    };
-    const Row rows[] = {{"cube, Phong", ""},      {"sphere, Phong", "m m"},    {"sphere, Gouraud", "m m i i"},
+    const Scene rows[] = {{"cube, Phong", ""},      {"sphere, Phong", "m m"},    {"sphere, Gouraud", "m m i i"},
                         {"torus, Phong", "m"},    {"teapot, Phong", "m m m"},  {"sphere, Lambert", "m m i"}};
     std::printf("\nWhat the numerical guards and the back-face culling cost (specialized, steady frame):\n\n");
     std::printf("| scene | as drawn | guards compiled out | guards cost | back faces drawn |\n");
     std::printf("|---|---:|---:|---:|---:|\n");
-    for (const Row& row : rows) {
+    for (const Scene& row : rows) {
         const tp3::State s = withKeys(row.keys);
         tp3::RendererOptions unguarded, unculled;
         unguarded.guards = false;
@@ -112,16 +108,12 @@ void safetyTable(const tp3::ContextOptions& o, int frames) {
 // What exact transparency costs: the per-pixel lists (alpha-0 texels discarded, the partly
 // transparent ones sorted per pixel) against the two blended passes they replace.
 void transparencyTable(const tp3::ContextOptions& o, int frames) {
-    struct Row {
-        const char* name;
-        const char* keys;
-    };
-    const Row rows[] = {{"cube, die", "t o o"},         {"cube, checkerboard", "t t o o"},
+    const Scene rows[] = {{"cube, die", "t o o"},         {"cube, checkerboard", "t t o o"},
                         {"torus, checkerboard", "m t t o o"}, {"sphere, checkerboard", "m m t t o o"},
                         {"teapot, checkerboard", "m m m t t o o"}};
     std::printf("\nWhat exact transparency costs (black texels transparent, specialized, steady frame):\n\n");
     std::printf("| scene | two blended passes | per-pixel lists | lists cost |\n|---|---:|---:|---:|\n");
-    for (const Row& row : rows) {
+    for (const Scene& row : rows) {
         const tp3::State s = withKeys(row.keys);
         tp3::RendererOptions passes;
         passes.transparencyLists = false;

@@ -87,14 +87,6 @@ int modelFromSlug(const std::string& name) {
     return -1;
 }
 
-const char* illuminationName(int illumination) {
-    switch (illumination) {
-        case Lambert: return "lambert";
-        case Gouraud: return "gouraud";
-        default: return "phong";
-    }
-}
-
 const char* lightingNameOfRank(int rank) {
     static const char* const kNames[4] = {"lambert", "lambert-derivatives", "gouraud", "phong"};
     return rank >= 0 && rank < 4 ? kNames[rank] : "unknown";

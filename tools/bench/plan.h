@@ -48,7 +48,6 @@ int tessellationFor(int model, int segments);
 
 const char* modelSlug(int model);  // "cube", ..., "second-cube", ...; names for files and CSV
 int modelFromSlug(const std::string& name);  // -1 if unknown
-const char* illuminationName(int illumination);
 // The way a case lights: "lambert" (geometry shader), "lambert-derivatives", "gouraud", "phong";
 // lightingRank orders them so in tables.
 const char* lightingName(const BenchCase& c);
