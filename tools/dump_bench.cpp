@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <string>
 #include <vector>
 #include "render/headless.h"
@@ -63,24 +65,67 @@ Timing time(const tp3::ContextOptions& o, const tp3::RendererOptions& ro, const 
     return t;
 }
 
-// Frames drawn back to back; key i pressed before frame 10 (a variant not built yet). The
-// worst frame from the key press on, and the median before it.
-std::pair<double, double> modeChange(const tp3::ContextOptions& o, tp3::Shading shading, bool warm) {
+// Frames drawn back to back; key i pressed before frame 10 (a variant not built yet).
+struct ModeChange {
+    double medianBefore = 0, worstAfter = 0;
+    int firstVariantFrame = -1;  // the first frame from the key on that drew no über fallback
+    int warmDraws = 0;           // frames the warm-up device drew
+};
+
+ModeChange modeChange(const tp3::ContextOptions& o, tp3::Shading shading, bool warm, const std::string& record) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = shading;
     tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
-    if (warm) tp3::setWarmup(h.renderer, tp3::makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log));
+    std::shared_ptr<tp3::Warmup> warmup;
+    if (warm) tp3::setWarmup(h.renderer, warmup = tp3::makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM, record));
     tp3::State s;
     std::vector<double> before, after;
+    ModeChange m;
     for (int i = 0; i < 40; ++i) {
         if (i == 10) s = tp3::applyInput(tp3::applyInput(s, "i").state, "i").state;  // Gouraud
+        const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
         const auto start = Clock::now();
         tp3::renderFrame(h, s);
         (i < 10 ? before : after).push_back(msSince(start));
+        if (i >= 10 && m.firstVariantFrame < 0 && shading != tp3::Shading::Uber &&
+            h.renderer.modelPipelines.fallbackDraws == fallbacks)
+            m.firstVariantFrame = i;
+    }
+    tp3::finishBuilding(h.ctx, h.renderer.modelPipelines);
+    if (warmup) m.warmDraws = tp3::warmDrawCount(*warmup);
+    tp3::destroyHeadless(h);
+    m.medianBefore = median(before);
+    m.worstAfter = *std::max_element(after.begin(), after.end());
+    return m;
+}
+
+// What any switch to a new variant costs on a driver that compiles at the first draw: on one
+// device, variants new to it (their shaders in Mesa's cache by now, from the tables above) made
+// on this thread, then drawn twice.
+void firstDrawTable(const tp3::ContextOptions& o) {
+    tp3::Headless h;
+    tp3::createHeadless(h, o);
+    for (int i = 0; i < 5; ++i) tp3::renderFrame(h, tp3::State{});
+    std::printf("\nA variant's first draw on a device that has drawn others (Mesa's cache warm):\n\n");
+    std::printf("| effect set | pipelines created | first frame | steady frame | first draw costs |\n");
+    std::printf("|---|---:|---:|---:|---:|\n");
+    for (const Scene& row : {Scene{"Gouraud", "i i"}, Scene{"normals as colour", "n"},
+                             Scene{"Phong + Blinn + Direct3D", "r s"}, Scene{"Lambert (geometry shader)", "i"}}) {
+        const tp3::State s = withKeys(row.keys);
+        auto start = Clock::now();
+        tp3::prepareFrame(h.renderer, s);  // vkCreateGraphicsPipelines
+        const double create = msSince(start);
+        start = Clock::now();
+        tp3::renderFrame(h, s);  // llvmpipe compiles here
+        const double first = msSince(start);
+        start = Clock::now();
+        tp3::renderFrame(h, s);
+        const double steady = msSince(start);
+        std::printf("| %s | %.2f ms | %.2f ms | %.2f ms | %.2f ms |\n", row.name, create, first, steady, first - steady);
+        std::fflush(stdout);
     }
     tp3::destroyHeadless(h);
-    return {median(before), *std::max_element(after.begin(), after.end())};
 }
 
 // What numerical safety costs: the specialized frame as drawn, with the guards of
@@ -141,20 +186,33 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
                     u.steady, p.steady);
         std::fflush(stdout);
     }
-    std::printf("\nMode change (Phong -> Gouraud before frame 10 of 40):\n\n");
-    std::printf("| shading | median frame before | worst frame from the key on |\n|---|---:|---:|\n");
+    std::printf("\nMode change (Phong -> Gouraud before frame 10 of 40, frames back to back):\n\n");
+    std::printf("| shading | median frame before | worst frame from the key on | first variant frame | "
+                "warm-up draws |\n|---|---:|---:|---:|---:|\n");
     struct Mode {
         tp3::Shading shading;
         bool warm;
         const char* name;
     };
+    // The warm-up record of these rows only (not the user's): empty for the first warm-up row, as
+    // on a first run; the second row reads what the first wrote, as a later run does.
+    const std::string record =
+        (std::filesystem::temp_directory_path() / ("tp3-bench-warmed-" + std::to_string(getpid()) + ".txt")).string();
+    std::filesystem::remove(record);
     for (const Mode& m : {Mode{tp3::Shading::Specialized, false, "specialized"},
                           Mode{tp3::Shading::Hybrid, false, "hybrid, no warm-up device"},
-                          Mode{tp3::Shading::Hybrid, true, "hybrid (warm-up device)"},
+                          Mode{tp3::Shading::Hybrid, true, "hybrid, warm-up device, a first run"},
+                          Mode{tp3::Shading::Hybrid, true, "hybrid, warm-up device, a later run (the default)"},
                           Mode{tp3::Shading::Uber, false, "uber"}}) {
-        auto [median, worst] = modeChange(o, m.shading, m.warm);
-        std::printf("| %s | %.2f ms | %.1f ms |\n", m.name, median, worst);
+        const ModeChange c = modeChange(o, m.shading, m.warm, record);
+        const std::string variantFrame = c.firstVariantFrame < 0 ? "-" : std::to_string(c.firstVariantFrame);
+        const std::string warmDraws = m.warm ? std::to_string(c.warmDraws) : "-";
+        std::printf("| %s | %.2f ms | %.1f ms | %s | %s |\n", m.name, c.medianBefore, c.worstAfter,
+                    variantFrame.c_str(), warmDraws.c_str());
+        std::fflush(stdout);
     }
+    std::filesystem::remove(record);
+    firstDrawTable(o);
     safetyTable(o, frames);
     transparencyTable(o, frames);
     return 0;

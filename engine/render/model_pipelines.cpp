@@ -96,7 +96,7 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
                                  before = m.beforeBuild, s = state ? *state : State{}, drawIt = state != nullptr] {
                 if (before) before(variant);
                 VkPipeline p = build(ctx, sources, variant);
-                if (warm && drawIt) warmDraw(*warm, s);
+                if (warm && drawIt) warmDraw(*warm, s, variant);
                 return p;
             });
     }

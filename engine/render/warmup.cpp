@@ -1,7 +1,15 @@
 #include "render/warmup.h"
+#include <strings.h>
+#include <sys/stat.h>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <set>
 #include "render/headless.h"
+#include "render/renderer.h"
 
 namespace tp3 {
 
@@ -13,27 +21,115 @@ struct Warmup {
     bool made = false, failed = false;
     std::vector<std::vector<uint32_t>> pendingShaders;  // to install before the next draw
     int shaderGeneration = 0;
+    int draws = 0;
+    // The record: lines "driver shaders mesa-cache variant", loaded on first use.
+    std::string recordPath, driver;
+    std::set<std::string> recorded;
+    bool recordLoaded = false;
+    uint64_t shaderHash = 0;  // of the SPIR-V the warm-up device draws with (0: not read yet)
 
     ~Warmup() {
         if (made) destroyHeadless(headless);
     }
 };
 
-std::shared_ptr<Warmup> makeWarmup(const ContextOptions& options, VkFormat colourFormat,
-                                   std::shared_ptr<ValidationLog> log) {
+namespace {
+
+// A record longer than this is started again: it only grows with new drivers and shaders.
+constexpr size_t kMaxRecordLines = 4096;
+
+bool mesaCacheDisabled() {
+    const char* v = std::getenv("MESA_SHADER_CACHE_DISABLE");
+    return v && (!std::strcmp(v, "1") || !strcasecmp(v, "true") || !strcasecmp(v, "yes"));
+}
+
+// Mesa's on-disk cache, as Mesa finds it, named by the inode of its index file: a cache that was
+// deleted and made again is another cache, and the record's lines for the old one no longer match.
+std::string mesaCacheIdentity() {
+    std::string dir;
+    if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) dir = d;
+    else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) dir = std::string(x) + "/mesa_shader_cache";
+    else if (const char* h = std::getenv("HOME"); h && *h) dir = std::string(h) + "/.cache/mesa_shader_cache";
+    struct stat st {};
+    if (dir.empty() || stat((dir + "/index").c_str(), &st) != 0) return "no-index";
+    return std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+}
+
+uint64_t hashShaders(const std::vector<std::vector<uint32_t>>& spirv) {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over every word of every stage
+    for (const auto& stage : spirv) {
+        for (uint32_t word : stage) h = (h ^ word) * 1099511628211ull;
+        h = (h ^ stage.size()) * 1099511628211ull;
+    }
+    return h;
+}
+
+// What decides the code Mesa compiles for the variant's frame beyond the pipeline: the texture
+// (its size and format are in llvmpipe's sampler key), the sampler and the colour format.
+std::string recordLine(const Warmup& w, const State& s, const PipelineKey& key) {
+    return w.driver + " format " + std::to_string(w.format) + " shaders " + std::to_string(w.shaderHash) +
+           " mesa-cache " + mesaCacheIdentity() + " " + describe(key) +
+           " texture " + std::to_string(s.varsUnif.texnumero) + (s.anisotropicFiltering ? " anisotropic" : "");
+}
+
+void loadRecord(Warmup& w) {
+    w.recordLoaded = true;
+    if (w.recordPath.empty()) return;
+    std::ifstream in(w.recordPath);
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty()) w.recorded.insert(line);
+    if (w.recorded.size() > kMaxRecordLines) {
+        w.recorded.clear();
+        std::ofstream(w.recordPath, std::ios::trunc);
+    }
+}
+
+void appendRecord(Warmup& w, const std::string& line) {
+    w.recorded.insert(line);
+    if (w.recordPath.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(w.recordPath).parent_path(), ec);
+    std::ofstream out(w.recordPath, std::ios::app);
+    out << line << '\n';
+    if (!out) {
+        std::fprintf(stderr, "tp3: warning: cannot write the warm-up record %s; it is kept in memory\n",
+                     w.recordPath.c_str());
+        w.recordPath.clear();
+    }
+}
+
+}  // namespace
+
+std::shared_ptr<Warmup> makeWarmup(const Context& main, const ContextOptions& options, VkFormat colourFormat,
+                                   std::string recordPath) {
     auto w = std::make_shared<Warmup>();
-    w->headless.ctx.log = std::move(log);
+    w->headless.ctx.log = main.log;
     w->options = options;
     w->options.instanceExtensions.clear();  // no surface on the warm-up device
     w->options.swapchain = false;
     w->format = colourFormat;
+    w->recordPath = std::move(recordPath);
+    char uuid[2 * VK_UUID_SIZE + 1] = {};
+    for (unsigned i = 0; i < VK_UUID_SIZE; ++i)
+        std::snprintf(uuid + 2 * i, 3, "%02x", main.properties.pipelineCacheUUID[i]);
+    w->driver = std::to_string(main.properties.vendorID) + ":" + std::to_string(main.properties.deviceID) + ":" +
+                std::to_string(main.properties.driverVersion) + ":" + uuid;
     return w;
 }
 
-void warmDraw(Warmup& w, const State& s) {
+std::string warmupRecordPath(const std::string& pipelineCachePath) {
+    if (pipelineCachePath.empty()) return {};
+    return (std::filesystem::path(pipelineCachePath).parent_path() / "warmed-variants.txt").string();
+}
+
+bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
     std::lock_guard<std::mutex> lock(w.mutex);
-    if (w.failed) return;
+    if (w.failed || mesaCacheDisabled()) return false;
     try {
+        if (!w.recordLoaded) loadRecord(w);
+        if (!w.pendingShaders.empty()) w.shaderHash = hashShaders(w.pendingShaders);
+        else if (w.shaderHash == 0) w.shaderHash = hashShaders(builtShaderSpirv());
+        if (w.recorded.count(recordLine(w, s, key))) return false;
         if (!w.made) {
             RendererOptions ro;  // specialized, in-memory cache: only Mesa's cache matters
             createHeadless(w.headless, w.options, w.format, ro);
@@ -48,9 +144,14 @@ void warmDraw(Warmup& w, const State& s) {
         small.width = 64;
         small.height = 48;
         drawFrame(w.headless, small);
+        ++w.draws;
+        // After the draw: Mesa may have made its cache (and its index) just now.
+        appendRecord(w, recordLine(w, s, key));
+        return true;
     } catch (const std::exception& e) {
         w.failed = true;
         std::fprintf(stderr, "tp3: warning: pipeline warm-up off: %s\n", e.what());
+        return false;
     }
 }
 
@@ -62,6 +163,11 @@ void warmShaders(Warmup& w, const std::vector<std::vector<uint32_t>>& spirv) {
 int warmShaderGeneration(Warmup& w) {
     std::lock_guard<std::mutex> lock(w.mutex);
     return w.shaderGeneration;
+}
+
+int warmDrawCount(Warmup& w) {
+    std::lock_guard<std::mutex> lock(w.mutex);
+    return w.draws;
 }
 
 }  // namespace tp3

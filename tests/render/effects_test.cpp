@@ -1,8 +1,13 @@
 // Issue "effects": the specialized pipelines draw exactly what the über shader draws, and a
 // run builds only the variants its frames need.
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <set>
+#include <unistd.h>
 #include "compare.h"
 #include "gpu_fixture.h"
 #include "gpu/pipeline_cache.h"
@@ -195,7 +200,7 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
 TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     Headless h;
     const ContextOptions o = createHybrid(h);
-    setWarmup(h.renderer, makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log));
+    setWarmup(h.renderer, makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM));
     State s;
     s.width = 96;
     s.height = 64;
@@ -216,7 +221,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
 TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
     Headless h;
     const ContextOptions o = createHybrid(h);
-    std::shared_ptr<Warmup> warmup = makeWarmup(o, VK_FORMAT_R8G8B8A8_UNORM, h.ctx.log);
+    std::shared_ptr<Warmup> warmup = makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM);
     setWarmup(h.renderer, warmup);
     replaceShaders(h.renderer, builtShaderSpirv());
     EXPECT_EQ(h.renderer.modelPipelines.warm, warmup) << "the reload dropped the warm-up device";
@@ -229,6 +234,86 @@ TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
     EXPECT_EQ(warmShaderGeneration(*warmup), 1) << "the warm-up drew with the build's shaders";
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Sets (or, with nullptr, removes) an environment variable for one test.
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        if (const char* old = std::getenv(name)) saved_ = old;
+        if (value) setenv(name, value, 1);
+        else unsetenv(name);
+    }
+    ~ScopedEnv() {
+        if (saved_) setenv(name_, saved_->c_str(), 1);
+        else unsetenv(name_);
+    }
+
+private:
+    const char* name_;
+    std::optional<std::string> saved_;
+};
+
+// One hybrid run that draws s once, with a warm-up device keeping its record in record; how many
+// frames the warm-up device drew, and whether the variant was used once built.
+int hybridRunWarmDraws(const State& s, const std::string& record) {
+    Headless h;
+    const ContextOptions o = createHybrid(h);
+    std::shared_ptr<Warmup> warmup = makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM, record);
+    setWarmup(h.renderer, warmup);
+    renderFrame(h, s);
+    finishBuilding(h.ctx, h.renderer.modelPipelines);
+    const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
+    renderFrame(h, s);
+    EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, fallbacks) << "the variant is used once built";
+    const int draws = warmDrawCount(*warmup);
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+    return draws;
+}
+
+std::vector<std::string> fileLines(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+// REVIEW R11: a warm-up draw only fills Mesa's on-disk cache and takes CPU from the frames, so a
+// variant is warmed once: the record (a file kept between runs) lists what was drawn, for this
+// driver, these shaders and this Mesa cache, and a later run draws nothing for it (and makes no
+// warm-up device) while a variant the record lacks is still warmed.
+TEST_F(SpecializedVsUber, HybridWarmsEachVariantOnceAcrossRuns) {
+    ScopedEnv cacheOn("MESA_SHADER_CACHE_DISABLE", nullptr);
+    const std::string record = ::testing::TempDir() + "tp3-warmed-" + std::to_string(getpid()) + ".txt";
+    std::filesystem::remove(record);
+    State gouraud;
+    gouraud.width = 96;
+    gouraud.height = 64;
+    gouraud.varsUnif.typeIllumination = Gouraud;
+    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 1) << "a first run warms the variant";
+    const std::vector<std::string> lines = fileLines(record);
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_NE(lines[0].find("specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]"), std::string::npos) << lines[0];
+    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0) << "a later run warmed the variant again";
+    State textured = withKeys(gouraud, "t");
+    EXPECT_EQ(hybridRunWarmDraws(textured, record), 1) << "a variant the record lacks was not warmed";
+    EXPECT_EQ(fileLines(record).size(), 2u);
+    std::filesystem::remove(record);
+}
+
+// With Mesa's shader cache off the warm-up device cannot help the main device: it is not made,
+// and the variants are still built and used.
+TEST_F(SpecializedVsUber, HybridDoesNotWarmWithMesasCacheOff) {
+    ScopedEnv cacheOff("MESA_SHADER_CACHE_DISABLE", "true");
+    const std::string record = ::testing::TempDir() + "tp3-warmed-off-" + std::to_string(getpid()) + ".txt";
+    std::filesystem::remove(record);
+    State gouraud;
+    gouraud.width = 96;
+    gouraud.height = 64;
+    gouraud.varsUnif.typeIllumination = Gouraud;
+    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0);
+    EXPECT_FALSE(std::filesystem::exists(record));
 }
 
 // Issue 17: in hybrid mode a reload builds the über pipelines only, not again every variant of

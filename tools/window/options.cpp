@@ -47,7 +47,8 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                 "while a variant is built on a worker thread");
     cli->choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
     cli->flag("--no-pipeline-cache", o.pipelineCache,
-              "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
+              "do not load or save the pipeline cache, nor the record of the\n"
+              "variants already warmed ($XDG_CACHE_HOME/tp3 or ~/.cache/tp3)", false);
     cli->choice("--present", o.present,
                 {{"auto", PresentPath::Auto}, {"swapchain", PresentPath::Swapchain}, {"shm", PresentPath::Shm}},
                 "how frames reach the window: swapchain (Vulkan's), shm (drawn\n"
