@@ -11,7 +11,6 @@
 #include "dump_bench.h"
 #include "gpu/check.h"
 #include "render/headless.h"
-#include "render/warmup.h"
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/state_json.h"
@@ -69,8 +68,10 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
     cli.flag("--list-pipelines", o.listPipelines, "print the model pipelines the run built");
     cli.flag("--bench", o.bench,
              "measure uber against specialized pipelines (first and steady\n"
-             "frame per effect set, worst frame around a mode change) and\n"
-             "print Markdown tables; --frames sets the frames timed (default 30).\n"
+             "frame per effect set, worst frame around a mode change, a new\n"
+             "variant's first draw, what the guards and the transparency lists\n"
+             "cost) and print Markdown tables; --frames sets the frames timed\n"
+             "(default 30).\n"
              "MESA_SHADER_CACHE_DISABLE=true measures lavapipe cold");
     cli.text("--exr", o.exr, "FILE.exr",
              "render into a 32-bit float target instead and write it as\n"
