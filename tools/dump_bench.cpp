@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 #include <string>
 #include <vector>
+#include <unistd.h>
 #include "render/headless.h"
 #include "render/warmup.h"
 #include "scene/controls.h"

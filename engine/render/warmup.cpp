@@ -22,7 +22,7 @@ struct Warmup {
     std::vector<std::vector<uint32_t>> pendingShaders;  // to install before the next draw
     int shaderGeneration = 0;
     int draws = 0;
-    // The record: lines "driver shaders mesa-cache variant", loaded on first use.
+    // The record: one line per variant warmed (recordLine), loaded on first use.
     std::string recordPath, driver;
     std::set<std::string> recorded;
     bool recordLoaded = false;
@@ -43,16 +43,19 @@ bool mesaCacheDisabled() {
     return v && (!std::strcmp(v, "1") || !strcasecmp(v, "true") || !strcasecmp(v, "yes"));
 }
 
-// Mesa's on-disk cache, as Mesa finds it, named by the inode of its index file: a cache that was
-// deleted and made again is another cache, and the record's lines for the old one no longer match.
-std::string mesaCacheIdentity() {
-    std::string dir;
-    if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) dir = d;
-    else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) dir = std::string(x) + "/mesa_shader_cache";
-    else if (const char* h = std::getenv("HOME"); h && *h) dir = std::string(h) + "/.cache/mesa_shader_cache";
+// Mesa's on-disk cache folder, found as Mesa finds it.
+std::string mesaCacheDir() {
+    if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) return d;
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/mesa_shader_cache";
+    if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/mesa_shader_cache";
+    return {};
+}
+
+// Whether Mesa's cache may hold what the record says was warmed: a cache that was deleted has
+// no index file until Mesa writes to it again, and then holds nothing yet.
+bool mesaCacheExists(const std::string& dir) {
     struct stat st {};
-    if (dir.empty() || stat((dir + "/index").c_str(), &st) != 0) return "no-index";
-    return std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+    return !dir.empty() && stat((dir + "/index").c_str(), &st) == 0;
 }
 
 uint64_t hashShaders(const std::vector<std::vector<uint32_t>>& spirv) {
@@ -68,7 +71,7 @@ uint64_t hashShaders(const std::vector<std::vector<uint32_t>>& spirv) {
 // (its size and format are in llvmpipe's sampler key), the sampler and the colour format.
 std::string recordLine(const Warmup& w, const State& s, const PipelineKey& key) {
     return w.driver + " format " + std::to_string(w.format) + " shaders " + std::to_string(w.shaderHash) +
-           " mesa-cache " + mesaCacheIdentity() + " " + describe(key) +
+           " mesa-cache " + mesaCacheDir() + " " + describe(key) +
            " texture " + std::to_string(s.varsUnif.texnumero) + (s.anisotropicFiltering ? " anisotropic" : "");
 }
 
@@ -129,7 +132,8 @@ bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
         if (!w.recordLoaded) loadRecord(w);
         if (!w.pendingShaders.empty()) w.shaderHash = hashShaders(w.pendingShaders);
         else if (w.shaderHash == 0) w.shaderHash = hashShaders(builtShaderSpirv());
-        if (w.recorded.count(recordLine(w, s, key))) return false;
+        const std::string line = recordLine(w, s, key);
+        if (w.recorded.count(line) && mesaCacheExists(mesaCacheDir())) return false;
         if (!w.made) {
             RendererOptions ro;  // specialized, in-memory cache: only Mesa's cache matters
             createHeadless(w.headless, w.options, w.format, ro);
@@ -145,8 +149,7 @@ bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
         small.height = 48;
         drawFrame(w.headless, small);
         ++w.draws;
-        // After the draw: Mesa may have made its cache (and its index) just now.
-        appendRecord(w, recordLine(w, s, key));
+        if (!w.recorded.count(line)) appendRecord(w, line);
         return true;
     } catch (const std::exception& e) {
         w.failed = true;

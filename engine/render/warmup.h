@@ -23,7 +23,8 @@ struct Warmup;
 //
 // A warm-up draw only fills Mesa's on-disk shader cache, and costs the window's frames the CPU
 // it takes (REVIEW R11), so nothing is drawn for a variant the record lists for this driver, these
-// shaders and this Mesa cache, nor at all while Mesa's cache is off (MESA_SHADER_CACHE_DISABLE).
+// shaders and this Mesa cache folder while that cache exists, nor at all while Mesa's cache is off
+// (MESA_SHADER_CACHE_DISABLE).
 std::shared_ptr<Warmup> makeWarmup(const Context& main, const ContextOptions& options, VkFormat colourFormat,
                                    std::string recordPath = {});
 // The record beside a pipeline cache file; empty for an empty path (no cache on disk).
