@@ -169,7 +169,7 @@ void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
 }
 
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve,
-                         VkPipelineLayout layout, const RenderTarget& target, uint32_t slot) {
+                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot) {
     // The lists are complete; the colour target's writes come before the blend reads them.
     bufferBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -189,7 +189,12 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
     info.pColorAttachments = &colour;
     vkCmdBeginRendering(cmd, &info);
     const VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, target.extent};
+    // The full-screen triangle cut to the area: llvmpipe then bins and shades only its tiles.
+    const uint32_t x = std::min(uint32_t(std::max(area.offset.x, 0)), target.extent.width);
+    const uint32_t y = std::min(uint32_t(std::max(area.offset.y, 0)), target.extent.height);
+    const VkRect2D scissor{{int32_t(x), int32_t(y)},
+                           {std::min(area.extent.width, target.extent.width - x),
+                            std::min(area.extent.height, target.extent.height - y)}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve.pipeline);

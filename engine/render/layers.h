@@ -52,9 +52,10 @@ uint32_t layerNodesAsked(Layers& l, uint32_t slot);
 
 // Before the frame's rendering: empty lists.
 void recordLayersClear(VkCommandBuffer cmd, const Layers& l);
-// After the rendering that drew the layers has ended: composites them over the colour target,
-// and records slot's count.
+// After the rendering that drew the layers has ended: composites them over the colour target
+// within area (the pixels that can have a list: no list is read elsewhere), and records slot's
+// count.
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve,
-                         VkPipelineLayout layout, const RenderTarget& target, uint32_t slot);
+                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot);
 
 }  // namespace tp3

@@ -432,6 +432,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
         plan.passCount = 3;
         plan.layered = true;
+        plan.layersArea = screenRectOf(mesh.bounds, modelView, plan.matrices.projection, s.nearPlane,
+                                       {uint32_t(s.width), uint32_t(s.height)});
     } else if (transparent) {
         const VkPipeline blended = pipeline(ModelLayer::Blended);
         plan.passes = {blended, blended, VK_NULL_HANDLE};
@@ -488,7 +490,7 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         bindAndDraw(cmd, r.layout, *plan.mesh, {m.view * m.model, m.projection});
     }
     vkCmdEndRendering(cmd);
-    if (plan.layered) recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, slotIndex);
+    if (plan.layered) recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex);
 }
 
 }  // namespace tp3

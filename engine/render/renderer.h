@@ -96,6 +96,7 @@ struct FramePlan {
     std::array<VkCullModeFlags, 3> culls{};
     uint32_t passCount = 0;
     bool layered = false;  // the passes are the opaque and partial layers: clear and resolve them
+    VkRect2D layersArea{};  // layered: the pixels the model can cover (the resolve's only work)
 };
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace tp3 {
 
@@ -20,6 +21,48 @@ ViewOfBounds viewOf(const MeshBounds& bounds, const glm::mat4& modelView, float 
     v.backFacesHidden = bounds.closed && glm::determinant(linear) > 0.0f && std::isfinite(radius) &&
                         centre.z + radius < -nearPlane;
     return v;
+}
+
+VkRect2D screenRectOf(const MeshBounds& bounds, const glm::mat4& modelView, const glm::mat4& projection,
+                      float nearPlane, VkExtent2D extent) {
+    const VkRect2D whole{{0, 0}, extent};
+    // The box of the vertices in eye space, a parallelepiped: the drawn part of the model lies in
+    // its part beyond the near plane, whose corners are the box's corners there and the points
+    // where its edges cross the plane.
+    glm::vec3 eye[8];
+    for (int c = 0; c < 8; ++c) {
+        eye[c] = glm::vec3(modelView * glm::vec4((c & 1) ? bounds.hi.x : bounds.lo.x, (c & 2) ? bounds.hi.y : bounds.lo.y,
+                                                 (c & 4) ? bounds.hi.z : bounds.lo.z, 1.0f));
+        if (!std::isfinite(eye[c].x) || !std::isfinite(eye[c].y) || !std::isfinite(eye[c].z)) return whole;
+    }
+    std::vector<glm::vec3> points;
+    for (int c = 0; c < 8; ++c) {
+        if (eye[c].z <= -nearPlane) points.push_back(eye[c]);
+        for (int axis = 1; axis < 8; axis <<= 1) {  // the edge to the corner across one axis
+            const int d = c | axis;
+            if (d == c) continue;
+            const float za = eye[c].z + nearPlane, zb = eye[d].z + nearPlane;
+            if ((za < 0.0f) != (zb < 0.0f)) points.push_back(eye[c] + (eye[d] - eye[c]) * (za / (za - zb)));
+        }
+    }
+    if (points.empty()) return whole;  // nothing beyond the near plane
+    float x0 = std::numeric_limits<float>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const glm::vec3& p : points) {
+        const glm::vec4 clip = projection * glm::vec4(p, 1.0f);
+        if (!(clip.w > 0.0f)) return whole;
+        const float x = (clip.x / clip.w + 1.0f) * 0.5f * float(extent.width);
+        const float y = (1.0f - clip.y / clip.w) * 0.5f * float(extent.height);  // y = +1 at the top row
+        if (!std::isfinite(x) || !std::isfinite(y)) return whole;
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+    }
+    // A pixel of margin each side: the rounding of the projection here and in the rasterizer.
+    auto clampTo = [](float v, uint32_t size) { return uint32_t(std::clamp(v, 0.0f, float(size))); };
+    const uint32_t left = clampTo(std::floor(x0) - 1.0f, extent.width), right = clampTo(std::ceil(x1) + 1.0f, extent.width);
+    const uint32_t top = clampTo(std::floor(y0) - 1.0f, extent.height), bottom = clampTo(std::ceil(y1) + 1.0f, extent.height);
+    return {{int32_t(left), int32_t(top)}, {right - left, bottom - top}};
 }
 
 }  // namespace tp3

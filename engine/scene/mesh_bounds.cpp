@@ -36,6 +36,8 @@ MeshBounds boundsOf(const Mesh& mesh) {
         hi = glm::max(hi, v.position);
     }
     b.centre = 0.5f * (lo + hi);
+    b.lo = lo;
+    b.hi = hi;
     for (const Vertex& v : mesh.vertices) b.radius = std::max(b.radius, glm::length(v.position - b.centre));
     b.radius *= 1.0f + 1e-5f;  // the float distance may round below the true one
     b.closed = isClosed(mesh);

@@ -9,6 +9,7 @@ namespace tp3 {
 struct MeshBounds {
     glm::vec3 centre{0.0f};
     float radius = 0.0f;  // every vertex within radius of centre
+    glm::vec3 lo{0.0f}, hi{0.0f};  // the box of the vertices
     // Watertight and consistently wound: every edge, by exact vertex positions, is used once in
     // each direction. From any eye outside such a surface, the nearest point along every ray is
     // on a front face.

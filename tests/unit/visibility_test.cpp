@@ -1,6 +1,7 @@
 // What the renderer assumes before drawing: which meshes are closed, where their bounds lie,
 // when their back faces cannot show, and that every model-view is a similarity (the vertex
 // shader's normal matrix relies on it).
+#include <limits>
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include "render/visibility.h"
@@ -81,6 +82,59 @@ TEST(Visibility, EyeExtentBoundsEveryPoint) {
     State huge = s;
     huge.modelScale = 3e38f;  // beyond float once transformed: the bound saturates, never inf
     EXPECT_TRUE(std::isfinite(viewOf(boundsOf(mesh), modelViewOf(huge), huge.nearPlane).eyeExtent));
+}
+
+// The resolve of the transparency lists runs only within screenRectOf: every vertex the frame
+// draws (beyond the near plane) falls inside it, with the renderer's negative-height viewport;
+// and it is smaller than the target where the model is, so that the bound does some work.
+TEST(Visibility, ScreenRectHoldsEveryDrawnVertex) {
+    const VkExtent2D extent{900, 600};
+    int smaller = 0, cases = 0;
+    for (int model = 0; model < ModelCount; ++model)
+        for (bool perspective : {false, true})
+            for (float theta : {0.0f, 47.0f, 300.0f})
+                for (float distance : {25.0f, 8.0f, 2.0f}) {
+                    State s;
+                    s.model = model;
+                    s.perspective = perspective;
+                    s.theta = theta;
+                    s.phi = 13.0f;
+                    s.cameraDistance = distance;
+                    s.width = int(extent.width);
+                    s.height = int(extent.height);
+                    const Mesh mesh = makeModelMesh(model, 0);
+                    const FrameMatrices m = computeMatrices(s);
+                    const glm::mat4 mv = m.view * m.model;
+                    const VkRect2D r = screenRectOf(boundsOf(mesh), mv, m.projection, s.nearPlane, extent);
+                    ASSERT_LE(r.offset.x + r.extent.width, extent.width);
+                    ASSERT_LE(r.offset.y + r.extent.height, extent.height);
+                    for (const Vertex& v : mesh.vertices) {
+                        const glm::vec4 eye = mv * glm::vec4(v.position, 1.0f);
+                        if (eye.z > -s.nearPlane) continue;  // clipped: not drawn
+                        const glm::vec4 clip = m.projection * eye;
+                        const float x = (clip.x / clip.w + 1.0f) * 0.5f * float(extent.width);
+                        const float y = (1.0f - clip.y / clip.w) * 0.5f * float(extent.height);
+                        if (x < 0 || y < 0 || x > float(extent.width) || y > float(extent.height)) continue;
+                        ASSERT_GE(x, float(r.offset.x)) << modelName(model) << " distance " << distance;
+                        ASSERT_LE(x, float(r.offset.x + r.extent.width)) << modelName(model);
+                        ASSERT_GE(y, float(r.offset.y)) << modelName(model);
+                        ASSERT_LE(y, float(r.offset.y + r.extent.height)) << modelName(model);
+                    }
+                    ++cases;
+                    smaller += uint64_t(r.extent.width) * r.extent.height < uint64_t(extent.width) * extent.height;
+                }
+    // From 25 units (the course's view) every model leaves most of the target out.
+    EXPECT_GE(smaller, 2 * ModelCount * 3) << "of " << cases;
+    State s;
+    const FrameMatrices m = computeMatrices(s);
+    const VkRect2D r = screenRectOf(boundsOf(makeModelMesh(Cube, 0)), m.view * m.model, m.projection, s.nearPlane,
+                                    {900, 600});
+    EXPECT_LT(uint64_t(r.extent.width) * r.extent.height, 900u * 600u / 2) << "the default cube's rectangle";
+    // Not finite: the whole target.
+    const glm::mat4 broken(std::numeric_limits<float>::quiet_NaN());
+    const VkRect2D all = screenRectOf(boundsOf(makeModelMesh(Cube, 0)), broken, m.projection, s.nearPlane, {900, 600});
+    EXPECT_EQ(all.extent.width, 900u);
+    EXPECT_EQ(all.extent.height, 600u);
 }
 
 // model.vert takes mat3(matrVisuModel) for the normal matrix: right only for a rotation times
