@@ -67,12 +67,14 @@ uint64_t hashShaders(const std::vector<std::vector<uint32_t>>& spirv) {
     return h;
 }
 
-// What decides the code Mesa compiles for the variant's frame beyond the pipeline: the texture
-// (its size and format are in llvmpipe's sampler key), the sampler and the colour format.
-std::string recordLine(const Warmup& w, const State& s, const PipelineKey& key) {
+// The variant as Mesa's cache sees it: driver, shaders, specialization, stages, colour format.
+// Not the texture nor the sampler, though llvmpipe's code depends on them too: the warm-up only
+// ever draws the state a variant was first built for, so a later texture is not warmed either
+// way, and a record that named them would have a new line, and a warm-up device made, whenever
+// a variant met another texture after a shader reload.
+std::string recordLine(const Warmup& w, const PipelineKey& key) {
     return w.driver + " format " + std::to_string(w.format) + " shaders " + std::to_string(w.shaderHash) +
-           " mesa-cache " + mesaCacheDir() + " " + describe(key) +
-           " texture " + std::to_string(s.varsUnif.texnumero) + (s.anisotropicFiltering ? " anisotropic" : "");
+           " mesa-cache " + mesaCacheDir() + " " + describe(key);
 }
 
 void loadRecord(Warmup& w) {
@@ -132,7 +134,7 @@ bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
         if (!w.recordLoaded) loadRecord(w);
         if (!w.pendingShaders.empty()) w.shaderHash = hashShaders(w.pendingShaders);
         else if (w.shaderHash == 0) w.shaderHash = hashShaders(builtShaderSpirv());
-        const std::string line = recordLine(w, s, key);
+        const std::string line = recordLine(w, key);
         if (w.recorded.count(line) && mesaCacheExists(mesaCacheDir())) return false;
         if (!w.made) {
             RendererOptions ro;  // specialized, in-memory cache: only Mesa's cache matters
