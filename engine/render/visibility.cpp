@@ -1,8 +1,8 @@
 #include "render/visibility.h"
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace tp3 {
 
@@ -35,20 +35,21 @@ VkRect2D screenRectOf(const MeshBounds& bounds, const glm::mat4& modelView, cons
                                                  (c & 4) ? bounds.hi.z : bounds.lo.z, 1.0f));
         if (!std::isfinite(eye[c].x) || !std::isfinite(eye[c].y) || !std::isfinite(eye[c].z)) return whole;
     }
-    std::vector<glm::vec3> points;
+    std::array<glm::vec3, 8 + 12> points;  // the corners and the 12 edges' crossings, at most
+    size_t count = 0;
     for (int c = 0; c < 8; ++c) {
-        if (eye[c].z <= -nearPlane) points.push_back(eye[c]);
+        if (eye[c].z <= -nearPlane) points[count++] = eye[c];
         for (int axis = 1; axis < 8; axis <<= 1) {  // the edge to the corner across one axis
             const int d = c | axis;
             if (d == c) continue;
             const float za = eye[c].z + nearPlane, zb = eye[d].z + nearPlane;
-            if ((za < 0.0f) != (zb < 0.0f)) points.push_back(eye[c] + (eye[d] - eye[c]) * (za / (za - zb)));
+            if ((za < 0.0f) != (zb < 0.0f)) points[count++] = eye[c] + (eye[d] - eye[c]) * (za / (za - zb));
         }
     }
-    if (points.empty()) return whole;  // nothing beyond the near plane
+    if (count == 0) return whole;  // nothing beyond the near plane
     float x0 = std::numeric_limits<float>::max(), y0 = x0, x1 = -x0, y1 = -x0;
-    for (const glm::vec3& p : points) {
-        const glm::vec4 clip = projection * glm::vec4(p, 1.0f);
+    for (size_t i = 0; i < count; ++i) {
+        const glm::vec4 clip = projection * glm::vec4(points[i], 1.0f);
         if (!(clip.w > 0.0f)) return whole;
         const float x = (clip.x / clip.w + 1.0f) * 0.5f * float(extent.width);
         const float y = (1.0f - clip.y / clip.w) * 0.5f * float(extent.height);  // y = +1 at the top row

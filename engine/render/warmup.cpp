@@ -26,7 +26,7 @@ struct Warmup {
     std::string recordPath, driver;
     std::set<std::string> recorded;
     bool recordLoaded = false;
-    uint64_t shaderHash = 0;  // of the SPIR-V the warm-up device draws with (0: not read yet)
+    uint64_t shaderHash = 0;  // of the SPIR-V the main renderer uses (0: the build's, not read yet)
 
     ~Warmup() {
         if (made) destroyHeadless(headless);
@@ -72,9 +72,9 @@ uint64_t hashShaders(const std::vector<std::vector<uint32_t>>& spirv) {
 // ever draws the state a variant was first built for, so a later texture is not warmed either
 // way, and a record that named them would have a new line, and a warm-up device made, whenever
 // a variant met another texture after a shader reload.
-std::string recordLine(const Warmup& w, const PipelineKey& key) {
+std::string recordLine(const Warmup& w, const std::string& mesaCache, const PipelineKey& key) {
     return w.driver + " format " + std::to_string(w.format) + " shaders " + std::to_string(w.shaderHash) +
-           " mesa-cache " + mesaCacheDir() + " " + describe(key);
+           " mesa-cache " + mesaCache + " " + describe(key);
 }
 
 void loadRecord(Warmup& w) {
@@ -132,10 +132,11 @@ bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
     if (w.failed || mesaCacheDisabled()) return false;
     try {
         if (!w.recordLoaded) loadRecord(w);
-        if (!w.pendingShaders.empty()) w.shaderHash = hashShaders(w.pendingShaders);
-        else if (w.shaderHash == 0) w.shaderHash = hashShaders(builtShaderSpirv());
-        const std::string line = recordLine(w, key);
-        if (w.recorded.count(line) && mesaCacheExists(mesaCacheDir())) return false;
+        if (w.shaderHash == 0) w.shaderHash = hashShaders(builtShaderSpirv());
+        const std::string mesaCache = mesaCacheDir();
+        const std::string line = recordLine(w, mesaCache, key);
+        const bool listed = w.recorded.count(line) > 0;
+        if (listed && mesaCacheExists(mesaCache)) return false;
         if (!w.made) {
             RendererOptions ro;  // specialized, in-memory cache: only Mesa's cache matters
             createHeadless(w.headless, w.options, w.format, ro);
@@ -151,7 +152,7 @@ bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
         small.height = 48;
         drawFrame(w.headless, small);
         ++w.draws;
-        if (!w.recorded.count(line)) appendRecord(w, line);
+        if (!listed) appendRecord(w, line);
         return true;
     } catch (const std::exception& e) {
         w.failed = true;
@@ -163,6 +164,7 @@ bool warmDraw(Warmup& w, const State& s, const PipelineKey& key) {
 void warmShaders(Warmup& w, const std::vector<std::vector<uint32_t>>& spirv) {
     std::lock_guard<std::mutex> lock(w.mutex);
     w.pendingShaders = spirv;
+    w.shaderHash = hashShaders(spirv);
 }
 
 int warmShaderGeneration(Warmup& w) {

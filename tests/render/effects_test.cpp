@@ -272,6 +272,14 @@ int hybridRunWarmDraws(const State& s, const std::string& record) {
     return draws;
 }
 
+State smallGouraud() {
+    State s;
+    s.width = 96;
+    s.height = 64;
+    s.varsUnif.typeIllumination = Gouraud;
+    return s;
+}
+
 std::vector<std::string> fileLines(const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> lines;
@@ -287,10 +295,7 @@ TEST_F(SpecializedVsUber, HybridWarmsEachVariantOnceAcrossRuns) {
     ScopedEnv cacheOn("MESA_SHADER_CACHE_DISABLE", nullptr);
     const std::string record = ::testing::TempDir() + "tp3-warmed-" + std::to_string(getpid()) + ".txt";
     std::filesystem::remove(record);
-    State gouraud;
-    gouraud.width = 96;
-    gouraud.height = 64;
-    gouraud.varsUnif.typeIllumination = Gouraud;
+    const State gouraud = smallGouraud();
     EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 1) << "a first run warms the variant";
     const std::vector<std::string> lines = fileLines(record);
     ASSERT_EQ(lines.size(), 1u);
@@ -308,10 +313,7 @@ TEST_F(SpecializedVsUber, HybridDoesNotWarmWithMesasCacheOff) {
     ScopedEnv cacheOff("MESA_SHADER_CACHE_DISABLE", "true");
     const std::string record = ::testing::TempDir() + "tp3-warmed-off-" + std::to_string(getpid()) + ".txt";
     std::filesystem::remove(record);
-    State gouraud;
-    gouraud.width = 96;
-    gouraud.height = 64;
-    gouraud.varsUnif.typeIllumination = Gouraud;
+    const State gouraud = smallGouraud();
     EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0);
     EXPECT_FALSE(std::filesystem::exists(record));
 }
