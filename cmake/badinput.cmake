@@ -173,9 +173,9 @@ tp3_bad_input(badinput_display_lost_swapchain EXPECT 0 LABEL window
 # ---- soak (label soak) ----
 # Three soaks, each its own seed, at 320x240 with validation on: seeded random keys (every key of
 # the table but q and ESC; v after frames 1 and 455 and every 2,500th), drags, wheel steps and
-# resizes, after two warm-up tours (tools/window/soak.cpp). Each frame's time and inputs go to
+# resizes, after two warm-up tours (tools/window/bench/soak.cpp). Each frame's time and inputs go to
 # build/soak/<test>.log; after the warm-up (frame 1,000) a frame over the larger of 1 s and 50
-# times the median stops the run (window/frame_times.h); the median and worst frame are printed.
+# times the median stops the run (window/bench/frame_times.h); the median and worst frame are printed.
 # The resident memory after the last frame must be within 5% of the memory at frame 1,000.
 #   soak            --shading uber, lavapipe's default present path (shm), 10,000 frames
 #   soak_hybrid     hybrid (the default shading), shm, 10,000 frames: by frame 1,000 every variant

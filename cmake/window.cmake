@@ -11,11 +11,15 @@ find_package(glfw3 REQUIRED)
 # libxcb with MIT-SHM (libxcb-shm0-dev); Xlib (libx11-dev) only for GLFW's display handle
 # (GLFW/glfw3native.h also includes Xrandr.h: libxrandr-dev).
 pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
+# tools/window/ is the window itself (loop, input, presenters, pacing, title); tools/window/bench/
+# is what only the benchmarks and the tests drive (--bench and its X server, --soak, the
+# frame-time log).
 set(TP3_WINDOW_SOURCES
-  tools/window/app.cpp tools/window/bench.cpp tools/window/input.cpp tools/window/main_loop.cpp
-  tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
-  tools/window/frame_times.cpp tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
-  tools/window/x11_glfw.cpp tools/window/x11_shm.cpp tools/window/x_server.cpp)
+  tools/window/app.cpp tools/window/input.cpp tools/window/main_loop.cpp tools/window/options.cpp
+  tools/window/pacing.cpp tools/window/shm_presenter.cpp tools/window/swapchain_presenter.cpp
+  tools/window/title.cpp tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
+  tools/window/bench/bench.cpp tools/window/bench/frame_times.cpp tools/window/bench/soak.cpp
+  tools/window/bench/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_cli glfw PkgConfig::X11SHM)

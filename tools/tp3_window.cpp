@@ -10,10 +10,10 @@
 #include "scene/state_json.h"
 #include "scene/texture_io.h"
 #include "window/app.h"
-#include "window/bench.h"
+#include "window/bench/bench.h"
 #include "window/main_loop.h"
 #include "window/options.h"
-#include "window/soak.h"
+#include "window/bench/soak.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include "scene/image_io.h"
 #include "scene/texture_io.h"
 #include "window/pacing.h"
-#include "window/soak.h"
+#include "window/bench/soak.h"
 #include "window/title.h"
 
 namespace tp3w {

@@ -7,9 +7,9 @@
 #include <string>
 #include <utility>
 #include "cli_args.h"
-#include "window/bench.h"
+#include "window/bench/bench.h"
 #include "window/presenter.h"
-#include "window/soak.h"
+#include "window/bench/soak.h"
 
 namespace tp3w {
 
@@ -37,9 +37,9 @@ struct Options {
     // --max-fps N; 0 is unpaced. Unset: the monitor's refresh rate, or unpaced with --frames
     // (window/pacing.h).
     std::optional<int> maxFps;
-    BenchOptions bench;  // --bench and its options (window/bench.h)
+    BenchOptions bench;  // --bench and its options (window/bench/bench.h)
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
-    SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/soak.h)
+    SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/bench/soak.h)
 };
 
 // The command line, each option declared once (tools/cli_args.h): parsing it fills o.

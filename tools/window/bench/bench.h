@@ -17,7 +17,7 @@ struct Options;
 struct BenchOptions {
     bool on = false;
     // Steady frame = (time after `last` frames - time after `first`) / (last - first): the
-    // start (window, device, first pipelines) cancels out, as in issue 14's measurements.
+    // start (window, device, first pipelines) cancels out.
     int first = 21, last = 321;
     int repeats = 3;  // each figure is the median of this many runs
     std::vector<std::pair<int, int>> sizes;  // empty: 900x600 and 1800x1200

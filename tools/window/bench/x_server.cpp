@@ -1,4 +1,4 @@
-#include "window/x_server.h"
+#include "window/bench/x_server.h"
 #include <cerrno>
 #include <csignal>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "window/frame_times.h"
+#include "window/bench/frame_times.h"
 #include <cerrno>
 #include <chrono>
 #include <cstring>

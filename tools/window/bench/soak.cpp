@@ -1,4 +1,4 @@
-#include "window/soak.h"
+#include "window/bench/soak.h"
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -84,7 +84,7 @@ constexpr int kDrawStates = combinations(kDrawStateDials);          // 432
 constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 453, after the frame of the v
 constexpr int kReloads[] = {1, 1 + kTourFrames + 1};
 static_assert(kReloads[1] + kTourFrames < kMemoryFrame - kStill, "the warm-up ends before the memory reference");
-// The frames after kMemoryFrame are timed against the stall limits (window/frame_times.h): the
+// The frames after kMemoryFrame are timed against the stall limits (window/bench/frame_times.h): the
 // two first tours compile every pipeline and driver variant for the first time, which is the
 // start-up's cost, not a stall. The later tours (after each v) are checked.
 

@@ -3,7 +3,7 @@
 // wheel steps, and window resizes; v, which recompiles the shaders, on fixed frames: soak.cpp);
 // --report-memory prints the resident memory (VmRSS) after 500 and 1000 frames (the reference)
 // and after the last one;
-// every frame is timed and a stall fails the run (window/frame_times.h), --soak-log FILE
+// every frame is timed and a stall fails the run (window/bench/frame_times.h), --soak-log FILE
 // writes the time and inputs of every frame.
 //
 // The inputs go the way real ones do: the tokens into the window's InputQueue (drained through
@@ -22,7 +22,7 @@
 #include <random>
 #include <string>
 #include "scene/state.h"
-#include "window/frame_times.h"
+#include "window/bench/frame_times.h"
 
 namespace tp3cli {
 class OptionReader;
@@ -36,7 +36,7 @@ struct SoakOptions {
     int frames = 0;            // --soak N: 0 is off
     uint64_t seed = 1;         // --seed S
     bool reportMemory = false;  // --report-memory (implied by --soak)
-    std::string log;            // --soak-log FILE: one line per frame (window/frame_times.h)
+    std::string log;            // --soak-log FILE: one line per frame (window/bench/frame_times.h)
 };
 
 // Declares --soak N (which implies --report-memory), --seed S, --soak-log FILE and

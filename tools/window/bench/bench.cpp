@@ -1,4 +1,4 @@
-#include "window/bench.h"
+#include "window/bench/bench.h"
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,7 +13,7 @@
 #include "window/app.h"
 #include "window/main_loop.h"
 #include "window/options.h"
-#include "window/x_server.h"
+#include "window/bench/x_server.h"
 
 namespace tp3w {
 namespace {
@@ -155,7 +155,7 @@ int runBench(const Options& o) {
     XServer own;
     const char* display = std::getenv("DISPLAY");
     if (!display || !*display) {
-        int width = 1920, height = 1280;  // as issue 14's measurements; larger if a size needs it
+        int width = 1920, height = 1280;  // the size of docs/present-paths.md's figures; larger if a size needs it
         for (const auto& [w, h] : b.sizes) {
             width = std::max(width, w);
             height = std::max(height, h);

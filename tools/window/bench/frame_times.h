@@ -1,4 +1,4 @@
-// The soak's frame times (issue 17): each presented frame's wall time, the inputs given since the
+// The soak's frame times (it exists to catch frames that stall the window): each presented frame's wall time, the inputs given since the
 // previous frame, and the stall check.
 //
 // A frame's time runs from the end of the previous frame (after it was presented) to the end of
