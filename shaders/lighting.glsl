@@ -5,7 +5,7 @@
 #define TP3_LIGHTING_GLSL
 #include "blocks.glsl"
 
-// ---- guards for the singular points (issue 7). Each says which hard case it serves; the CPU
+// ---- guards for the singular points (tests/render/stability_cases.h). Each says which hard case it serves; the CPU
 // oracle (engine/reference/oracle_lighting.cpp) has the same ones, so both agree on the limits.
 // guarded() false (the benchmark's variant only) leaves the textbook expressions.
 

@@ -7,7 +7,7 @@
 namespace tp3 {
 namespace {
 
-// Guards for the singular points (issue 7), the same as shaders/lighting.glsl's, so the GPU and
+// Guards for the singular points (tests/render/stability_cases.h lists them), the same as shaders/lighting.glsl's, so the GPU and
 // the oracle agree on every limit; each says which hard case it serves.
 
 // A state's colour is any finite number: saturated at +-1e9 as the shaders do (they must keep

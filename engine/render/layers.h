@@ -1,4 +1,4 @@
-// Transparent texels composited in depth order (statement E12, issue 16): the opaque fragments
+// Transparent texels composited in depth order (statement E12): the opaque fragments
 // are drawn as usual (a fully transparent one writes nothing), the partly transparent ones join
 // per-pixel lists (shaders/model_partial.frag), and a full-screen pass composites each list
 // nearest first over what is drawn (shaders/layers_resolve.frag). Exact on any model, whatever

@@ -287,7 +287,7 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
         // Every über stage layout, plus what was in use, now, except in hybrid mode: there the
         // über pipelines draw while the workers build the variants again as frames ask for
         // them. Rebuilding a long session's variants here froze the window (the hybrid soak:
-        // 7 s for 152 variants, issue 17).
+        // 7 s for 152 variants).
         if (r.modelPipelines.shading != Shading::Hybrid)
             for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
         buildUberPipelines(r, fresh, true);

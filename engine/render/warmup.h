@@ -22,8 +22,8 @@ struct Warmup;
 // next to the pipeline cache: warmupRecordPath); empty: none.
 //
 // A warm-up draw only fills Mesa's on-disk shader cache, and costs the window's frames the CPU
-// it takes (REVIEW R11), so nothing is drawn for a variant the record lists for this driver, these
-// shaders and this Mesa cache folder while that cache exists, nor at all while Mesa's cache is off
+// it takes, so nothing is drawn for a variant the record lists for this driver, these shaders
+// and this Mesa cache folder while that cache exists, nor at all while Mesa's cache is off
 // (MESA_SHADER_CACHE_DISABLE).
 std::shared_ptr<Warmup> makeWarmup(const Context& main, const ContextOptions& options, VkFormat colourFormat,
                                    std::string recordPath = {});

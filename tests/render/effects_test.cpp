@@ -217,7 +217,7 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// REVIEW R1: a shader reload keeps the warm-up device, and the warm-up compiles the new shaders.
+// A shader reload keeps the warm-up device, and the warm-up compiles the new shaders.
 TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
     Headless h;
     const ContextOptions o = createHybrid(h);
@@ -287,7 +287,7 @@ std::vector<std::string> fileLines(const std::string& path) {
     return lines;
 }
 
-// REVIEW R11: a warm-up draw only fills Mesa's on-disk cache and takes CPU from the frames, so a
+// A warm-up draw only fills Mesa's on-disk cache and takes CPU from the frames, so a
 // variant is warmed once: the record (a file kept between runs) lists what was drawn, for this
 // driver, these shaders and this Mesa cache, and a later run draws nothing for it (and makes no
 // warm-up device) while a variant the record lacks is still warmed.
@@ -318,7 +318,7 @@ TEST_F(SpecializedVsUber, HybridDoesNotWarmWithMesasCacheOff) {
     EXPECT_FALSE(std::filesystem::exists(record));
 }
 
-// Issue 17: in hybrid mode a reload builds the über pipelines only, not again every variant of
+// In hybrid mode a reload builds the über pipelines only, not again every variant of
 // the session (152 in the hybrid soak: the frame of the v took 7 s); the variants come back in
 // the background when frames ask for them, über drawing meanwhile.
 TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
@@ -348,7 +348,7 @@ TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// REVIEW R2: a variant whose background build fails is drawn by über from then on; later
+// A variant whose background build fails is drawn by über from then on; later
 // frames, other variants and the teardown are not affected.
 TEST_F(SpecializedVsUber, HybridSurvivesAFailedBuild) {
     Headless h;

@@ -81,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(AllModels, OracleMatch,
                                             ::testing::Bool()),
                          paramName);
 
-// E3 both ways (issue 16 part B): Lambert's face normal from a geometry stage or from the
+// E3 both ways: Lambert's face normal from a geometry stage or from the
 // derivatives of the position, on every model, in both projections, against the oracle's face
 // normal; from inside the sphere too, where the faces seen are back faces.
 using LambertParams = std::tuple<bool, int, bool>;  // by derivatives, model, perspective

@@ -1,4 +1,4 @@
-// The keys of issue 3 through tp3-dump's path (controls table -> State -> renderer): each one
+// The course's keys through tp3-dump's path (controls table -> State -> renderer): each one
 // visibly does what the course says.
 #include <algorithm>
 #include "compare.h"

@@ -1,4 +1,4 @@
-// The catalogue of the lighting's hard cases (issue 7): for each, the State that produces it,
+// The catalogue of the lighting's hard cases (the singular points of its formulas): for each, the State that produces it,
 // the mesh when no model can, and the behaviour expected. Used by stability_test.cpp, which
 // renders every case with every illumination x specular x spot model.
 #pragma once

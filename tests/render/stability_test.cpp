@@ -1,4 +1,4 @@
-// Issue 7: the lighting's singular points. Every case of the catalogue (stability_cases.h), with
+// The lighting's singular points. Every case of the catalogue (stability_cases.h), with
 // every illumination x specular x spot model, in a 32-bit float target: no NaN, no Inf, every
 // channel in [0,1], and within 3/255 of the CPU oracle (double precision, the same limits).
 // Then sweeps of each parameter across its hard value: bounded steps, no flash. Then the state

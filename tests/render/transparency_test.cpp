@@ -1,4 +1,4 @@
-// Issue 16 part A: transparent texels composited in depth order on every model, against the
+// Transparent texels composited in depth order on every model, against the
 // oracle that composites every fragment of a pixel sorted by depth; the image does not depend
 // on the triangle order; fully transparent fragments write no depth.
 #include "compare.h"

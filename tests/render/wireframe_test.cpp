@@ -1,4 +1,4 @@
-// Wireframe with the geometry-shader Lambert (issue 17, the soak's stall). On Mesa 22.3's
+// Wireframe with the geometry-shader Lambert (found by the soak: a frame that took seconds). On Mesa 22.3's
 // llvmpipe, a pipeline with a geometry stage, polygon mode LINE and a fragment shader that reads
 // gl_FrontFacing draws its lines from wrong vertices (lines across the whole frame, converging
 // on one point) with wrong attributes; with the anisotropic sampler those attributes made one

@@ -97,7 +97,7 @@ TEST(WindowInput, DragsAndWheelMatchTheirKeysTokens) {
     EXPECT_FALSE(tp3w::dragToken(GLFW_MOUSE_BUTTON_4, 1, 1));
 }
 
-// REVIEW R10: a frame's pointer motion is one token per button, applied and printed once.
+// A frame's pointer motion is one token per button, applied and printed once.
 std::vector<std::string> texts(const tp3w::InputQueue& q) {
     std::vector<std::string> t;
     for (const tp3w::InputEvent& e : q.events) t.push_back(e.text);
