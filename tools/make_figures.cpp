@@ -324,7 +324,7 @@ void writeReadme(const std::vector<Figure>& figs, const std::string& dir) {
         << "says they should.\n\n"
         << "![contact sheet](contact-sheet.png)\n\n";
     for (const FigureGroup& g : kGroups) {
-        out << "## " << g.caption << "\n\n| file | panel | --size | --keys |\n|---|---|---|---|\n";
+        out << "## " << g.caption << "\n\n| file | panel | size | keys |\n|---|---|---|---|\n";
         for (const Figure& f : figs)
             if (f.number == g.number)
                 out << "| " << f.name << ".png | " << f.label << " | " << f.width << "x" << f.height
