@@ -36,6 +36,21 @@ add_test(NAME ci_workflow COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DI
          --self-test ${CMAKE_SOURCE_DIR}/.github/workflows/ci.yml)
 set_tests_properties(ci_workflow PROPERTIES LABELS ci TIMEOUT 60)
 
+# README.md and docs/ against the programs: every option they mention is in that program's
+# --help, every relative link and #anchor resolves; the self-test proves the checker refuses
+# each kind of mistake (tests/docs/check_docs.py says how an option is tied to its program).
+set(TP3_DOCS_PROGRAMS)
+foreach(program tp3 tp3-dump tp3-bench tp3-make-figures tp3-make-textures)
+  if(NOT TARGET ${program})
+    message(FATAL_ERROR "the docs test needs the program ${program}")
+  endif()
+  list(APPEND TP3_DOCS_PROGRAMS --program ${program}=$<TARGET_FILE:${program}>)
+endforeach()
+add_test(NAME docs_options_and_links COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
+         --root ${CMAKE_SOURCE_DIR} ${TP3_DOCS_PROGRAMS})
+add_test(NAME docs_checker_self_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py --self-test)
+set_tests_properties(docs_options_and_links docs_checker_self_test PROPERTIES LABELS docs TIMEOUT 120)
+
 # The command-line contract of tp3-dump: misuse exits 2 with a message and the usage line.
 function(tp3_cli_test name expect pattern)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXPECT=${expect}
