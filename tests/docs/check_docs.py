@@ -3,8 +3,8 @@
 that program's --help, and every relative link (file, folder, #anchor) resolves.
 
   check_docs.py --root DIR --program NAME=PATH ... [FILE.md ...]
-      checks DIR/README.md and every DIR/docs/**/*.md (or the files named); exit 0 when all
-      hold, 1 with one line per problem (file:line: what).
+      checks DIR/README.md and every DIR/docs/**/*.md (or the files named), and the paths
+      DIR/Rapport.txt names; exit 0 when all hold, 1 with one line per problem (file:line: what).
   check_docs.py --self-test
       runs the checker over small made-up trees with made-up programs: a correct one must pass,
       and each broken one must be refused for its own reason.
@@ -20,11 +20,14 @@ Which program an option belongs to (options are only ever read inside `code`):
   - an option that every program declares (`--help`) may be written alone anywhere;
   - a command of any other program (`cmake --build build`, `ctest -L window`) is not checked;
   - an option written outside code is a problem (it could not be told apart from prose).
+A path of the source tree written in code (`engine/render/layers.cpp`, `shaders/layers*.glsl`),
+or anywhere in Rapport.txt, must exist: a file that moves takes its mentions with it.
 An option is in a program's --help when the help's usage line shows `[--name` or one of its
 option lines starts with it (so an option merely mentioned in another option's text, such as
 tp3's "as written by tp3-dump --state-out", does not count).
 """
 import argparse
+import glob
 import os
 import re
 import shlex
@@ -40,6 +43,8 @@ CODE_SPAN = re.compile(r"(`+)(.+?)\1")
 INLINE_LINK = re.compile(r"!?\[(?:[^\]\\]|\\.)*\]\(\s*<?([^)\s>]*)>?(?:\s+\"[^\"]*\")?\s*\)")
 REFERENCE_LINK = re.compile(r"^\s{0,3}\[[^\]]+\]:\s*<?(\S+?)>?(?:\s+.*)?$")
 HTML_COMMENT = re.compile(r"<!--.*?-->", re.S)
+# A path from the root of the source tree (build outputs are not in it, so build/ is not here).
+TREE_PATH = re.compile(r"(?<![\w./-])((?:engine|shaders|tools|tests|textures|docs|cmake|\.ci|\.github)/[\w./*-]*)")
 
 
 def help_options(path):
@@ -145,6 +150,7 @@ class Checker:
         self.checked = {p: 0 for p in PROGRAMS}
         self.links = 0
         self.checked_shared = 0  # options every program has, written alone
+        self.paths = 0
         self.anchor_cache = {}
 
     def problem(self, where, text):
@@ -184,6 +190,14 @@ class Checker:
         for option in options:
             self.check_option(where, program, option, via)
 
+    def check_paths(self, where, text):
+        for path in TREE_PATH.findall(text):
+            path = path.rstrip(".")
+            self.paths += 1
+            full = os.path.join(self.root, path)
+            if not (glob.glob(full) if "*" in path else os.path.exists(full)):
+                self.problem(where, f"`{path}` does not exist in the source tree")
+
     def check_link(self, where, source, target):
         if re.match(r"^[a-z][a-z0-9+.-]*:", target, re.I) or target.startswith("//"):
             return  # a URL, mailto:...
@@ -217,6 +231,7 @@ class Checker:
             if fenced:
                 for command in split_commands(line.strip().removeprefix("$ ")):
                     self.check_command(where, command, section)
+                self.check_paths(where, line)
                 continue
             m = HEADING.match(line)
             if m:
@@ -226,6 +241,7 @@ class Checker:
             for span in CODE_SPAN.finditer(line):
                 for command in split_commands(span.group(2)):
                     self.check_command(where, command, section)
+                self.check_paths(where, span.group(2))
             prose = CODE_SPAN.sub(" ", line)
             for target in INLINE_LINK.findall(prose):
                 self.check_link(where, path, target)
@@ -236,11 +252,20 @@ class Checker:
                 self.problem(where, f"`{option}` outside code: write it in a command or in backticks")
 
 
+    def check_text_file(self, path):
+        """A plain-text file (Rapport.txt): only the paths it names."""
+        rel = os.path.relpath(path, self.root)
+        with open(path, encoding="utf-8") as f:
+            for number, line in enumerate(f, 1):
+                self.check_paths(f"{rel}:{number}", line)
+
+
 def default_files(root):
     files = [os.path.join(root, "README.md")]
     for folder, _, names in os.walk(os.path.join(root, "docs")):
         files += [os.path.join(folder, n) for n in sorted(names) if n.endswith(".md")]
-    return sorted(files)
+    report = os.path.join(root, "Rapport.txt")
+    return sorted(files) + ([report] if os.path.exists(report) else [])
 
 
 def run(root, program_paths, files=None, require_every_program=True, out=sys.stdout):
@@ -248,7 +273,10 @@ def run(root, program_paths, files=None, require_every_program=True, out=sys.std
     checker = Checker(root, programs)
     files = files or default_files(checker.root)
     for path in files:
-        checker.check_file(os.path.abspath(path))
+        if path.endswith(".md"):
+            checker.check_file(os.path.abspath(path))
+        else:
+            checker.check_text_file(os.path.abspath(path))
     if require_every_program:
         for name in program_paths:
             if checker.checked[name] == 0:
@@ -259,7 +287,8 @@ def run(root, program_paths, files=None, require_every_program=True, out=sys.std
     counts = ", ".join(f"{n} {c}" for n, c in checker.checked.items() if n in program_paths)
     print(f"check_docs: {len(files)} files, {sum(checker.checked.values())} option mentions "
           f"({counts}; and {checker.checked_shared} of options every program has), "
-          f"{checker.links} relative links; {len(checker.problems)} problems", file=out)
+          f"{checker.links} relative links, {checker.paths} paths; {len(checker.problems)} problems",
+          file=out)
     return checker.problems
 
 
@@ -288,7 +317,7 @@ xvfb-run -a -s "-screen 0 1920x1280x24" build/tp3 --present auto
 ```
 
 `cmake --build build --parallel`, `ctest --test-dir build -L docs` and `tp3-dump --out a.png`;
-every program has `--help`.
+every program has `--help`. The code: `tools/a.cpp`, `tools/b*.h`, `build/not-checked.png`.
 
 ## tp3-dump (headless)
 
@@ -308,6 +337,8 @@ BROKEN = {
     "a missing anchor": ("[there](other.md#no-such-heading)\n", "other.md has no heading whose anchor is #no-such-heading"),
     "a missing anchor in the same file": ("# Top\n\n[here](#bottom)\n", "has no heading whose anchor is #bottom"),
     "a repeated heading's anchor": ("[twice](other.md#the-window-tp3-2)\n", "has no heading whose anchor is #the-window-tp3-2"),
+    "a path that moved": ("`tools/gone.cpp`\n", "`tools/gone.cpp` does not exist in the source tree"),
+    "a glob that matches nothing": ("```\nshaders/*.frag\n```\n", "`shaders/*.frag` does not exist"),
     "a program the checker was not given": ("`tp3-bench --quick`\n", "no tp3-bench was given to the checker"),
 }
 
@@ -322,6 +353,10 @@ def self_test():
                 f.write("#!/bin/sh\ncat <<'EOF'\n" + text + "EOF\n")
             os.chmod(paths[name], 0o755)
         os.makedirs(os.path.join(tmp, "sub"))
+        os.makedirs(os.path.join(tmp, "tools"))
+        os.makedirs(os.path.join(tmp, "shaders"))
+        for name in ("tools/a.cpp", "tools/b1.h"):
+            open(os.path.join(tmp, name), "w").close()
         for name, text in (("pic.png", ""), ("other.md", OTHER), ("good.md", GOOD)):
             with open(os.path.join(tmp, name), "w") as f:
                 f.write(text)
@@ -335,7 +370,7 @@ def self_test():
         Sink.text = ""
         if run(tmp, paths, [os.path.join(tmp, "good.md")], out=Sink()):
             failures.append("the correct tree was refused:\n" + Sink.text)
-        elif "8 option mentions (tp3 4, tp3-dump 4; and 1 of options every program has)" not in Sink.text or "4 relative links" not in Sink.text:
+        elif "8 option mentions (tp3 4, tp3-dump 4; and 1 of options every program has)" not in Sink.text or "4 relative links, 2 paths" not in Sink.text:
             failures.append("the correct tree was not read in full:\n" + Sink.text)
         for case, (text, expected) in BROKEN.items():
             path = os.path.join(tmp, "broken.md")
