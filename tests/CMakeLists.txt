@@ -38,7 +38,8 @@ set_tests_properties(ci_workflow PROPERTIES LABELS ci TIMEOUT 60)
 
 # README.md and docs/ against the programs: every option they mention is in that program's
 # --help, every relative link and #anchor resolves, every source path they (and Rapport.txt)
-# name exists; the self-test proves the checker refuses each kind of mistake (tests/docs/check_docs.py says how an option is tied to its program).
+# name exists; the self-test proves the checker refuses each kind of mistake
+# (tests/docs/check_docs.py says how an option is tied to its program).
 set(TP3_DOCS_PROGRAMS)
 foreach(program tp3 tp3-dump tp3-bench tp3-make-figures tp3-make-textures)
   if(NOT TARGET ${program})
