@@ -12,7 +12,7 @@ find_package(glfw3 REQUIRED)
 # (GLFW/glfw3native.h also includes Xrandr.h: libxrandr-dev).
 pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
 set(TP3_WINDOW_SOURCES
-  tools/window/app.cpp tools/window/bench.cpp tools/window/input.cpp tools/window/main_loop.cpp
+  tools/window/app.cpp tools/window/bench.cpp tools/window/faults.cpp tools/window/input.cpp tools/window/main_loop.cpp
   tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_times.cpp tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp tools/window/x_server.cpp)
@@ -52,10 +52,10 @@ if(TP3_BUILD_TESTS)
   set(dump $<TARGET_FILE:tp3-dump>)
   set(compare $<TARGET_FILE:tp3_png_compare>)
 
-  # tp3_window_test(name [EXPECT code] [PATTERN regex] [BREAK_SHADERS dir]
+  # tp3_window_test(name [EXPECT code] [PATTERN regex] [REJECT regex] [BREAK_SHADERS dir]
   #                 [WINDOW cmd...] [DUMP cmd...] [COMPARE a.png b.png])
   function(tp3_window_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 T "" "EXPECT;PATTERN;BREAK_SHADERS" "WINDOW;DUMP;COMPARE")
+    cmake_parse_arguments(PARSE_ARGV 1 T "" "EXPECT;PATTERN;REJECT;BREAK_SHADERS" "WINDOW;DUMP;COMPARE")
     if(NOT DEFINED T_EXPECT)
       set(T_EXPECT 0)
     endif()
@@ -63,7 +63,7 @@ if(TP3_BUILD_TESTS)
       set(T_COMPARE ${compare} ${T_COMPARE})
     endif()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
-      "-DWINDOW=${T_WINDOW}" -DEXPECT=${T_EXPECT} "-DPATTERN=${T_PATTERN}"
+      "-DWINDOW=${T_WINDOW}" -DEXPECT=${T_EXPECT} "-DPATTERN=${T_PATTERN}" "-DREJECT=${T_REJECT}"
       "-DDUMP=${T_DUMP}" "-DCOMPARE=${T_COMPARE}"
       -DBREAK_SHADERS=${T_BREAK_SHADERS} -DSHADERS=${CMAKE_SOURCE_DIR}/shaders
       -P ${CMAKE_SOURCE_DIR}/tests/window/window_test.cmake)
@@ -92,6 +92,8 @@ if(TP3_BUILD_TESTS)
   tp3_window_test(window_bad_lambert EXPECT 2
     PATTERN "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3"
     WINDOW ${tp3} --lambert flat --frames 1)
+  tp3_window_test(window_bad_fault EXPECT 2 PATTERN "TP3_FAULT: unknown item 'put@x'.*usage: tp3"
+    WINDOW ${CMAKE_COMMAND} -E env TP3_FAULT=import,put@x ${tp3} --frames 1)
   tp3_window_test(window_bad_bench_frames EXPECT 2
     PATTERN "--bench-frames: expected A,B with 1 <= A < B, got '9,3'.*usage: tp3"
     WINDOW ${tp3} --bench --bench-frames 9,3)
@@ -173,6 +175,45 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   tp3_window_test(window_present_shm_without_mit_shm EXPECT 2
     PATTERN "tp3: --present shm: the X server :[0-9]+ has no MIT-SHM extension.*usage: tp3"
     WINDOW ${noshm} ${tp3} --validate --present shm --frames 2)
+  # Failures of the shared-memory path after start-up, made to happen by the test seam TP3_FAULT
+  # (tools/window/faults.h): each falls back with one console line, tp3 goes on, and its frame
+  # is still tp3-dump's. The start-up probe is a segment of the first frame's size, so a system
+  # limit below it (kernel.shmmax) chooses the swapchain at once.
+  set(fault ${CMAKE_COMMAND} -E env)
+  tp3_window_test(window_shm_limit_at_start
+    PATTERN "present: swapchain[^\n]*; no shm: shmget failed: Invalid argument.*wrote"
+    WINDOW ${x} ${fault} TP3_FAULT=shmmax=2000000 ${tp3} --validate --frames 2
+           --screenshot ${w}/shm_limit_start.png
+    DUMP ${dump} --validate --out ${w}/shm_limit_start_dump.png
+    COMPARE ${w}/shm_limit_start.png ${w}/shm_limit_start_dump.png)
+  # 900x600 fits under the limit, 1200x800 not: the frames go through the X connection.
+  tp3_window_test(window_shm_limit_on_resize
+    PATTERN "present: shm.*present: no shared-memory segments at 1200x800 \\(shmget failed: Invalid argument\\): frames go through the X connection \\(PutImage\\) until a size that fits\nwrote [^ ]*shm_limit_resize.png \\(1200x800"
+    WINDOW ${x} ${fault} TP3_FAULT=shmmax=2200000 ${tp3} --validate --resize-at 2:1200x800 --frames 4
+           --screenshot ${w}/shm_limit_resize.png
+    DUMP ${dump} --validate --size 1200x800 --out ${w}/shm_limit_resize_dump.png
+    COMPARE ${w}/shm_limit_resize.png ${w}/shm_limit_resize_dump.png)
+  tp3_window_test(window_shm_import_refused
+    PATTERN "present: shm[^\n]*imported with VK_EXT_external_memory_host.*present: the segments cannot be imported as device memory \\(refused by TP3_FAULT\\): frames are copied through a mapped buffer\nwrote"
+    WINDOW ${x} ${fault} TP3_FAULT=import ${tp3} --validate --keys ${keys} --frames 3
+           --screenshot ${w}/shm_import.png
+    DUMP ${dump} --validate --keys ${keys} --frames 3 --out ${w}/shm_import_dump.png
+    COMPARE ${w}/shm_import.png ${w}/shm_import_dump.png)
+  # The second frame's ShmPutImage names a segment the server never attached (BadShmSeg).
+  tp3_window_test(window_shm_put_refused
+    PATTERN "present: shm[^\n]*imported.*present: X server error on the shared-memory present path: BadShmSeg [^\n]*: frames go through the X connection \\(PutImage\\) from now on\nwrote"
+    WINDOW ${x} ${fault} TP3_FAULT=put@2 ${tp3} --validate --keys ${keys} --frames 4
+           --screenshot ${w}/shm_put.png
+    DUMP ${dump} --validate --keys ${keys} --frames 4 --out ${w}/shm_put_dump.png
+    COMPARE ${w}/shm_put.png ${w}/shm_put_dump.png)
+  # A present that fails during a screenshot ends tp3 (exit 1, naming it) with nothing leaked:
+  # the validation layer would name the readback buffer at the device's destruction.
+  tp3_window_test(window_swapchain_present_fails_in_screenshot EXPECT 1
+    PATTERN "present: swapchain.*vkQueuePresentKHR[^\n]*VK_ERROR_SURFACE_LOST_KHR"
+    REJECT "validation"
+    WINDOW ${x} ${fault} TP3_FAULT=present@2 ${tp3} --validate --present swapchain --frames 2
+           --screenshot ${w}/present_fails.png)
+
   # The X server cannot attach the segments (its own IPC namespace, as behind a sandbox).
   add_test(NAME window_present_foreign_ipc
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/window/foreign_ipc.sh ${tp3} --validate)

@@ -1,5 +1,7 @@
 #include "gpu/host_import.h"
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 #include "gpu/check.h"
 
 namespace tp3 {
@@ -29,6 +31,13 @@ VkDeviceSize hostImportAlignment(Context& ctx) {
 }
 
 Buffer importHostBuffer(Context& ctx, void* pointer, VkDeviceSize size) {
+    // Checked here, not left to the driver: an unaligned pointer is invalid usage (the
+    // validation layer's error, undefined behaviour without it), not a VkResult.
+    const VkDeviceSize alignment = hostImportAlignment(ctx);
+    if (alignment == 0) throw std::runtime_error("this device cannot import host memory");
+    if (reinterpret_cast<uintptr_t>(pointer) % alignment != 0 || size % alignment != 0)
+        throw std::runtime_error("the host memory is not aligned to the device's " +
+                                 std::to_string(alignment) + " bytes");
     auto hostPointerProperties = reinterpret_cast<PFN_vkGetMemoryHostPointerPropertiesEXT>(
         vkGetDeviceProcAddr(ctx.device, "vkGetMemoryHostPointerPropertiesEXT"));
     if (!hostPointerProperties) throw std::runtime_error("vkGetMemoryHostPointerPropertiesEXT is missing");

@@ -12,9 +12,10 @@ namespace tp3 {
 // destination, or 0 when ctx cannot import (extension not enabled, or not for such buffers).
 VkDeviceSize hostImportAlignment(Context& ctx);
 
-// A TRANSFER_DST buffer over [pointer, pointer + size): pointer and size must be multiples of
-// hostImportAlignment(ctx), and the memory must outlive the buffer. Buffer::mapped is pointer.
-// Throws VulkanError, or std::runtime_error when no coherent memory type can hold it.
+// A TRANSFER_DST buffer over [pointer, pointer + size), which must outlive the buffer.
+// Buffer::mapped is pointer. Throws std::runtime_error when pointer or size is not a multiple of
+// hostImportAlignment(ctx) or no coherent memory type can hold it (the caller can copy through
+// a mapped buffer instead), VulkanError for a Vulkan failure.
 Buffer importHostBuffer(Context& ctx, void* pointer, VkDeviceSize size);
 
 }  // namespace tp3

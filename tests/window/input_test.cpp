@@ -123,17 +123,85 @@ TEST(WindowInput, AKeyBetweenDragsKeepsTheOrder) {
     EXPECT_EQ(texts(q), (std::vector<std::string>{"LMB:3,0", "0", "LMB:6,1"}));
 }
 
+// The state the motion events give applied one by one, as --keys tokens.
+tp3::State oneByOne(tp3::State s, const std::vector<std::pair<int, std::pair<double, double>>>& moves) {
+    for (const auto& [button, d] : moves) {
+        try {
+            s = tp3::applyInput(s, *tp3w::dragToken(button, d.first, d.second)).state;
+        } catch (const tp3::InputError&) {  // refused alone: the state stays
+        }
+    }
+    return s;
+}
+
+tp3::State drained(tp3::State s, const tp3w::InputQueue& q) {
+    for (const tp3w::InputEvent& e : q.events)
+        if (e.dragButton >= 0) s = tp3w::applyDrag(s, e).state;
+    return s;
+}
+
 TEST(WindowInput, AMergedDragMovesAsItsParts) {
     tp3w::InputQueue q;
-    tp3::State parts;
+    std::vector<std::pair<int, std::pair<double, double>>> moves;
     for (int i = 0; i < 7; ++i) {
         q.drag(GLFW_MOUSE_BUTTON_LEFT, 3, -6);
-        parts = tp3::applyInput(parts, *tp3w::dragToken(GLFW_MOUSE_BUTTON_LEFT, 3, -6)).state;
+        moves.push_back({GLFW_MOUSE_BUTTON_LEFT, {3, -6}});
     }
     ASSERT_EQ(q.events.size(), 1u);
-    const tp3::State merged = tp3::applyInput(tp3::State{}, q.events[0].text).state;
-    EXPECT_NEAR(merged.theta, parts.theta, 1e-4);
-    EXPECT_NEAR(merged.phi, parts.phi, 1e-4);
+    EXPECT_EQ(tp3::stateToJson(drained(tp3::State{}, q)), tp3::stateToJson(oneByOne(tp3::State{}, moves)));
+}
+
+// phi stops at +-90: from 0, dy -300 takes it to 90 (not 100), then +30 to 80. The sum, -270,
+// would give 90. The frame's drag must give what its motion events give one by one.
+TEST(WindowInput, AMergedDragStopsAtPhisClampAsItsParts) {
+    tp3w::InputQueue q;
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 0, -300);
+    q.drag(GLFW_MOUSE_BUTTON_LEFT, 0, 30);
+    ASSERT_EQ(q.events.size(), 1u);  // still one drag, printed once
+    const tp3w::DragResult r = tp3w::applyDrag(tp3::State{}, q.events[0]);
+    EXPECT_EQ(r.state.phi, 80.0f);
+    EXPECT_EQ(r.lines, (std::vector<std::string>{"theta = 0, phi = 80"}));
+    const tp3::State parts = oneByOne(tp3::State{}, {{GLFW_MOUSE_BUTTON_LEFT, {0, -300}},
+                                                     {GLFW_MOUSE_BUTTON_LEFT, {0, 30}}});
+    EXPECT_EQ(tp3::stateToJson(r.state), tp3::stateToJson(parts));
+}
+
+// Many motions of the three buttons, interleaved, back and forth across both of phi's ends:
+// the queue's drags give the state of the events one by one, byte for byte.
+TEST(WindowInput, InterleavedDragsAcrossTheClampsMatchTheEventsOneByOne) {
+    tp3w::InputQueue q;
+    std::vector<std::pair<int, std::pair<double, double>>> moves;
+    const int buttons[] = {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE, GLFW_MOUSE_BUTTON_RIGHT};
+    uint32_t seed = 12345;
+    auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    for (int i = 0; i < 400; ++i) {
+        const int button = buttons[next() % 3];
+        const double dx = double(int(next() % 161) - 80), dy = double(int(next() % 321) - 160);
+        q.drag(button, dx, dy);
+        moves.push_back({button, {dx, dy}});
+        if (i % 50 == 49) q.token("SPACE");  // splits the drags; applies nothing here
+    }
+    tp3::State s;
+    s.phi = 45;
+    EXPECT_EQ(tp3::stateToJson(drained(s, q)), tp3::stateToJson(oneByOne(s, moves)));
+}
+
+// A motion refused alone (the light pushed past float range) is refused inside a merged drag
+// too, and the motions around it still apply.
+TEST(WindowInput, ARefusedMotionInADragIsLeftOutAsAlone) {
+    tp3w::InputQueue q;
+    q.drag(GLFW_MOUSE_BUTTON_RIGHT, 10, 0);
+    q.drag(GLFW_MOUSE_BUTTON_RIGHT, 1e42, 0);
+    q.drag(GLFW_MOUSE_BUTTON_RIGHT, 10, 0);
+    ASSERT_EQ(q.events.size(), 1u);
+    const tp3w::DragResult r = tp3w::applyDrag(tp3::State{}, q.events[0]);
+    const tp3::State parts = oneByOne(tp3::State{}, {{GLFW_MOUSE_BUTTON_RIGHT, {10, 0}},
+                                                     {GLFW_MOUSE_BUTTON_RIGHT, {1e42, 0}},
+                                                     {GLFW_MOUSE_BUTTON_RIGHT, {10, 0}}});
+    EXPECT_EQ(tp3::stateToJson(r.state), tp3::stateToJson(parts));
+    ASSERT_EQ(r.lines.size(), 2u);
+    EXPECT_NE(r.lines[0].find("invalid state"), std::string::npos) << r.lines[0];
+    EXPECT_NE(r.lines[1].find("light position"), std::string::npos) << r.lines[1];
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 #   BREAK_SHADERS  (optional) copy SHADERS there and append a syntax error to its lighting.glsl;
 #                  "@LINE@" in PATTERN becomes that error's line number
 #   WINDOW         the command (a ;-list); its exit code must be EXPECT and its output
-#                  (stdout then stderr) must match PATTERN
+#                  (stdout then stderr) must match PATTERN and (optional) must not match REJECT
 #   DUMP           (optional) the reference command, which must exit 0
 #   COMPARE        (optional) png_compare A B, which must exit 0; A and B are deleted first so a
 #                  file left by an earlier run cannot pass for this run's
@@ -34,6 +34,9 @@ if(NOT rc EQUAL EXPECT)
 endif()
 if(PATTERN AND NOT "${out}${err}" MATCHES "${PATTERN}")
   message(FATAL_ERROR "output does not match '${PATTERN}'")
+endif()
+if(REJECT AND "${out}${err}" MATCHES "${REJECT}")
+  message(FATAL_ERROR "output matches '${REJECT}'")
 endif()
 
 if(DUMP)

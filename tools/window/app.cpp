@@ -8,6 +8,7 @@
 #include "gpu/check.h"
 #include "gpu/shader_compiler.h"
 #include "gpu/swapchain.h"
+#include "window/faults.h"
 #include "window/shm_presenter.h"
 #include "window/swapchain_presenter.h"
 #include "window/x11_glfw.h"
@@ -26,7 +27,9 @@ std::string tryShm(App& app, PresentPath path, X11Shm& x) {
         return "not a CPU device";
     const X11Window w = x11WindowOf(app.window);
     if (w.display.empty()) return "the window is not on an X11 display";
-    std::string why = openX11Shm(x, w.display.c_str(), w.window);
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(app.window, &width, &height);
+    std::string why = openX11Shm(x, w.display.c_str(), w.window, size_t(width) * size_t(height) * 4);
     x.lost = syncGlfwDisplay;
     return why;
 }
@@ -47,6 +50,7 @@ void App::close() {
 
 void openApp(App& app, int width, int height, tp3::ContextOptions options,
              const tp3::RendererOptions& rendererOptions, PresentPath path) {
+    const Faults faults = faultsFromEnvironment();  // a bad test seam fails before any window
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit())
         throw std::runtime_error("cannot open a window (no display?); tp3-dump renders without one, "
@@ -68,6 +72,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     tp3::createContext(app.ctx, options);
 
     X11Shm x;
+    x.faults = faults;
     const std::string noShm = tryShm(app, path, x);
     if (!noShm.empty() && path == PresentPath::Shm) throw tp3cli::UsageError("--present shm: " + noShm);
     const bool shm = noShm.empty();
@@ -88,7 +93,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
         throw;
     }
     if (shm) app.presenter = std::make_unique<ShmPresenter>(app.ctx, std::move(x));
-    else app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format);
+    else app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format, faults.present);
     std::string line = "present: " + app.presenter->describe();
     // Auto on a CPU device that could not have shared memory says why, in the same line.
     if (!shm && path == PresentPath::Auto && noShm != "not a CPU device") line += "; no shm: " + noShm;

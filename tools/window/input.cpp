@@ -123,9 +123,26 @@ void InputQueue::drag(int button, double dx, double dy) {
             e->dx += dx;
             e->dy += dy;
             e->text = *dragToken(button, e->dx, e->dy);
+            e->moves.emplace_back(dx, dy);
             return;
         }
-    if (const auto t = dragToken(button, dx, dy)) events.push_back({*t, false, button, dx, dy});
+    if (const auto t = dragToken(button, dx, dy)) events.push_back({*t, false, button, dx, dy, {{dx, dy}}});
+}
+
+DragResult applyDrag(const tp3::State& s, const InputEvent& drag) {
+    DragResult r{s, {}};
+    std::string message;
+    for (const auto& [dx, dy] : drag.moves) {
+        try {
+            const tp3::InputResult one = tp3::applyInput(r.state, *dragToken(drag.dragButton, dx, dy));
+            r.state = one.state;
+            message = one.message;
+        } catch (const tp3::InputError& e) {
+            r.lines.push_back(e.what());
+        }
+    }
+    if (!message.empty()) r.lines.push_back(message);
+    return r;
 }
 
 std::optional<std::string> charToken(unsigned codepoint) {

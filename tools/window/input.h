@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "scene/state.h"
 
 struct GLFWwindow;
 
@@ -14,10 +15,11 @@ namespace tp3w {
 // A token for the controls table, or a console line for input that maps to no token. Both go
 // in one list so a slow frame's many events are answered in the order they came.
 struct InputEvent {
-    std::string text;
+    std::string text;  // for a drag, the token of its whole motion (what it adds up to)
     bool note = false;
     int dragButton = -1;  // a drag's GLFW button, and its motion so far
     double dx = 0, dy = 0;
+    std::vector<std::pair<double, double>> moves;  // a drag's motion events, in order
 };
 
 struct InputQueue {
@@ -26,8 +28,8 @@ struct InputQueue {
     void note(std::string line) { events.push_back({std::move(line), true}); }
     // Pointer motion with a button held: added to that button's drag when the events after it
     // are only drags (of other buttons, which commute with it), else queued as a new drag. The
-    // main loop drains the queue once a frame, so a frame's motion is one token per button
-    // (applied and printed once) however many motion events the X server sent.
+    // main loop drains the queue once a frame, so a frame's motion is one drag per button
+    // (printed once, applied by applyDrag) however many motion events the X server sent.
     void drag(int glfwButton, double dx, double dy);
     bool framebufferResized = false;
     // The framebuffer's size in pixels, read once and then kept by the callback, so a frame
@@ -37,6 +39,16 @@ struct InputQueue {
     double cursorX = 0, cursorY = 0;  // last cursor position, window coordinates
     bool haveCursor = false;
 };
+
+// A drag event applied as its motion events one by one, as they came: a clamp (phi stops at
+// +-90) makes the motion's sum go elsewhere (from phi 0, dy -300 then +30 ends at 80; their sum,
+// -270, at 90). A motion applyInput refuses (a state out of range) is left out, as it would be
+// alone. lines: each refusal's reason, then the final state's message once (if any motion went).
+struct DragResult {
+    tp3::State state;
+    std::vector<std::string> lines;
+};
+DragResult applyDrag(const tp3::State& s, const InputEvent& drag);
 
 // Installs the key, char, mouse button, cursor, scroll, framebuffer-size and iconify callbacks
 // and reads the framebuffer size; the queue must outlive the window (it is the window's user

@@ -43,6 +43,12 @@ bool drainInput(App& app, const Options& o, tp3::State& s) {
             say(event.text);
             continue;
         }
+        if (event.dragButton >= 0) {  // a drag changes no texture, shader or quit
+            const DragResult r = applyDrag(s, event);
+            s = r.state;
+            for (const std::string& line : r.lines) say(line);
+            continue;
+        }
         try {
             if (!apply(app, o, s, event.text)) return false;
         } catch (const tp3::InputError& e) {

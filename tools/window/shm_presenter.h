@@ -28,7 +28,14 @@ public:
 
 private:
     void destroyTargets();
+    // Segments of the new size (or, when the system refuses them, the X connection's PutImage
+    // for this size), imported where the device can, and the images.
     void createTargets(VkExtent2D extent);
+    void importSegments();
+    // Waits for segment k; on an X error, leaves shared memory for PutImage for good.
+    void waitForSegmentOrFallBack(size_t k);
+    VkBuffer hostBufferFor(size_t k) const;  // where the frame is copied: segment k or readback_
+    void show(size_t k, Capture* capture);   // the copied frame to the window (and capture)
 
     tp3::Context& ctx_;
     X11Shm x_;
@@ -41,6 +48,8 @@ private:
     tp3::Image colour_, depth_;
     std::array<tp3::Buffer, kShmSegments> imported_{};  // over the segments, when importing
     tp3::Buffer readback_;                              // when not importing
+    bool socket_ = false;      // this size goes through PutImage: no segments
+    bool shmBroken_ = false;   // an X error on the segments: PutImage from now on
     tp3::FrameCommands commands_;
     size_t next_ = 0;  // the segment the next frame goes into
 };

@@ -66,10 +66,29 @@ void submit(tp3::Context& ctx, VkCommandBuffer cmd, VkFence done, VkSemaphore ac
     VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &s, done));
 }
 
+// The screenshot's host buffer, destroyed on every way out of drawFrame (a present that fails
+// throws past the capture): once the frame is submitted, after its fence, since the copy into
+// the buffer may still be running; before that, at once.
+struct Readback {
+    tp3::Context& ctx;
+    Buffer buffer;
+    VkFence submittedWith = VK_NULL_HANDLE;
+    explicit Readback(tp3::Context& c) : ctx(c) {}
+    Readback(const Readback&) = delete;
+    Readback& operator=(const Readback&) = delete;
+    ~Readback() {
+        if (!buffer.buffer) return;
+        // A destructor cannot throw: a failed wait (a lost device) leaves nothing to wait for.
+        if (submittedWith) (void)vkWaitForFences(ctx.device, 1, &submittedWith, VK_TRUE, UINT64_MAX);
+        tp3::destroyBuffer(ctx, buffer);
+    }
+};
+
 }  // namespace
 
-SwapchainPresenter::SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format)
-    : ctx_(ctx), surface_(surface), format_(format) {
+SwapchainPresenter::SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format,
+                                       int failPresentAt)
+    : ctx_(ctx), surface_(surface), format_(format), failPresentAt_(failPresentAt) {
     try {
         for (InFlight& f : frames_) {
             tp3::createFrameCommands(ctx, f.commands, true);  // the first wait must not block
@@ -145,21 +164,21 @@ FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
     if (acquired == VK_SUBOPTIMAL_KHR) stale_ = true;  // still presentable: draw, then recreate
     else if (acquired != VK_SUCCESS) tp3::throwVulkanError("vkAcquireNextImageKHR", acquired);
 
-    Buffer readback;
+    Readback readback(ctx);
     bool submitted = false;
     try {
         if (capture)
-            readback = tp3::createBuffer(ctx, VkDeviceSize(sc.extent.width) * sc.extent.height * 4,
-                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+            readback.buffer = tp3::createBuffer(ctx, VkDeviceSize(sc.extent.width) * sc.extent.height * 4,
+                                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
         VkCommandBuffer cmd = tp3::beginFrameCommands(f.commands);
         tp3::recordFrame(r, cmd, frame, plan, tp3::renderTargetOf(sc, image), current_);
-        if (capture) recordCapture(cmd, sc.images[image], sc.extent, readback);
+        if (capture) recordCapture(cmd, sc.images[image], sc.extent, readback.buffer);
         else toPresent(cmd, sc.images[image]);
         VK_CHECK(vkEndCommandBuffer(cmd));
         submitted = true;  // from here the fence and the semaphore belong to the submit
         submit(ctx, cmd, f.commands.done, f.acquired, sc.renderFinished[image]);
+        readback.submittedWith = f.commands.done;
     } catch (...) {
-        tp3::destroyBuffer(ctx, readback);  // the frame was never submitted
         if (!submitted) abandonAcquire(f);
         throw;
     }
@@ -170,14 +189,14 @@ FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
     present.swapchainCount = 1;
     present.pSwapchains = &sc.handle;
     present.pImageIndices = &image;
-    const VkResult presented = vkQueuePresentKHR(ctx.queue, &present);
+    VkResult presented = vkQueuePresentKHR(ctx.queue, &present);
+    if (++presents_ == failPresentAt_) presented = VK_ERROR_SURFACE_LOST_KHR;  // window/faults.h
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) stale_ = true;
     else if (presented != VK_SUCCESS) tp3::throwVulkanError("vkQueuePresentKHR", presented);
 
     if (capture) {
         VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
-        *capture = readCapture(readback, sc.extent, sc.format);
-        tp3::destroyBuffer(ctx, readback);
+        *capture = readCapture(readback.buffer, sc.extent, sc.format);
     }
     current_ = (current_ + 1) % kFramesInFlight;
     return FrameResult::Presented;

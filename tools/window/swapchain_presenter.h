@@ -15,7 +15,8 @@ namespace tp3w {
 class SwapchainPresenter final : public Presenter {
 public:
     // format: chooseSwapchainFormat(ctx, surface), the renderer's colour format.
-    SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format);
+    // failPresentAt: the test seam's Faults::present (0: none).
+    SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format, int failPresentAt = 0);
     ~SwapchainPresenter() override;
     std::string describe() const override;
     FrameResult drawFrame(tp3::Renderer& r, const tp3::State& s, VkExtent2D framebuffer,
@@ -38,6 +39,8 @@ private:
     std::array<InFlight, kFramesInFlight> frames_{};
     uint32_t current_ = 0;  // the frame in flight to record next (also the renderer's slot)
     bool stale_ = true;     // recreate the swapchain before the next frame
+    int failPresentAt_ = 0;
+    int presents_ = 0;
 };
 
 }  // namespace tp3w

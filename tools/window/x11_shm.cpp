@@ -1,4 +1,5 @@
 #include "window/x11_shm.h"
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstring>
@@ -20,7 +21,8 @@ Reply<T> own(T* reply) {
     return Reply<T>(reply, &std::free);
 }
 
-std::string errorName(uint8_t code) {
+std::string errorName(const X11Shm& x, uint8_t code) {
+    if (x.badSegError && code == x.badSegError) return "BadShmSeg";
     switch (code) {
         case XCB_ACCESS: return "BadAccess";
         case XCB_VALUE: return "BadValue";
@@ -74,7 +76,8 @@ void freeSegment(X11Shm& x, ShmSegment& s) {
 // A System V segment of bytes, attached by the server (read-only). Returns why not, or "".
 std::string makeSegment(X11Shm& x, ShmSegment& s, size_t bytes) {
     s.size = bytes;
-    s.shmid = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
+    if (x.faults.shmmax && bytes > x.faults.shmmax) errno = EINVAL;  // the test seam's limit
+    else s.shmid = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
     if (s.shmid < 0) return std::string("shmget failed: ") + std::strerror(errno);
     void* data = shmat(s.shmid, nullptr, 0);
     if (data == reinterpret_cast<void*>(-1)) {
@@ -86,7 +89,7 @@ std::string makeSegment(X11Shm& x, ShmSegment& s, size_t bytes) {
     const xcb_shm_seg_t seg = xcb_generate_id(x.conn);
     if (auto error = own(xcb_request_check(x.conn, xcb_shm_attach_checked(x.conn, seg, uint32_t(s.shmid), 1)))) {
         freeSegment(x, s);
-        return "the X server cannot attach our shared memory (" + errorName(error->error_code) +
+        return "the X server cannot attach our shared memory (" + errorName(x, error->error_code) +
                "): a remote display, or a sandbox with its own IPC namespace";
     }
     s.seg = seg;
@@ -105,8 +108,8 @@ std::string makeSegment(X11Shm& x, ShmSegment& s, size_t bytes) {
 void handle(X11Shm& x, const xcb_generic_event_t& e) {
     if (e.response_type == 0) {
         const auto& error = reinterpret_cast<const xcb_generic_error_t&>(e);
-        throw std::runtime_error("X server error on the shared-memory present path: " +
-                                 errorName(error.error_code) + " (request " +
+        throw X11Error("X server error on the shared-memory present path: " +
+                                 errorName(x, error.error_code) + " (request " +
                                  std::to_string(error.major_code) + "." + std::to_string(error.minor_code) + ")");
     }
     if ((e.response_type & 0x7f) != x.completionEvent) return;
@@ -117,7 +120,7 @@ void handle(X11Shm& x, const xcb_generic_event_t& e) {
 
 }  // namespace
 
-std::string openX11Shm(X11Shm& x, const char* displayName, uint32_t window) {
+std::string openX11Shm(X11Shm& x, const char* displayName, uint32_t window, size_t firstBytes) {
     x.display = displayName && *displayName ? displayName : "the display";
     x.conn = xcb_connect(displayName, nullptr);
     x.window = window;
@@ -126,12 +129,16 @@ std::string openX11Shm(X11Shm& x, const char* displayName, uint32_t window) {
     if (why.empty()) {
         const xcb_query_extension_reply_t* ext = xcb_get_extension_data(x.conn, &xcb_shm_id);
         if (!ext || !ext->present) why = "the X server " + x.display + " has no MIT-SHM extension";
-        else x.completionEvent = uint8_t(ext->first_event + XCB_SHM_COMPLETION);
+        else {
+            x.completionEvent = uint8_t(ext->first_event + XCB_SHM_COMPLETION);
+            x.badSegError = uint8_t(ext->first_error + XCB_SHM_BAD_SEG);
+        }
     }
     if (why.empty()) why = checkVisual(x);
     if (why.empty()) {
+        const size_t page = size_t(sysconf(_SC_PAGESIZE));
         ShmSegment probe;
-        why = makeSegment(x, probe, size_t(sysconf(_SC_PAGESIZE)));
+        why = makeSegment(x, probe, std::max(page, (firstBytes + page - 1) / page * page));
         freeSegment(x, probe);
     }
     if (why.empty()) {
@@ -145,8 +152,20 @@ std::string openX11Shm(X11Shm& x, const char* displayName, uint32_t window) {
     return why;
 }
 
-void closeX11Shm(X11Shm& x) {
+void freeSegments(X11Shm& x) {
     for (ShmSegment& s : x.segments) freeSegment(x, s);
+}
+
+void dropSegments(X11Shm& x) {
+    freeSegments(x);
+    auto focus = own(xcb_get_input_focus_reply(x.conn, xcb_get_input_focus(x.conn), nullptr));
+    if (!focus) connectionBroke(x);
+    while (auto e = own(xcb_poll_for_event(x.conn))) {
+    }
+}
+
+void closeX11Shm(X11Shm& x) {
+    freeSegments(x);
     if (x.conn) {
         if (x.gc) xcb_free_gc(x.conn, x.gc);
         xcb_flush(x.conn);
@@ -159,17 +178,23 @@ void resizeSegments(X11Shm& x, size_t bytes, size_t alignment) {
     size_t unit = size_t(sysconf(_SC_PAGESIZE));
     if (alignment > unit) unit = alignment;
     bytes = (bytes + unit - 1) / unit * unit;
-    for (ShmSegment& s : x.segments) {
-        freeSegment(x, s);
-        if (const std::string why = makeSegment(x, s, bytes); !why.empty())
-            throw std::runtime_error("shared-memory present path: " + why);
-    }
+    freeSegments(x);
+    for (ShmSegment& s : x.segments)
+        if (const std::string why = makeSegment(x, s, bytes); !why.empty()) {
+            freeSegments(x);
+            throw std::runtime_error(why);
+        }
+}
+
+void pollEvents(X11Shm& x) {
+    while (auto e = own(xcb_poll_for_event(x.conn))) handle(x, *e);
+    if (xcb_connection_has_error(x.conn)) connectionBroke(x);
 }
 
 void waitForSegment(X11Shm& x, size_t i) {
     ShmSegment& s = x.segments.at(i);
     // Completions that came already are taken without blocking, then the one still missing.
-    while (auto e = own(xcb_poll_for_event(x.conn))) handle(x, *e);
+    pollEvents(x);
     while (s.busy) {
         auto e = own(xcb_wait_for_event(x.conn));
         if (!e) connectionBroke(x);
@@ -180,9 +205,26 @@ void waitForSegment(X11Shm& x, size_t i) {
 
 void putSegment(X11Shm& x, size_t i, uint32_t width, uint32_t height) {
     ShmSegment& s = x.segments.at(i);
+    // The test seam: a segment id the server never attached, which it answers with BadShmSeg.
+    const bool fault = ++x.puts == x.faults.put;
     xcb_shm_put_image(x.conn, x.window, x.gc, uint16_t(width), uint16_t(height), 0, 0, uint16_t(width),
-                      uint16_t(height), 0, 0, x.depth, XCB_IMAGE_FORMAT_Z_PIXMAP, 1, s.seg, 0);
+                      uint16_t(height), 0, 0, x.depth, XCB_IMAGE_FORMAT_Z_PIXMAP, 1,
+                      fault ? xcb_generate_id(x.conn) : s.seg, 0);
     s.busy = true;
+    if (xcb_flush(x.conn) <= 0) connectionBroke(x);
+}
+
+void putPixels(X11Shm& x, const uint8_t* pixels, uint32_t width, uint32_t height) {
+    // The request length is in 4-byte units (BIG-REQUESTS raises it; xcb asks once); PutImage's
+    // fixed part is 24 bytes.
+    const size_t limit = size_t(xcb_get_maximum_request_length(x.conn)) * 4 - 24;
+    const size_t row = size_t(width) * 4;
+    const uint32_t band = uint32_t(std::max<size_t>(1, std::min<size_t>(height, limit / row)));
+    for (uint32_t y = 0; y < height; y += band) {
+        const uint32_t rows = std::min(band, height - y);
+        xcb_put_image(x.conn, XCB_IMAGE_FORMAT_Z_PIXMAP, x.window, x.gc, uint16_t(width), uint16_t(rows), 0,
+                      int16_t(y), 0, x.depth, uint32_t(rows * row), pixels + y * row);
+    }
     if (xcb_flush(x.conn) <= 0) connectionBroke(x);
 }
 

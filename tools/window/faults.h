@@ -1,0 +1,27 @@
+// A test seam: failures of the present paths made to happen on purpose, so the window tests can
+// check that each one falls back (or, for the swapchain, fails cleanly) under a real X server.
+// Read from the environment variable TP3_FAULT, a comma-separated list of
+//   shmmax=BYTES  shmget refuses a segment over BYTES with EINVAL, as the kernel does over its
+//                 kernel.shmmax (the start-up probe included)
+//   import        importing the segments as Vulkan host memory is refused
+//   put@N         the N-th ShmPutImage names a segment the server does not know: a real X error
+//   present@N     the N-th vkQueuePresentKHR's result becomes VK_ERROR_SURFACE_LOST_KHR
+// Unset or empty: no fault. Nothing else reads it; users have no reason to set it.
+#pragma once
+#include <cstddef>
+#include <string>
+
+namespace tp3w {
+
+struct Faults {
+    size_t shmmax = 0;  // 0: no limit of ours
+    bool import = false;
+    int put = 0;      // 0: none
+    int present = 0;  // 0: none
+};
+
+// Throws tp3cli::UsageError naming the bad item.
+Faults parseFaults(const std::string& list);
+Faults faultsFromEnvironment();
+
+}  // namespace tp3w
