@@ -42,6 +42,11 @@ if(TP3_BUILD_TESTS)
   target_compile_options(tp3_wm_state PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_wm_state PRIVATE PkgConfig::X11SHM)
 
+  # Reads back what a window shows (tests/window/shown.sh).
+  add_executable(tp3_window_grab tests/window/window_grab.cpp)
+  target_compile_options(tp3_window_grab PRIVATE ${TP3_WARNINGS})
+  target_link_libraries(tp3_window_grab PRIVATE tp3_engine PkgConfig::X11SHM)
+
   add_executable(tp3_png_compare tests/window/png_compare.cpp)
   target_compile_options(tp3_png_compare PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_png_compare PRIVATE tp3_test_artifacts)
@@ -193,18 +198,34 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
            --screenshot ${w}/shm_limit_resize.png
     DUMP ${dump} --validate --size 1200x800 --out ${w}/shm_limit_resize_dump.png
     COMPARE ${w}/shm_limit_resize.png ${w}/shm_limit_resize_dump.png)
+  # What the window shows after each fallback, read back from the X server (tests/window/shown.sh):
+  # the scene does not animate, so it must be tp3-dump's frame. The resize runs with requests of
+  # at most 262140 bytes, as on a server without BIG-REQUESTS (Xvfb cannot drop it): PutImage
+  # goes in 15 bands of 54 rows.
+  set(shown ${CMAKE_SOURCE_DIR}/tests/window/shown.sh $<TARGET_FILE:tp3_window_grab>)
+  set(still "i m p LMB:30,-10 MMB:5,5 RMB:-20,10 WHEEL:3 a d j")
+  tp3_window_test(window_shm_limit_on_resize_shown
+    PATTERN "present: no shared-memory segments at 1200x800 \\(shmget failed: Invalid argument\\): frames go through the X connection \\(PutImage\\) until a size that fits.*tp3_window_grab: 1200x800"
+    REJECT "until a size that fits.*until a size that fits"
+    WINDOW ${x} bash ${shown} ${w}/shm_limit_shown.png "until a size that fits"
+           ${fault} TP3_FAULT=shmmax=2200000,requestmax=262140 ${tp3} --validate --resize-at 2:1200x800
+    DUMP ${dump} --validate --size 1200x800 --out ${w}/shm_limit_shown_dump.png
+    COMPARE ${w}/shm_limit_shown.png ${w}/shm_limit_shown_dump.png)
   tp3_window_test(window_shm_import_refused
-    PATTERN "present: shm[^\n]*imported with VK_EXT_external_memory_host.*present: the segments cannot be imported as device memory \\(refused by TP3_FAULT\\): frames are copied through a mapped buffer\nwrote"
-    WINDOW ${x} ${fault} TP3_FAULT=import ${tp3} --validate --keys ${keys} --frames 3
-           --screenshot ${w}/shm_import.png
-    DUMP ${dump} --validate --keys ${keys} --frames 3 --out ${w}/shm_import_dump.png
+    PATTERN "present: shm[^\n]*imported with VK_EXT_external_memory_host.*present: the segments cannot be imported as device memory \\(refused by TP3_FAULT\\): frames are copied through a mapped buffer.*tp3_window_grab: 900x600"
+    REJECT "mapped buffer.*mapped buffer"
+    WINDOW ${x} bash ${shown} ${w}/shm_import.png "copied through a mapped buffer"
+           ${fault} TP3_FAULT=import ${tp3} --validate --keys ${still}
+    DUMP ${dump} --validate --keys ${still} --out ${w}/shm_import_dump.png
     COMPARE ${w}/shm_import.png ${w}/shm_import_dump.png)
-  # The second frame's ShmPutImage names a segment the server never attached (BadShmSeg).
+  # The first frame's ShmPutImage names a segment the server never attached (BadShmSeg), so
+  # all the window shows comes through the fallback.
   tp3_window_test(window_shm_put_refused
-    PATTERN "present: shm[^\n]*imported.*present: X server error on the shared-memory present path: BadShmSeg [^\n]*: frames go through the X connection \\(PutImage\\) from now on\nwrote"
-    WINDOW ${x} ${fault} TP3_FAULT=put@2 ${tp3} --validate --keys ${keys} --frames 4
-           --screenshot ${w}/shm_put.png
-    DUMP ${dump} --validate --keys ${keys} --frames 4 --out ${w}/shm_put_dump.png
+    PATTERN "present: shm[^\n]*imported.*present: X server error on the shared-memory present path: BadShmSeg [^\n]*: frames go through the X connection \\(PutImage\\) from now on.*tp3_window_grab: 900x600"
+    REJECT "from now on.*from now on"
+    WINDOW ${x} bash ${shown} ${w}/shm_put.png "from now on"
+           ${fault} TP3_FAULT=put@1 ${tp3} --validate --keys ${still}
+    DUMP ${dump} --validate --keys ${still} --out ${w}/shm_put_dump.png
     COMPARE ${w}/shm_put.png ${w}/shm_put_dump.png)
   # A present that fails during a screenshot ends tp3 (exit 1, naming it) with nothing leaked:
   # the validation layer would name the readback buffer at the device's destruction.

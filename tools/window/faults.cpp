@@ -29,11 +29,12 @@ Faults parseFaults(const std::string& list) {
         };
         if (item == "import") f.import = true;
         else if (const auto bytes = after("shmmax=")) f.shmmax = size_t(bytes);
+        else if (const auto bytes = after("requestmax=")) f.requestmax = size_t(bytes);
         else if (const auto n = after("put@"); n && n < 1000000) f.put = int(n);
         else if (const auto n = after("present@"); n && n < 1000000) f.present = int(n);
         else
             throw tp3cli::UsageError("TP3_FAULT: unknown item '" + item +
-                                     "' (expected shmmax=BYTES, import, put@N or present@N)");
+                                     "' (expected shmmax=BYTES, requestmax=BYTES, import, put@N or present@N)");
     }
     return f;
 }

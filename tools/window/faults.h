@@ -3,6 +3,8 @@
 // Read from the environment variable TP3_FAULT, a comma-separated list of
 //   shmmax=BYTES  shmget refuses a segment over BYTES with EINVAL, as the kernel does over its
 //                 kernel.shmmax (the start-up probe included)
+//   requestmax=BYTES  an X request holds at most BYTES, as on a server without BIG-REQUESTS
+//                 (262140), so PutImage goes in bands of rows
 //   import        importing the segments as Vulkan host memory is refused
 //   put@N         the N-th ShmPutImage names a segment the server does not know: a real X error
 //   present@N     the N-th vkQueuePresentKHR's result becomes VK_ERROR_SURFACE_LOST_KHR
@@ -14,7 +16,8 @@
 namespace tp3w {
 
 struct Faults {
-    size_t shmmax = 0;  // 0: no limit of ours
+    size_t shmmax = 0;      // 0: no limit of ours
+    size_t requestmax = 0;  // 0: the server's
     bool import = false;
     int put = 0;      // 0: none
     int present = 0;  // 0: none

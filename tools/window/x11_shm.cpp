@@ -217,8 +217,12 @@ void putSegment(X11Shm& x, size_t i, uint32_t width, uint32_t height) {
 void putPixels(X11Shm& x, const uint8_t* pixels, uint32_t width, uint32_t height) {
     // The request length is in 4-byte units (BIG-REQUESTS raises it; xcb asks once); PutImage's
     // fixed part is 24 bytes.
-    const size_t limit = size_t(xcb_get_maximum_request_length(x.conn)) * 4 - 24;
+    size_t request = size_t(xcb_get_maximum_request_length(x.conn)) * 4;
+    if (x.faults.requestmax) request = std::min(request, x.faults.requestmax);
+    const size_t limit = request - 24;
     const size_t row = size_t(width) * 4;
+    // A row is at most 64 KiB (16384 pixels), under the protocol's least limit (256 KiB).
+    if (row > limit) throw X11Error("a row of " + std::to_string(width) + " pixels exceeds an X request");
     const uint32_t band = uint32_t(std::max<size_t>(1, std::min<size_t>(height, limit / row)));
     for (uint32_t y = 0; y < height; y += band) {
         const uint32_t rows = std::min(band, height - y);
