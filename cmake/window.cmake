@@ -235,6 +235,14 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     WINDOW ${x} ${fault} TP3_FAULT=present@2 ${tp3} --validate --present swapchain --frames 2
            --screenshot ${w}/present_fails.png)
 
+  # The same refusal from the kernel itself: kernel.shmmax at 4 MiB in an IPC namespace of the
+  # test's own, a resize from 900x600 to 1800x1200.
+  add_test(NAME window_present_small_shmmax
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/window/small_shmmax.sh ${tp3} ${dump} ${compare} ${w})
+  set_tests_properties(window_present_small_shmmax PROPERTIES LABELS window RESOURCE_LOCK tp3_xvfb
+    ENVIRONMENT "${TP3_WINDOW_TEST_ENV};TP3_TEST_NAME=window_present_small_shmmax"
+    SKIP_RETURN_CODE 77 TIMEOUT 60)
+
   # The X server cannot attach the segments (its own IPC namespace, as behind a sandbox).
   add_test(NAME window_present_foreign_ipc
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/window/foreign_ipc.sh ${tp3} --validate)
