@@ -9,11 +9,15 @@ add_custom_target(remise
   COMMENT "remise.zip: sources, shaders, CMake files, textures, Rapport.txt"
   VERBATIM)
 
-if(TP3_BUILD_TESTS)
-  # Unpacks the zip elsewhere, builds it there and runs one render test: the hand-in is whole.
+# Not in the sanitizer build: the unpacked copy is built without sanitizers either way, so there
+# it would only repeat the normal build's test (a whole second build of the engine).
+if(TP3_BUILD_TESTS AND NOT TP3_SANITIZE)
+  # Unpacks the zip elsewhere, builds tp3-dump there, and its textured frame must be this
+  # tree's tp3-dump's byte for byte: the hand-in is whole.
   add_test(NAME remise_builds_and_renders
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DZIP=${TP3_REMISE_ZIP}
-            -DWORK=${CMAKE_BINARY_DIR}/remise-test -P ${CMAKE_SOURCE_DIR}/tests/remise_test.cmake)
+            -DWORK=${CMAKE_BINARY_DIR}/remise-test -DDUMP=$<TARGET_FILE:tp3-dump>
+            -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -P ${CMAKE_SOURCE_DIR}/tests/remise_test.cmake)
   set_tests_properties(remise_builds_and_renders PROPERTIES
     LABELS remise TIMEOUT 1800 ENVIRONMENT "${TP3_TEST_ENV}")
 endif()
