@@ -77,6 +77,12 @@ add_test(NAME dump_no_geometry_shader COMMAND ${CMAKE_COMMAND}
          "-DABSENT=\\+geometry" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(dump_no_geometry_shader PROPERTIES LABELS cli
                      ENVIRONMENT "${TP3_TEST_ENV};TP3_NO_GEOMETRY_SHADER=1")
+# Normals as colours with transparent texels: alpha is 1, so the frame takes the opaque path and
+# builds no layer pipeline (no list pass for an opaque image).
+add_test(NAME dump_normals_no_layers COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--keys;t o o n;--list-pipelines;--out;${out}/normals_transparent.png"
+         -DEXPECT=0 "-DPATTERN=specialized\\[[^]]*\\]" "-DABSENT=\\+(opaque|partial) layer" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(dump_normals_no_layers PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
 tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*first variant frame.*a first run.*a later run.*uber.*first draw costs.*Lambert.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>

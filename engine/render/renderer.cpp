@@ -416,8 +416,9 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     // then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
     const bool lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
-    const bool transparent = s.varsUnif.texnumero != TextureNone &&
-                             s.varsUnif.afficheTexelNoir == BlackTexelTransparent;
+    // From the effect set, not the raw state: normals as colours fetch no texel and have alpha
+    // 1, so their frame is opaque and takes no list pass.
+    const bool transparent = effects.textured && effects.blackTexel == BlackTexelTransparent;
     auto pipeline = [&](ModelLayer layer) {
         return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe, layer}, &s);
     };

@@ -125,5 +125,28 @@ TEST_F(GpuTest, TransparentLayersGrowWhenFull) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
+// Normals as colours fetch no texel and have alpha 1: with transparent texels chosen the frame
+// takes the opaque path (no layer pipeline is built, no list is kept) and is the frame of the
+// same normals with black texels.
+TEST_F(GpuTest, NormalsWithTransparentTexelsTakeTheOpaquePath) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    Headless h;
+    createHeadless(h, o);
+    State s = transparentScene(Teapot, true, 5, 15);
+    s.varsUnif.afficheNormales = true;
+    const FrameRGBA8 transparent = renderFrame(h, s);
+    const std::vector<std::string> built = builtPipelines(h.renderer);
+    const bool lists = h.renderer.layers.nodes.buffer != VK_NULL_HANDLE;
+    s.varsUnif.afficheTexelNoir = BlackTexelBlack;
+    const FrameRGBA8 black = renderFrame(h, s);
+    destroyHeadless(h);
+    EXPECT_FALSE(built.empty());
+    for (const std::string& p : built) EXPECT_EQ(p.find("layer"), std::string::npos) << p;
+    EXPECT_FALSE(lists) << "the per-pixel lists were made for an opaque frame";
+    EXPECT_TRUE(sameFrame(black, transparent, 0, "normals, transparent vs black texels"));
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
 }  // namespace
 }  // namespace tp3::test
