@@ -160,6 +160,18 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
              ${tp3} ${p} --validate --frames 30 --max-fps 10 --screenshot ${w}/minimise${sfx}.png
       DUMP ${dump} --validate --out ${w}/minimise_dump${sfx}.png
       COMPARE ${w}/minimise${sfx}.png ${w}/minimise_dump${sfx}.png)
+    # Transparent texels whose lists overflow on the first frame (a material alpha of 0.5 makes
+    # every fragment partial, four and more deep): the lists grow and the frame is drawn again
+    # before it is shown, so frames 1, 2 and 3 are all tp3-dump's.
+    foreach(n 1 2 3)
+      tp3_window_test(window_layers_grow${sfx}_frame${n}
+        PATTERN "${uses}wrote [^ ]*layers_grow${sfx}_${n}.png \\(1200x600"
+        WINDOW ${x} ${tp3} ${p} --validate --state ${CMAKE_SOURCE_DIR}/tests/window/half_transparent_teapot.json
+               --frames ${n} --screenshot ${w}/layers_grow${sfx}_${n}.png
+        DUMP ${dump} --validate --state ${CMAKE_SOURCE_DIR}/tests/window/half_transparent_teapot.json
+             --out ${w}/layers_grow_dump${sfx}_${n}.png
+        COMPARE ${w}/layers_grow${sfx}_${n}.png ${w}/layers_grow_dump${sfx}_${n}.png)
+    endforeach()
   endforeach()
 
   # The shared-memory path refused: the X server has no MIT-SHM. auto falls back to the

@@ -15,7 +15,7 @@ void main() {
     if (!(alpha > 0.0 && alpha < 1.0)) discard;
     vec4 colour = surfaceFragment(i);
     uint node = atomicAdd(count, 1u);
-    if (node >= capacity) return;  // counted: the CPU grows the buffer and, headless, draws again
+    if (node >= capacity) return;  // counted: the CPU grows the buffer or cuts the frame into bands, and draws it again
     uint next = atomicExchange(heads[pixelIndex()], node);
     nodes[node] = uvec4(packHalf2x16(colour.rg), packHalf2x16(colour.ba), floatBitsToUint(gl_FragCoord.z), next);
 }

@@ -39,6 +39,7 @@ struct Options {
     bool listPipelines = false;
     bool bench = false;
     bool listDevices = false;
+    int maxLayerNodes = 0;
 };
 
 void declareOptions(tp3cli::OptionReader& cli, Options& o) {
@@ -78,6 +79,9 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
              "OpenEXR (float RGBA, unclamped, NaN and Inf kept), no PNG");
     cli.text("--device", o.device, "INDEX|NAME", "pick the Vulkan device (also TP3_DEVICE); see --list-devices");
     cli.flag("--list-devices", o.listDevices, "list the Vulkan devices and exit");
+    cli.count("--max-layer-nodes", o.maxLayerNodes, 1, 1L << 30,
+              "at most N partly transparent fragments per band of rows (default:\n"
+              "what one storage buffer holds): more bands, for testing them");
 }
 
 // Everything the frame depends on, resolved before any Vulkan object exists.
@@ -147,6 +151,7 @@ int run(const Options& o) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = o.shading;
+    ro.maxLayerNodes = uint32_t(o.maxLayerNodes);
     if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
     const bool exr = !o.exr.empty();
     tp3::createHeadless(h, co, exr ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM, ro);

@@ -17,20 +17,14 @@ void ensureTarget(Headless& h, const State& s) {
 const void* render(Headless& h, const State& s) {
     if (s.width <= 0 || s.height <= 0) throw std::runtime_error("frame size must be positive");
     ensureTarget(h, s);
-    Layers& layers = h.renderer.layers;
-    for (;;) {
-        const FramePlan plan = prepareFrame(h.renderer, s);
+    // Lists that overflowed: grown or cut into bands, and the same frame drawn again (the
+    // window's presenters do the same before they show it).
+    drawUntilListsHold(h.renderer, s, prepareFrame(h.renderer, s), 0, [&](const FramePlan& plan) {
         VkCommandBuffer cmd = beginFrameCommands(h.commands);
         recordFrame(h.renderer, cmd, s, plan, renderTargetOf(h.target), 0);
         recordReadback(cmd, h.target);
         submitAndWait(h.ctx, h.commands);
-        // Transparent texels whose lists overflowed: grown, the same frame again (the window
-        // cannot, and shows one frame with the farthest fragments left out).
-        const uint32_t capacity = layers.capacity;
-        if (!plan.layered || layerNodesAsked(layers, 0) <= capacity) break;
-        prepareLayers(h.ctx, layers, uint32_t(s.width), uint32_t(s.height));
-        if (layers.capacity == capacity) break;  // at its largest already
-    }
+    });
     return h.target.readback.mapped;
 }
 

@@ -68,7 +68,7 @@ void createLayers(Context& ctx, Layers& l, uint32_t slots) {
     a.descriptorSetCount = 1;
     a.pSetLayouts = &l.setLayout;
     VK_CHECK(vkAllocateDescriptorSets(ctx.device, &a, &l.set));
-    l.asked = createBuffer(ctx, VkDeviceSize(std::max(slots, 1u)) * sizeof(uint32_t),
+    l.asked = createBuffer(ctx, VkDeviceSize(std::max(slots, 1u)) * kMaxLayerBands * sizeof(uint32_t),
                            VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
     std::memset(l.asked.mapped, 0, l.asked.size);  // no slot has asked for anything yet
 }
@@ -116,16 +116,19 @@ bool layersFit(const Context& ctx, const Layers& l, uint32_t width, uint32_t hei
     return l.supported && VkDeviceSize(width) * height * sizeof(uint32_t) <= ctx.properties.limits.maxStorageBufferRange;
 }
 
-void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height) {
+void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uint32_t maxNodesAllowed) {
     const uint32_t pixels = width * height;
     const VkDeviceSize maxBytes = std::min<VkDeviceSize>(kMaxNodesBytes, ctx.properties.limits.maxStorageBufferRange);
-    const VkDeviceSize maxNodes = (maxBytes - kHeader) / kNodeSize;
+    VkDeviceSize maxNodes = (maxBytes - kHeader) / kNodeSize;
+    if (maxNodesAllowed) maxNodes = std::min<VkDeviceSize>(maxNodes, maxNodesAllowed);
+    l.maxNodes = uint32_t(maxNodes);
     uint32_t capacity = uint32_t(std::min<VkDeviceSize>(std::max({l.capacity, kMinCapacity, pixels}), maxNodes));
     if (l.wanted > capacity) capacity = uint32_t(std::min<VkDeviceSize>(VkDeviceSize(l.wanted) * 5 / 4, maxNodes));
-    if (l.wanted > capacity && !l.warnedFull) {
-        std::fprintf(stderr, "tp3: warning: %u partly transparent fragments, room for %u: the farthest are left out\n",
-                     l.wanted, capacity);
-        l.warnedFull = true;
+    if (width != l.width || height != l.height || l.bands.size() < 2) {
+        // As many bands as before, of equal heights: a window resized at 4K keeps fitting.
+        const uint32_t n = std::clamp<uint32_t>(uint32_t(l.bands.size()) - (l.bands.empty() ? 0 : 1), 1, std::max(height, 1u));
+        l.bands.resize(n + 1);
+        for (uint32_t i = 0; i <= n; ++i) l.bands[i] = uint32_t(uint64_t(height) * i / n);
     }
     if (l.heads.buffer && width == l.width && height == l.height && capacity == l.capacity) return;
     VK_CHECK(vkDeviceWaitIdle(ctx.device));  // the frames in flight use the old buffers
@@ -147,11 +150,58 @@ void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height) {
     writeSet(ctx, l);
 }
 
-uint32_t layerNodesAsked(Layers& l, uint32_t slot) {
-    if (!l.asked.mapped) return 0;
-    const uint32_t asked = static_cast<const uint32_t*>(l.asked.mapped)[slot];
-    l.wanted = std::max(l.wanted, asked);
-    return asked;
+bool layersOverflowed(Layers& l, uint32_t slot) {
+    if (!l.asked.mapped || l.bands.size() < 2) return false;
+    const uint32_t* counts = static_cast<const uint32_t*>(l.asked.mapped) + size_t(slot) * kMaxLayerBands;
+    const uint32_t n = uint32_t(l.bands.size() - 1);
+    bool over = false, merge = false;
+    for (uint32_t b = 0; b < n; ++b) {
+        over = over || counts[b] > l.capacity;
+        // Two neighbours that would fill half the buffer together: one band is enough there.
+        merge = merge || (b + 1 < n && uint64_t(counts[b]) + counts[b + 1] <= l.capacity / 2);
+    }
+    if (!over && !merge) return false;  // the usual case: nothing allocated
+    std::vector<uint32_t> next{0};
+    bool redraw = false;
+    if (!over) {
+        uint64_t sum = 0;
+        for (uint32_t b = 0; b < n; ++b) {
+            if (b > 0 && sum + counts[b] > l.capacity / 2) {
+                next.push_back(l.bands[b]);
+                sum = 0;
+            }
+            sum += counts[b];
+        }
+    } else {
+        for (uint32_t b = 0; b < n; ++b) {
+            const uint32_t c = counts[b], top = l.bands[b], rows = l.bands[b + 1] - top;
+            if (c > l.capacity) l.wanted = std::max(l.wanted, std::min(c, l.maxNodes));
+            if (c > l.capacity && c <= l.maxNodes) redraw = true;  // the buffer grows to hold it
+            // More than a buffer holds: equal parts sized for the whole buffer with a margin (a
+            // part that still overflows is cut again on the next try).
+            const uint64_t wantedParts = c > l.maxNodes ? (uint64_t(c) * 5 / 4 + l.maxNodes - 1) / l.maxNodes : 1;
+            const uint64_t room = kMaxLayerBands - (next.size() - 1) - (n - b - 1);  // bands still allowed
+            const uint32_t parts = uint32_t(std::min<uint64_t>({wantedParts, rows, room}));
+            if (parts < wantedParts && !l.warnedFull) {
+                std::fprintf(stderr,
+                             "tp3: warning: %u partly transparent fragments in rows %u-%u, room for %u: only "
+                             "the first %u shaded are kept, so the frame may differ from run to run\n",
+                             c, top, top + rows - 1, l.maxNodes, l.maxNodes);
+                l.warnedFull = true;
+            }
+            if (parts > 1) redraw = true;
+            for (uint32_t i = 1; i < parts; ++i) next.push_back(top + uint32_t(uint64_t(rows) * i / parts));
+            next.push_back(top + rows);
+        }
+        next.pop_back();
+    }
+    next.push_back(l.height);
+    l.bands = std::move(next);
+    return redraw;
+}
+
+VkRect2D layersBandRect(const Layers& l, uint32_t band) {
+    return {{0, int32_t(l.bands.at(band))}, {l.width, l.bands.at(band + 1) - l.bands.at(band)}};
 }
 
 void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
@@ -168,8 +218,31 @@ void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
+void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
+    // The previous band's resolve and count copy read the nodes; its colour and the first
+    // rendering's depth are loaded by the next band's rendering. Only frames cut into bands
+    // come here, so one broad barrier.
+    bufferBarrier(cmd,
+                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
+                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                      VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    // The heads need no clearing: a band's fragments (its scissor) touch its own pixels only.
+    vkCmdFillBuffer(cmd, l.nodes.buffer, 0, sizeof(uint32_t), 0);  // count
+    bufferBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve,
-                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot) {
+                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot,
+                         uint32_t band) {
     // The lists are complete; the colour target's writes come before the blend reads them.
     bufferBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -189,19 +262,25 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
     info.pColorAttachments = &colour;
     vkCmdBeginRendering(cmd, &info);
     const VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-    // The full-screen triangle cut to the area: llvmpipe then bins and shades only its tiles.
+    // The full-screen triangle cut to the area and the band: llvmpipe then bins and shades
+    // only their tiles.
+    const VkRect2D rows = layersBandRect(l, band);
     const uint32_t x = std::min(uint32_t(std::max(area.offset.x, 0)), target.extent.width);
     const uint32_t y = std::min(uint32_t(std::max(area.offset.y, 0)), target.extent.height);
-    const VkRect2D scissor{{int32_t(x), int32_t(y)},
-                           {std::min(area.extent.width, target.extent.width - x),
-                            std::min(area.extent.height, target.extent.height - y)}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &l.set, 0, nullptr);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    const uint32_t top = std::max(y, uint32_t(rows.offset.y));
+    const uint64_t end = std::min({uint64_t(y) + area.extent.height, uint64_t(target.extent.height),
+                                   uint64_t(rows.offset.y) + rows.extent.height});
+    const uint32_t bottom = uint32_t(std::max<uint64_t>(end, top));
+    const VkRect2D scissor{{int32_t(x), int32_t(top)}, {std::min(area.extent.width, target.extent.width - x), bottom - top}};
+    if (scissor.extent.width > 0 && scissor.extent.height > 0) {  // else the band has no list
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve.pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &l.set, 0, nullptr);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
     vkCmdEndRendering(cmd);
-    const VkBufferCopy count{0, VkDeviceSize(slot) * sizeof(uint32_t), sizeof(uint32_t)};
+    const VkBufferCopy count{0, (VkDeviceSize(slot) * kMaxLayerBands + band) * sizeof(uint32_t), sizeof(uint32_t)};
     vkCmdCopyBuffer(cmd, l.nodes.buffer, l.asked.buffer, 1, &count);
     hostReadBarrier(cmd, l.asked.buffer);
 }

@@ -13,6 +13,12 @@
 
 namespace tp3 {
 
+// More nodes than one storage buffer can hold (lavapipe: 2^27 bytes, 8,388,607 nodes; a
+// full-screen 4K frame of half-transparent teapot asks for 9.7 million): the layered passes
+// run band by band (rows [bands[i], bands[i + 1]) of the target, each cut by a scissor), each
+// band with the whole buffer, so that every fragment is kept at any frame size.
+constexpr uint32_t kMaxLayerBands = 1024;
+
 struct Layers {
     bool supported = false;  // the device's fragmentStoresAndAtomics
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // set 1: heads, nodes
@@ -21,9 +27,11 @@ struct Layers {
     // Shared by the frames in flight: each frame's commands wait for the previous frame's.
     Buffer heads, nodes;
     uint32_t width = 0, height = 0, capacity = 0;
-    uint32_t wanted = 0;   // the most nodes a frame asked for: the next prepare grows to it
+    uint32_t maxNodes = 0;  // what one buffer may hold here (RendererOptions::maxLayerNodes lowers it)
+    uint32_t wanted = 0;    // the most nodes a band asked for: the next prepare grows to it
+    std::vector<uint32_t> bands;  // the bands' first rows, then the height
     bool warnedFull = false;
-    Buffer asked;          // host-visible, one count per frame slot
+    Buffer asked;  // host-visible: per frame slot, one count per band
 };
 
 // The full-screen pass that composites the lists, remade with the shaders (key v).
@@ -44,18 +52,28 @@ void destroyLayersResolve(Context& ctx, LayersResolve& r);
 // storage buffer can hold its heads).
 bool layersFit(const Context& ctx, const Layers& l, uint32_t width, uint32_t height);
 // Outside any command buffer, before a frame of width x height that draws layers: makes or
-// grows the buffers (waiting for the device when they change).
-void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height);
-// With slot's previous frame finished: how many nodes it asked for (more than the capacity:
-// some fragments were left out). Notes it, so that the next prepareLayers grows.
-uint32_t layerNodesAsked(Layers& l, uint32_t slot);
+// grows the buffers (waiting for the device when they change); a new size starts from one band.
+// maxNodes: 0, or fewer nodes than the device allows (a test seam).
+void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uint32_t maxNodes = 0);
+// With slot's frame finished on the device: whether a band's list overflowed (fragments were
+// left out) and the lists have been made to hold it (the next prepareLayers grows the buffer,
+// or the bands were cut smaller): then that frame must be drawn again, not shown. Bands far
+// from full are merged for the next frames. False for a frame that holds every fragment, or
+// one that cannot be helped (a row alone needs more than a buffer: said once, on stderr).
+bool layersOverflowed(Layers& l, uint32_t slot);
 
 // Before the frame's rendering: empty lists.
 void recordLayersClear(VkCommandBuffer cmd, const Layers& l);
-// After the rendering that drew the layers has ended: composites them over the colour target
-// within area (the pixels that can have a list: no list is read elsewhere), and records slot's
-// count.
+// Between two bands (after the first band's resolve): the next band's lists start empty; the
+// colour and depth written so far are visible to the next band's rendering.
+void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l);
+// After the rendering that drew band's layers has ended: composites them over the colour
+// target within area (the pixels that can have a list: no list is read elsewhere) and the
+// band's rows, and records the band's count in slot.
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve,
-                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot);
+                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot,
+                         uint32_t band);
+// The rows of band, as a scissor over the target.
+VkRect2D layersBandRect(const Layers& l, uint32_t band);
 
 }  // namespace tp3

@@ -119,6 +119,9 @@ const GpuMesh& modelMesh(Renderer& r, const State& s) {
     return m;
 }
 
+// A layered plan's passes: the opaque layer's front faces, its back faces, the partial layer.
+constexpr uint32_t kPartialPass = 2;
+
 void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push) {
     vkCmdPushConstants(cmd, layout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
@@ -134,7 +137,8 @@ void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m,
     }
 }
 
-void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t) {
+// keepDepth: a later rendering (the next band of the lists) loads the depth.
+void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, bool keepDepth) {
     transitionImage(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0,
@@ -158,7 +162,7 @@ void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t) 
     depth.imageView = t.depthView;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.storeOp = keepDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     depth.clearValue.depthStencil = {1.0f, 0};
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     info.renderArea = {{0, 0}, t.extent};
@@ -174,6 +178,31 @@ void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t) 
     VkRect2D scissor{{0, 0}, t.extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+// A later band of the lists: what the first rendering drew, loaded, the partial layer's
+// fragments cut to the band's rows.
+void beginBandRendering(VkCommandBuffer cmd, const RenderTarget& t, VkRect2D band) {
+    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    colour.imageView = t.colourView;
+    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = t.depthView;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // the bands after this one load it too
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = band;
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &colour;
+    info.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+    VkViewport viewport{0, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &band);
 }
 
 // The marker line as a degenerate matrix mapping (1,0,0) to the spot direction at the light.
@@ -424,7 +453,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     };
     if (transparent && r.options.transparencyLists &&
         layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height))) {
-        prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height));
+        prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height), r.options.maxLayerNodes);
         // The opaque layer's front faces before its back faces: where the two meet at a fold
         // of the surface their float depths can be equal, and then the front face wins
         // whatever the triangle order.
@@ -459,13 +488,11 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     bindTexture(r, slot, plan.textureView, plan.sampler);
     writeUniforms(r, slot, plan.uniforms);
     const FrameMatrices& m = plan.matrices;
-    if (plan.layered) {
-        // This slot's previous frame is done: if its lists overflowed, prepare grows them.
-        layerNodesAsked(r.layers, slotIndex);
-        recordLayersClear(cmd, r.layers);
-    }
+    if (plan.layered) recordLayersClear(cmd, r.layers);
+    // Lists too long for one buffer: the partial layer and the resolve run band by band.
+    const uint32_t bands = plan.layered ? uint32_t(r.layers.bands.size() - 1) : 1;
 
-    beginRendering(cmd, s, target);
+    beginRendering(cmd, s, target, bands > 1);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
                             nullptr);
     if (s.showAxes || s.showLightMarker)
@@ -484,14 +511,31 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     // The model last, so what shows through its transparent texels is already drawn.
     if (plan.layered)
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 1, 1, &r.layers.set, 0, nullptr);
+    const DrawPush model{m.view * m.model, m.projection};
     for (uint32_t i = 0; i < plan.passCount; ++i) {
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
         vkCmdSetCullMode(cmd, plan.culls[i]);
-        bindAndDraw(cmd, r.layout, *plan.mesh, {m.view * m.model, m.projection});
+        if (plan.layered && i == kPartialPass) {
+            const VkRect2D band = layersBandRect(r.layers, 0);
+            vkCmdSetScissor(cmd, 0, 1, &band);
+        }
+        bindAndDraw(cmd, r.layout, *plan.mesh, model);
     }
     vkCmdEndRendering(cmd);
-    if (plan.layered) recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex);
+    if (!plan.layered) return;
+    recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex, 0);
+    for (uint32_t b = 1; b < bands; ++b) {
+        recordLayersNextBand(cmd, r.layers);
+        beginBandRendering(cmd, target, layersBandRect(r.layers, b));
+        const VkDescriptorSet sets[2] = {slot.set, r.layers.set};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 2, sets, 0, nullptr);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[kPartialPass]);
+        vkCmdSetCullMode(cmd, plan.culls[kPartialPass]);
+        bindAndDraw(cmd, r.layout, *plan.mesh, model);
+        vkCmdEndRendering(cmd);
+        recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex, b);
+    }
 }
 
 }  // namespace tp3

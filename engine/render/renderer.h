@@ -53,6 +53,9 @@ struct RendererOptions {
     // false: transparent texels by two blended passes (back faces, then front faces), as on a
     // device that cannot keep per-pixel lists; for the benchmark that prices the lists.
     bool transparencyLists = true;
+    // Test seam: at most this many list nodes per band (0: what one storage buffer holds on
+    // the device), so that a small frame is cut into several bands.
+    uint32_t maxLayerNodes = 0;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -127,5 +130,19 @@ FramePlan prepareFrame(Renderer& r, const State& s);
 // the frame into cmd. Loads nothing. The colour image ends in COLOR_ATTACHMENT_OPTIMAL.
 void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
                  const RenderTarget& target, uint32_t slot);
+
+// Draws the frame of s (its size the target's) so that a frame whose lists overflowed is never
+// shown: draw(plan) records plan on slot and submits it and, when plan.layered, returns once
+// the device has finished it. If a list overflowed, the lists grow (or the frame is cut into
+// more bands) and the same frame is prepared and drawn again into the same target, a one-off
+// cost where the frame outgrows them. plan: prepareFrame(r, s)'s. Returns the plan drawn last.
+template <class Draw>
+FramePlan drawUntilListsHold(Renderer& r, const State& s, FramePlan plan, uint32_t slot, Draw&& draw) {
+    for (;;) {
+        draw(static_cast<const FramePlan&>(plan));
+        if (!plan.layered || !layersOverflowed(r.layers, slot)) return plan;
+        plan = prepareFrame(r, s);
+    }
+}
 
 }  // namespace tp3

@@ -102,6 +102,18 @@ TEST_F(GpuTest, TransparentLayersDoNotDependOnTriangleOrder) {
     EXPECT_EQ(reversed.ctx.log->errors.load() + reversed.ctx.log->warnings.load(), 0);
 }
 
+// The scene of TransparentLayersGrowWhenFull at w x h: a material alpha of 0.5 makes every
+// fragment partial, and the teapot fills the frame four and more surfaces deep.
+State halfTransparentTeapot(int w, int h) {
+    State s = transparentScene(Teapot, true, 5, 15);
+    s.FrontMaterial.diffuse.a = 0.5f;
+    s.width = w;
+    s.height = h;
+    s.orthoHalfHeight = 3;
+    s.cameraDistance = 9;
+    return s;
+}
+
 // More partly transparent fragments than the lists hold at first (a material alpha of 0.5
 // makes every fragment partial): the headless renderer grows them and draws the frame again,
 // so the image is still the oracle's.
@@ -110,12 +122,7 @@ TEST_F(GpuTest, TransparentLayersGrowWhenFull) {
     o.validate = true;
     Headless h;
     createHeadless(h, o);
-    State s = transparentScene(Teapot, true, 5, 15);
-    s.FrontMaterial.diffuse.a = 0.5f;
-    s.width = 1200;  // 720,000 pixels, so the lists start with room for as many nodes
-    s.height = 600;
-    s.orthoHalfHeight = 3;
-    s.cameraDistance = 9;  // the teapot fills the frame, four and more surfaces deep
+    const State s = halfTransparentTeapot(1200, 600);  // 720,000 pixels: room for as many nodes at first
     const FrameRGBA8 gpu = renderFrame(h, s);
     const uint32_t capacity = h.renderer.layers.capacity;
     EXPECT_GT(capacity, uint32_t(s.width * s.height)) << "the lists did not grow";
@@ -123,6 +130,55 @@ TEST_F(GpuTest, TransparentLayersGrowWhenFull) {
     const Comparison c = compareToOracle(gpu, compositedOracleOf(s, gpu8().ctx.properties.limits));
     EXPECT_TRUE(oracleMatch(c));
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Every band's count as the last frame on slot 0 left it.
+std::vector<uint32_t> bandCounts(const Layers& l) {
+    const auto* counts = static_cast<const uint32_t*>(l.asked.mapped);
+    return std::vector<uint32_t>(counts, counts + l.bands.size() - 1);
+}
+
+// More nodes than one buffer may hold (the limit lowered to 40,000 where the frame asks for
+// several hundred thousand): the partial layer and the resolve run in bands of rows that each
+// fit, so no fragment is left out. The frame is the one drawn in a single band, whatever the
+// triangle order, and the oracle's; bands far from full merge again when the model shrinks.
+TEST_F(GpuTest, TransparentLayersSplitIntoBandsBeyondOneBuffer) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.maxLayerNodes = 40000;
+    Headless banded, reversed;
+    createHeadless(banded, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    ro.reverseTriangles = true;
+    createHeadless(reversed, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    const State s = halfTransparentTeapot(600, 400);
+    const FrameRGBA8 whole = renderFrame(gpu8(), s);
+    EXPECT_EQ(gpu8().renderer.layers.bands.size(), 2u) << "the default limit needs no bands here";
+    const FrameRGBA8 a = renderFrame(banded, s), b = renderFrame(reversed, s);
+    const Layers& l = banded.renderer.layers;
+    EXPECT_EQ(l.capacity, 40000u);
+    EXPECT_GT(l.bands.size() - 1, 4u) << "the frame was not cut into bands";
+    uint64_t total = 0;
+    for (uint32_t c : bandCounts(l)) {
+        EXPECT_LE(c, l.capacity);
+        total += c;
+    }
+    EXPECT_GT(total, 5u * l.capacity) << "the frame needs more than five buffers' worth";
+    EXPECT_TRUE(sameFrame(whole, a, 0, "banded vs one band"));
+    EXPECT_TRUE(sameFrame(whole, b, 0, "banded, triangles reversed, vs one band"));
+    EXPECT_TRUE(oracleMatch(compareToOracle(a, compositedOracleOf(s, banded.ctx.properties.limits))));
+    // Far away, the teapot needs a few thousand nodes: the bands merge back (after one frame).
+    State far = s;
+    far.cameraDistance = 40;
+    const size_t before = l.bands.size();
+    renderFrame(banded, far);
+    const FrameRGBA8 farBanded = renderFrame(banded, far);
+    EXPECT_LT(l.bands.size(), before);
+    EXPECT_TRUE(sameFrame(renderFrame(gpu8(), far), farBanded, 0, "far, after the bands merged"));
+    destroyHeadless(banded);
+    destroyHeadless(reversed);
+    EXPECT_EQ(banded.ctx.log->errors.load() + banded.ctx.log->warnings.load(), 0);
+    EXPECT_EQ(reversed.ctx.log->errors.load() + reversed.ctx.log->warnings.load(), 0);
 }
 
 // Normals as colours fetch no texel and have alpha 1: with transparent texels chosen the frame

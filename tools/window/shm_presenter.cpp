@@ -86,12 +86,15 @@ FrameResult ShmPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s, VkExt
     const size_t k = next_;
     waitForSegment(x_, k);  // the server has finished reading this segment's previous frame
     ShmSegment& segment = x_.segments[k];
-    VkCommandBuffer cmd = tp3::beginFrameCommands(commands_);
     const tp3::RenderTarget target{colour_.image, colour_.view, colour_.format,
                                    depth_.image,  depth_.view,  depth_.format, extent_};
-    tp3::recordFrame(r, cmd, frame, plan, target, 0);  // one frame at a time: slot 0
-    tp3::recordCopyToHost(cmd, colour_, importAlignment_ ? imported_[k].buffer : readback_.buffer);
-    tp3::submitAndWait(ctx_, commands_);
+    // Drawn again, before it is put, while its lists overflow.
+    tp3::drawUntilListsHold(r, frame, plan, 0, [&](const tp3::FramePlan& p) {
+        VkCommandBuffer cmd = tp3::beginFrameCommands(commands_);
+        tp3::recordFrame(r, cmd, frame, p, target, 0);  // one frame at a time: slot 0
+        tp3::recordCopyToHost(cmd, colour_, importAlignment_ ? imported_[k].buffer : readback_.buffer);
+        tp3::submitAndWait(ctx_, commands_);
+    });
     const size_t bytes = size_t(extent_.width) * extent_.height * 4;
     if (!importAlignment_) std::memcpy(segment.data, readback_.mapped, bytes);
 

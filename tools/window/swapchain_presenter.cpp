@@ -56,7 +56,7 @@ void submit(tp3::Context& ctx, VkCommandBuffer cmd, VkFence done, VkSemaphore ac
     VkCommandBufferSubmitInfo c{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     c.commandBuffer = cmd;
     VkSubmitInfo2 s{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    s.waitSemaphoreInfoCount = 1;
+    s.waitSemaphoreInfoCount = acquired ? 1 : 0;
     s.pWaitSemaphoreInfos = &wait;
     s.commandBufferInfoCount = cmd ? 1 : 0;
     s.pCommandBufferInfos = &c;
@@ -151,15 +151,26 @@ FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
         if (capture)
             readback = tp3::createBuffer(ctx, VkDeviceSize(sc.extent.width) * sc.extent.height * 4,
                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-        VkCommandBuffer cmd = tp3::beginFrameCommands(f.commands);
-        tp3::recordFrame(r, cmd, frame, plan, tp3::renderTargetOf(sc, image), current_);
-        if (capture) recordCapture(cmd, sc.images[image], sc.extent, readback);
-        else toPresent(cmd, sc.images[image]);
-        VK_CHECK(vkEndCommandBuffer(cmd));
-        submitted = true;  // from here the fence and the semaphore belong to the submit
-        submit(ctx, cmd, f.commands.done, f.acquired, sc.renderFinished[image]);
+        // A frame with lists is waited for before it is shown, and drawn again into the same
+        // image while they overflow; only then is the present's semaphore signalled.
+        const tp3::FramePlan drawn = tp3::drawUntilListsHold(r, frame, plan, current_, [&](const tp3::FramePlan& p) {
+            VkCommandBuffer cmd = tp3::beginFrameCommands(f.commands);
+            tp3::recordFrame(r, cmd, frame, p, tp3::renderTargetOf(sc, image), current_);
+            if (capture) recordCapture(cmd, sc.images[image], sc.extent, readback);
+            else toPresent(cmd, sc.images[image]);
+            VK_CHECK(vkEndCommandBuffer(cmd));
+            const VkSemaphore wait = submitted ? VK_NULL_HANDLE : f.acquired;  // waited on once
+            submitted = true;  // from here the fence and the semaphore belong to the submit
+            submit(ctx, cmd, f.commands.done, wait, p.layered ? VK_NULL_HANDLE : sc.renderFinished[image]);
+            if (p.layered) VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
+        });
+        if (drawn.layered) submit(ctx, VK_NULL_HANDLE, f.commands.done, VK_NULL_HANDLE, sc.renderFinished[image]);
     } catch (...) {
-        tp3::destroyBuffer(ctx, readback);  // the frame was never submitted
+        if (submitted) {  // a redraw failed: the image acquired is never presented
+            vkDeviceWaitIdle(ctx.device);
+            stale_ = true;
+        }
+        tp3::destroyBuffer(ctx, readback);  // no submit in flight uses it
         if (!submitted) abandonAcquire(f);
         throw;
     }
