@@ -15,9 +15,10 @@ const int kMaxLayers = 16;
 // ever. So: no discard before the walks, and a bound on each.
 const uint kMaxWalk = 256u;
 
-// Fragments are ordered by depth, then by colour, so that the order is the same whatever the
-// order in which they came (the test reverses the triangles).
-bool before(float z, uvec2 c, float bestZ, uvec2 bestC) {
+// Fragments are ordered by their key (layers.glsl's layerKey: distance, then front before
+// back), then by colour, so that the order is the same whatever the order in which they came
+// (the test reverses the triangles). Keys are positive floats: their bits order as they do.
+bool before(uint z, uvec2 c, uint bestZ, uvec2 bestC) {
     return z < bestZ || (z == bestZ && (c.x < bestC.x || (c.x == bestC.x && c.y < bestC.y)));
 }
 
@@ -28,16 +29,16 @@ void main() {
     // list for the nearest fragment after the previous one (a few fragments a pixel).
     vec3 c = vec3(0.0);
     float a = 0.0;
-    float lastZ = -1.0;
+    uint lastZ = 0u;  // below every key, with a colour below every colour
     uvec2 lastC = uvec2(0u);
     for (int layer = 0; layer < kMaxLayers && a < 1.0;) {
-        float bestZ = 2.0;
+        uint bestZ = 0xFFFFFFFFu;
         uvec2 bestC = uvec2(0xFFFFFFFFu);
         int copies = 0;  // fragments with exactly that depth and colour
         for (uint node = head, walked = 0u; node != kEndOfList && walked < kMaxWalk; ++walked) {
             uvec4 v = nodes[node];
             node = v.w;
-            float z = uintBitsToFloat(v.z);
+            uint z = v.z;
             if (!before(lastZ, lastC, z, v.xy)) continue;  // composited already
             if (before(z, v.xy, bestZ, bestC)) {
                 bestZ = z;

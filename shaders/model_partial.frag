@@ -5,6 +5,7 @@
 // and each fragment with 0 < alpha < 1 joins its pixel's list.
 layout(early_fragment_tests) in;
 #include "surface.glsl"
+#define TP3_LAYER_KEY
 #include "layers.glsl"
 
 void main() {
@@ -17,5 +18,5 @@ void main() {
     uint node = atomicAdd(count, 1u);
     if (node >= capacity) return;  // counted: the CPU grows the buffer or cuts the frame into bands, and draws it again
     uint next = atomicExchange(heads[pixelIndex()], node);
-    nodes[node] = uvec4(packHalf2x16(colour.rg), packHalf2x16(colour.ba), floatBitsToUint(gl_FragCoord.z), next);
+    nodes[node] = uvec4(packHalf2x16(colour.rg), packHalf2x16(colour.ba), layerKey(), next);
 }

@@ -311,12 +311,15 @@ std::vector<glm::vec3> positionsOf(const Mesh& mesh) {
 
 struct LayerFragment {
     double z = 1.0;
+    // Linear in the distance, as the renderer's key (shaders/layers.glsl): the clip w in
+    // perspective, the window depth in orthographic projection.
+    double key = 1.0;
     int triangle = -1;  // into Assembly::triangles
     bool nearEdge = false;
 };
 
 // Every fragment of every triangle, per pixel, nearest first.
-std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int width, int height) {
+std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int width, int height, bool perspective) {
     constexpr double kNearEdge = 1.0 / 128.0;
     std::vector<std::vector<LayerFragment>> out(size_t(width) * height);
     for (size_t i = 0; i < a.triangles.size(); ++i) {
@@ -328,11 +331,16 @@ std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int widt
                 if (!covers(t, px, py, e)) continue;
                 const glm::dvec3 l = barycentrics(t, px, py, e);
                 const double z = std::clamp(l[0] * t.window[0].z + l[1] * t.window[1].z + l[2] * t.window[2].z, 0.0, 1.0);
-                out[size_t(py) * width + px].push_back({z, int(i), edgeDistance(t, e) < kNearEdge});
+                double key = z;
+                if (perspective) {  // 1/w is affine in screen space
+                    const double invW = l[0] / t.v[0].clip.w + l[1] / t.v[1].clip.w + l[2] / t.v[2].clip.w;
+                    key = 1.0 / invW;
+                }
+                out[size_t(py) * width + px].push_back({z, key, int(i), edgeDistance(t, e) < kNearEdge});
             }
     }
     for (auto& list : out)
-        std::sort(list.begin(), list.end(), [](const LayerFragment& x, const LayerFragment& y) { return x.z < y.z; });
+        std::sort(list.begin(), list.end(), [](const LayerFragment& x, const LayerFragment& y) { return x.key < y.key; });
     return out;
 }
 
@@ -351,10 +359,13 @@ bool layersBreak(const Assembly& a, const Topology& topology, const std::vector<
     return false;
 }
 
-bool layerTie(const Topology& topology, const Assembly& a, const std::vector<LayerFragment>& list) {
-    constexpr double kTieDepth = 1e-6;
+// Two fragments of unconnected surfaces whose keys the GPU's float key may not order as the
+// exact ones are: within 1e-6 in orthographic depth, or within 1e-5 of the distance in
+// perspective (the window depth's 1e-6 closed in with the near plane: at near 1e-4, 35 units
+// away, it spanned 1.2 units).
+bool layerTie(const Topology& topology, const Assembly& a, const std::vector<LayerFragment>& list, bool perspective) {
     for (size_t k = 0; k + 1 < list.size(); ++k)
-        if (list[k + 1].z - list[k].z <= kTieDepth &&
+        if (list[k + 1].key - list[k].key <= (perspective ? 1e-5 * list[k + 1].key : 1e-6) &&
             !topology.connected(a.triangles[size_t(list[k].triangle)].source, a.triangles[size_t(list[k + 1].triangle)].source))
             return true;
     return false;
@@ -368,7 +379,7 @@ OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const Oracl
     const DoubleFrame f = makeFrame(s);
     const Assembly a = assemble(s, transformVertices(s, f, mesh), mesh, options.cull);
     const Topology topology(positionsOf(mesh), mesh.indices);
-    const std::vector<std::vector<LayerFragment>> fragments = allFragments(a, s.width, s.height);
+    const std::vector<std::vector<LayerFragment>> fragments = allFragments(a, s.width, s.height, s.perspective);
     std::vector<double> slopes(a.triangles.size());
     for (size_t i = 0; i < a.triangles.size(); ++i) slopes[i] = depthSlope(a.triangles[i]);
     img.depth.assign(fragments.size(), 1.0);
@@ -394,7 +405,7 @@ OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const Oracl
             const std::vector<LayerFragment>& list = fragments[p];
             img.fragments[p] = uint16_t(std::min<size_t>(list.size(), UINT16_MAX));
             const glm::dvec4 bg = img.color[p];
-            bool edge = layerTie(topology, a, list);
+            bool edge = layerTie(topology, a, list, s.perspective);
             for (size_t j = 0; j < shifts.size(); ++j) {
                 glm::dvec3 colour(0.0);
                 double alpha = 0.0;

@@ -137,6 +137,19 @@ void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m,
     }
 }
 
+// The partial layer (its pipeline bound), front faces then back faces: where a fold of the
+// surface makes a front face's depth equal to the opaque layer's back face there, the front
+// face must win, as it does between two opaque faces (drawn front first, LESS) and between two
+// partial ones (layers.glsl's key); a partial back face tied with an opaque front face loses.
+void drawPartialLayer(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& mesh, const DrawPush& push) {
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_BACK_BIT);
+    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_LESS_OR_EQUAL);
+    bindAndDraw(cmd, layout, mesh, push);
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_FRONT_BIT);
+    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_LESS);
+    bindAndDraw(cmd, layout, mesh, push);
+}
+
 // keepDepth: a later rendering (the next band of the lists) loads the depth.
 void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, bool keepDepth) {
     transitionImage(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -515,11 +528,13 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     for (uint32_t i = 0; i < plan.passCount; ++i) {
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
-        vkCmdSetCullMode(cmd, plan.culls[i]);
         if (plan.layered && i == kPartialPass) {
             const VkRect2D band = layersBandRect(r.layers, 0);
             vkCmdSetScissor(cmd, 0, 1, &band);
+            drawPartialLayer(cmd, r.layout, *plan.mesh, model);
+            continue;
         }
+        vkCmdSetCullMode(cmd, plan.culls[i]);
         bindAndDraw(cmd, r.layout, *plan.mesh, model);
     }
     vkCmdEndRendering(cmd);
@@ -531,8 +546,7 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         const VkDescriptorSet sets[2] = {slot.set, r.layers.set};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 2, sets, 0, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[kPartialPass]);
-        vkCmdSetCullMode(cmd, plan.culls[kPartialPass]);
-        bindAndDraw(cmd, r.layout, *plan.mesh, model);
+        drawPartialLayer(cmd, r.layout, *plan.mesh, model);
         vkCmdEndRendering(cmd);
         recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex, b);
     }

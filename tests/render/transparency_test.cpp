@@ -181,6 +181,33 @@ TEST_F(GpuTest, TransparentLayersSplitIntoBandsBeyondOneBuffer) {
     EXPECT_EQ(reversed.ctx.log->errors.load() + reversed.ctx.log->warnings.load(), 0);
 }
 
+// A close near plane (state files accept any near > 0): at 1e-4 the window depth crowds
+// towards 1, and 35 units away surfaces 0.37 apart had one float value, so the lists ordered
+// them by colour. Their key is linear in the distance: the frame is the oracle's, whatever
+// the triangle order.
+TEST_F(GpuTest, TransparentLayersKeepTheirOrderAtACloseNearPlane) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.reverseTriangles = true;
+    Headless reversed;
+    createHeadless(reversed, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    for (bool perspective : {true, false}) {
+        State s = halfTransparentTeapot(480, 320);
+        s.perspective = perspective;
+        s.nearPlane = 1e-4f;
+        s.cameraDistance = 35;
+        s.fovy = 12;  // the teapot fills the frame as at distance 9
+        s.orthoHalfHeight = 3.5f;
+        const std::string name = perspective ? "perspective" : "orthographic";
+        const FrameRGBA8 gpu = renderFrame(gpu8(), s);
+        EXPECT_TRUE(oracleMatch(compareToOracle(gpu, compositedOracleOf(s, gpu8().ctx.properties.limits)))) << name;
+        EXPECT_TRUE(sameFrame(gpu, renderFrame(reversed, s), 0, name + ", triangles reversed"));
+    }
+    destroyHeadless(reversed);
+    EXPECT_EQ(reversed.ctx.log->errors.load() + reversed.ctx.log->warnings.load(), 0);
+}
+
 // Normals as colours fetch no texel and have alpha 1: with transparent texels chosen the frame
 // takes the opaque path (no layer pipeline is built, no list is kept) and is the frame of the
 // same normals with black texels.
