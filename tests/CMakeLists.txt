@@ -90,6 +90,11 @@ add_test(NAME dump_layers_bands_threads COMMAND ${CMAKE_COMMAND}
          -DOUT=${out}/layers_bands -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
 set_tests_properties(dump_layers_bands_threads PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+# Where a single row needs more nodes than the limit, no band can help: the frame is shown with
+# a warning that says which fragments are kept (and the run ends: no endless redraw).
+tp3_cli_test(dump_layers_row_beyond_limit 0 "warning: [0-9]+ partly transparent fragments in rows [0-9]+-[0-9]+, room for 16: only the first 16 shaded are kept"
+             $<TARGET_FILE:tp3-dump> --validate --state ${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json
+             --size 64x48 --max-layer-nodes 16 --out ${out}/layers_row_beyond_limit.png)
 # A full-screen 4K frame of the same scene asks for more nodes than lavapipe's largest storage
 # buffer holds (9.7 million, room for 8.4): two bands, and the frame is the same with 1 and 2
 # threads, with no warning (about 10 s a run on two cores).

@@ -176,13 +176,13 @@ bool layersOverflowed(Layers& l, uint32_t slot) {
         for (uint32_t b = 0; b < n; ++b) {
             const uint32_t c = counts[b], top = l.bands[b], rows = l.bands[b + 1] - top;
             if (c > l.capacity) l.wanted = std::max(l.wanted, std::min(c, l.maxNodes));
-            if (c > l.capacity && c <= l.maxNodes) redraw = true;  // the buffer grows to hold it
+            if (c > l.capacity && l.capacity < l.maxNodes) redraw = true;  // the buffer grows (to hold it)
             // More than a buffer holds: equal parts sized for the whole buffer with a margin (a
             // part that still overflows is cut again on the next try).
             const uint64_t wantedParts = c > l.maxNodes ? (uint64_t(c) * 5 / 4 + l.maxNodes - 1) / l.maxNodes : 1;
             const uint64_t room = kMaxLayerBands - (next.size() - 1) - (n - b - 1);  // bands still allowed
             const uint32_t parts = uint32_t(std::min<uint64_t>({wantedParts, rows, room}));
-            if (parts < wantedParts && !l.warnedFull) {
+            if (c > l.maxNodes && parts == 1 && !l.warnedFull) {  // a single row, or no band left
                 std::fprintf(stderr,
                              "tp3: warning: %u partly transparent fragments in rows %u-%u, room for %u: only "
                              "the first %u shaded are kept, so the frame may differ from run to run\n",
