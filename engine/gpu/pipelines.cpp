@@ -108,12 +108,11 @@ VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const P
     blend.attachmentCount = 1;
     blend.pAttachments = &attachment;
 
-    std::vector<VkDynamicState> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    if (d.dynamicCull) dynamicStates.push_back(VK_DYNAMIC_STATE_CULL_MODE);
-    if (d.dynamicDepthCompare) dynamicStates.push_back(VK_DYNAMIC_STATE_DEPTH_COMPARE_OP);
+    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                      VK_DYNAMIC_STATE_CULL_MODE};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = uint32_t(dynamicStates.size());
-    dynamic.pDynamicStates = dynamicStates.data();
+    dynamic.dynamicStateCount = d.dynamicCull ? 3 : 2;
+    dynamic.pDynamicStates = dynamicStates;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     rendering.colorAttachmentCount = 1;

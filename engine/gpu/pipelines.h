@@ -27,7 +27,6 @@ struct PipelineDesc {
     Blend blend = Blend::None;
     bool colourWrite = true;
     bool depthTest = true;    // LESS
-    bool dynamicDepthCompare = false;  // set by vkCmdSetDepthCompareOp at each draw instead
     bool depthWrite = true;
     VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;

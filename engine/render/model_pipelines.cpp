@@ -32,9 +32,6 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.blend = key.layer == ModelLayer::Blended ? Blend::Straight : Blend::None;
     // The partial layer tests against the opaque layer's depth and writes only its lists.
     d.colourWrite = d.depthWrite = key.layer != ModelLayer::Partial;
-    // Its front faces pass where they tie with the opaque layer, its back faces do not
-    // (renderer.cpp, drawPartialLayer).
-    d.dynamicDepthCompare = key.layer == ModelLayer::Partial;
     d.colourFormat = s.colourFormat;
     d.depthFormat = s.depthFormat;
     d.cache = s.cache;

@@ -137,19 +137,6 @@ void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m,
     }
 }
 
-// The partial layer (its pipeline bound), front faces then back faces: where a fold of the
-// surface makes a front face's depth equal to the opaque layer's back face there, the front
-// face must win, as it does between two opaque faces (drawn front first, LESS) and between two
-// partial ones (layers.glsl's key); a partial back face tied with an opaque front face loses.
-void drawPartialLayer(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& mesh, const DrawPush& push) {
-    vkCmdSetCullMode(cmd, VK_CULL_MODE_BACK_BIT);
-    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_LESS_OR_EQUAL);
-    bindAndDraw(cmd, layout, mesh, push);
-    vkCmdSetCullMode(cmd, VK_CULL_MODE_FRONT_BIT);
-    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_LESS);
-    bindAndDraw(cmd, layout, mesh, push);
-}
-
 // keepDepth: a later rendering (the next band of the lists) loads the depth.
 void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, bool keepDepth) {
     transitionImage(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -469,7 +456,11 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height), r.options.maxLayerNodes);
         // The opaque layer's front faces before its back faces: where the two meet at a fold
         // of the surface their float depths can be equal, and then the front face wins
-        // whatever the triangle order.
+        // whatever the triangle order. Between partial faces the lists' key puts the front
+        // first. A partial front face bit-equal in depth to an opaque back face (pixels on the
+        // fold's edge) fails the partial layer's LESS test and loses: making it win takes the
+        // partial layer's front faces drawn apart with LESS_OR_EQUAL, a second draw of the
+        // mesh that cost the transparent frames 15-30% on lavapipe, for those few pixels.
         const VkPipeline opaque = pipeline(ModelLayer::Opaque);
         plan.passes = {opaque, opaque, pipeline(ModelLayer::Partial)};
         plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
@@ -528,13 +519,11 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     for (uint32_t i = 0; i < plan.passCount; ++i) {
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
+        vkCmdSetCullMode(cmd, plan.culls[i]);
         if (plan.layered && i == kPartialPass) {
             const VkRect2D band = layersBandRect(r.layers, 0);
             vkCmdSetScissor(cmd, 0, 1, &band);
-            drawPartialLayer(cmd, r.layout, *plan.mesh, model);
-            continue;
         }
-        vkCmdSetCullMode(cmd, plan.culls[i]);
         bindAndDraw(cmd, r.layout, *plan.mesh, model);
     }
     vkCmdEndRendering(cmd);
@@ -546,7 +535,8 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         const VkDescriptorSet sets[2] = {slot.set, r.layers.set};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 2, sets, 0, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[kPartialPass]);
-        drawPartialLayer(cmd, r.layout, *plan.mesh, model);
+        vkCmdSetCullMode(cmd, plan.culls[kPartialPass]);
+        bindAndDraw(cmd, r.layout, *plan.mesh, model);
         vkCmdEndRendering(cmd);
         recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex, b);
     }
