@@ -97,12 +97,15 @@ tp3_cli_test(dump_layers_row_beyond_limit 0 "warning: [0-9]+ partly transparent 
              --size 64x48 --max-layer-nodes 16 --out ${out}/layers_row_beyond_limit.png)
 # A full-screen 4K frame of the same scene asks for more nodes than lavapipe's largest storage
 # buffer holds (9.7 million, room for 8.4): two bands, and the frame is the same with 1 and 2
-# threads, with no warning (about 10 s a run on two cores).
-add_test(NAME dump_layers_4k_threads COMMAND ${CMAKE_COMMAND}
-         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;3840x2160;--out;%OUT%"
-         -DOUT=${out}/layers_4k -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
-set_tests_properties(dump_layers_4k_threads PROPERTIES LABELS "cli;large" ENVIRONMENT "${TP3_TEST_ENV}" TIMEOUT 300)
+# threads, with no warning (5-10 s a run on two cores). Not under the sanitizers: the banded
+# code is theirs through the small test above, and a 4K frame there is only time.
+if(NOT TP3_SANITIZE)
+  add_test(NAME dump_layers_4k_threads COMMAND ${CMAKE_COMMAND}
+           "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;3840x2160;--out;%OUT%"
+           -DOUT=${out}/layers_4k -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
+  set_tests_properties(dump_layers_4k_threads PROPERTIES LABELS "cli;large" ENVIRONMENT "${TP3_TEST_ENV}" TIMEOUT 300)
+endif()
 tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*first variant frame.*a first run.*a later run.*uber.*first draw costs.*Lambert.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
