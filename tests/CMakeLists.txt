@@ -93,6 +93,35 @@ add_test(NAME dump_no_geometry_shader COMMAND ${CMAKE_COMMAND}
          "-DABSENT=\\+geometry" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(dump_no_geometry_shader PROPERTIES LABELS cli
                      ENVIRONMENT "${TP3_TEST_ENV};TP3_NO_GEOMETRY_SHADER=1")
+# Normals as colours with transparent texels: alpha is 1, so the frame takes the opaque path and
+# builds no layer pipeline (no list pass for an opaque image).
+add_test(NAME dump_normals_no_layers COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--keys;t o o n;--list-pipelines;--out;${out}/normals_transparent.png"
+         -DEXPECT=0 "-DPATTERN=specialized\\[[^]]*\\]" "-DABSENT=\\+(opaque|partial) layer" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(dump_normals_no_layers PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+# The transparency lists cut into bands (the node limit lowered so that a small frame needs
+# about ten): the same frame with 1 and 2 llvmpipe threads, byte for byte, and no warning.
+add_test(NAME dump_layers_bands_threads COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;600x400;--max-layer-nodes;40000;--out;%OUT%"
+         -DOUT=${out}/layers_bands -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
+set_tests_properties(dump_layers_bands_threads PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+# Where a single row needs more nodes than the limit, no band can help: the frame is shown with
+# a warning that says which fragments are kept (and the run ends: no endless redraw).
+tp3_cli_test(dump_layers_row_beyond_limit 0 "warning: [0-9]+ partly transparent fragments in rows [0-9]+-[0-9]+, room for 16: only the first 16 shaded are kept"
+             $<TARGET_FILE:tp3-dump> --validate --state ${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json
+             --size 64x48 --max-layer-nodes 16 --out ${out}/layers_row_beyond_limit.png)
+# A full-screen 4K frame of the same scene asks for more nodes than lavapipe's largest storage
+# buffer holds (9.7 million, room for 8.4): two bands, and the frame is the same with 1 and 2
+# threads, with no warning (5-10 s a run on two cores). Not under the sanitizers: the banded
+# code is theirs through the small test above, and a 4K frame there is only time.
+if(NOT TP3_SANITIZE)
+  add_test(NAME dump_layers_4k_threads COMMAND ${CMAKE_COMMAND}
+           "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;3840x2160;--out;%OUT%"
+           -DOUT=${out}/layers_4k -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
+  set_tests_properties(dump_layers_4k_threads PROPERTIES LABELS "cli;large" ENVIRONMENT "${TP3_TEST_ENV}" TIMEOUT 300)
+endif()
 tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*first variant frame.*a first run.*a later run.*uber.*first draw costs.*Lambert.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>

@@ -162,12 +162,15 @@ FrameResult ShmPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s, VkExt
 
     const size_t k = next_;
     waitForSegmentOrFallBack(k);  // the server has finished reading this segment's previous frame
-    VkCommandBuffer cmd = tp3::beginFrameCommands(commands_);
     const tp3::RenderTarget target{colour_.image, colour_.view, colour_.format,
                                    depth_.image,  depth_.view,  depth_.format, extent_};
-    tp3::recordFrame(r, cmd, frame, plan, target, 0);  // one frame at a time: slot 0
-    tp3::recordCopyToHost(cmd, colour_, hostBufferFor(k));
-    tp3::submitAndWait(ctx_, commands_);
+    // Drawn again, before it is shown, while its lists overflow.
+    tp3::drawUntilListsHold(r, frame, plan, 0, [&](const tp3::FramePlan& p) {
+        VkCommandBuffer cmd = tp3::beginFrameCommands(commands_);
+        tp3::recordFrame(r, cmd, frame, p, target, 0);  // one frame at a time: slot 0
+        tp3::recordCopyToHost(cmd, colour_, hostBufferFor(k));
+        tp3::submitAndWait(ctx_, commands_);
+    });
     show(k, capture);
     next_ = (k + 1) % kShmSegments;
     return FrameResult::Presented;
