@@ -66,11 +66,14 @@ layout(std140, set = 0, binding = 3) uniform varsUnifBlock {
 
 layout(set = 0, binding = 4) uniform sampler2D laTexture;
 
-// Per draw: 128 bytes, the size every device guarantees.
+// Per draw: 128 bytes, the size every device guarantees. A full-screen pass that pushes
+// something else (exact.frag, lens.frag) defines TP3_OWN_PUSH_CONSTANTS first.
+#ifndef TP3_OWN_PUSH_CONSTANTS
 layout(push_constant) uniform DrawMatrices {
     mat4 matrVisuModel;  // view * model
     mat4 matrProj;
 } draw;
+#endif
 
 // Each choice is read in exactly one place. A specialization constant of -1 (the default: the
 // über shader of the statement's section 3.2) reads the uniform; a specialized pipeline sets it

@@ -56,6 +56,14 @@ set_property(TEST dump_missing_texture APPEND PROPERTY ENVIRONMENT TP3_TEXTURE_D
 tp3_cli_test(dump_out_is_a_directory 2 "--out: .* is a directory.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out})
 tp3_cli_test(dump_out_folder_missing 2 "--state-out: the folder .* does not exist.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --out ${out}/x.png --state-out ${out}/no/such/dir/s.json)
 tp3_cli_test(dump_bad_shading 2 "--shading: expected uber, specialized or hybrid.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --shading fast)
+# The accuracy lens: its line's form and sane numbers; the teapot (no exact shape) and a bad
+# choice are refused with a message.
+add_test(NAME dump_lens_stats COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump> -DOUT=${out}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/lens_stats.cmake)
+set_tests_properties(dump_lens_stats PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+tp3_cli_test(dump_lens_teapot 2 "--lens: the teapot has no exact shape.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --keys "m m m" --lens exact --out ${out}/x.png)
+tp3_cli_test(dump_lens_stats_teapot 2 "--lens-stats: the teapot has no exact shape.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --keys "m m m" --lens-stats --out ${out}/x.png)
+tp3_cli_test(dump_lens_bad_choice 2 "--lens: expected frame, exact or error.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --lens truth --out ${out}/x.png)
 # --lambert: the geometry shader by default, derivatives on request or where the device has no
 # geometry shader (TP3_NO_GEOMETRY_SHADER=1 stands for one), with a console line saying so.
 tp3_cli_test(dump_lambert_default_geometry 0 "specialized\\[0,[^]]*\\]\\+geometry"

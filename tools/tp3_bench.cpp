@@ -37,6 +37,7 @@ struct Options {
     PlanRequest plan;
     int frames = -1, warmup = -1;  // -1: the mode's default
     int mapsModel = Sphere;
+    bool cpuReference = false;  // the CPU's exact image for every model, not the GPU's
     bool plots = true;
     bool validate = false;
     std::string device;
@@ -101,6 +102,11 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
                "measure Lambert one way only: geometry (geometry shader) or\n"
                "derivatives (dFdx/dFdy); default both, derivatives with the\n"
                "default specular and spot only");
+    cli.flag("--cpu-reference", o.cpuReference,
+             "the exact image of every model by the CPU's double-precision ray\n"
+             "caster (minutes); by default the models with an exact shape take\n"
+             "the GPU's (the accuracy lens, checked against the CPU's by\n"
+             "tests/render/exact_lens_test.cpp) and only the teapot the CPU's");
     cli.flag("--no-plots", o.plots, "do not run tools/bench_plots.py", false);
     cli.flag("--validate", o.validate,
              "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
@@ -132,24 +138,52 @@ struct Runner {
     uint64_t triangles = 0, fragments = 0;
 };
 
+// The GPU's exact image (the lens's, shaders/exact.frag) where the model has an exact shape:
+// tests/render/exact_lens_test.cpp checks it within 1/255 of castExact's off the silhouette.
+bool gpuReference(const Runner& r, int model) { return !r.options.cpuReference && hasExactShape(model); }
+
+Reference renderReference(Runner& r, const State& s) {
+    State e = s;
+    e.lens = LensExact;
+    e.background.a = 0.0f;  // alpha tells the surface (1) from the background (0)
+    e.FrontMaterial.diffuse.a = 1.0f;
+    const FrameRGBA8 f = renderFrame(r.headless, e);
+    ExactGeometry g;
+    g.width = f.width;
+    g.height = f.height;
+    Reference ref{f.width, f.height, std::vector<uint8_t>(size_t(f.width) * f.height * 3), {}, {}};
+    g.covered.resize(size_t(f.width) * f.height);
+    for (size_t i = 0; i < g.covered.size(); ++i) {
+        g.covered[i] = f.rgba[i * 4 + 3] > 127 ? 1 : 0;
+        for (int k = 0; k < 3; ++k) ref.rgb[i * 3 + size_t(k)] = f.rgba[i * 4 + size_t(k)];
+    }
+    ref.silhouette = exactSilhouette(g);
+    ref.covered = std::move(g.covered);
+    return ref;
+}
+
 void castGroup(Runner& r, const BenchCase& c, const State& s) {
     const auto group = std::make_tuple(c.size, c.model);
     if (group == r.group) return;
+    r.references.clear();
+    r.group = group;
+    if (gpuReference(r, c.model)) return;
     if (!hasExactShape(c.model))
         r.progress->note("reference: " + std::string(modelSlug(c.model)) + " at " + std::to_string(c.size.width) +
                          "x" + std::to_string(c.size.height) + " through the oracle (" +
                          std::to_string(kTeapotReferenceTessellation) + " segments per patch side)...");
     r.geometry = castExact(s);
     r.silhouette = exactSilhouette(r.geometry);
-    r.references.clear();
-    r.group = group;
 }
 
 const Reference& referenceFor(Runner& r, const BenchCase& c, const State& s) {
     castGroup(r, c, s);
     auto it = r.references.find({c.blinn, c.direct});
     if (it == r.references.end())
-        it = r.references.emplace(std::make_pair(c.blinn, c.direct), makeReference(s, r.geometry, r.silhouette)).first;
+        it = r.references
+                 .emplace(std::make_pair(c.blinn, c.direct),
+                          gpuReference(r, c.model) ? renderReference(r, s) : makeReference(s, r.geometry, r.silhouette))
+                 .first;
     return it->second;
 }
 
@@ -358,8 +392,10 @@ int run(const Options& o) {
     const std::filesystem::path out(o.out);
     writeCsv((out / "results.csv").string(), rows);
     writeMarkdown((out / "results.md").string(), rows, info);
-    std::printf("tp3-bench: %zu measurements in %.0f s on %s; wrote %s and %s\n", rows.size(), info.seconds,
-                info.device.c_str(), (out / "results.csv").c_str(), (out / "results.md").c_str());
+    std::printf("tp3-bench: %zu measurements in %.0f s on %s (exact images: %s); wrote %s and %s\n", rows.size(),
+                info.seconds, info.device.c_str(),
+                o.cpuReference ? "the CPU's for every model" : "the GPU's, the CPU's for the teapot",
+                (out / "results.csv").c_str(), (out / "results.md").c_str());
     std::fflush(stdout);  // before the plot script writes to the same stream
     if (o.plots) runPlots(o.out);
     if (co.validate && (log->warnings > 0 || log->errors > 0)) {

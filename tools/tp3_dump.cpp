@@ -12,6 +12,7 @@
 #include "gpu/check.h"
 #include "render/headless.h"
 #include "scene/controls.h"
+#include "scene/shapes.h"
 #include "scene/image_io.h"
 #include "scene/state_json.h"
 #include "scene/texture_io.h"
@@ -39,6 +40,8 @@ struct Options {
     bool listPipelines = false;
     bool bench = false;
     bool listDevices = false;
+    std::optional<int> lens;  // State::lens
+    bool lensStats = false;
 };
 
 void declareOptions(tp3cli::OptionReader& cli, Options& o) {
@@ -76,6 +79,19 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
     cli.text("--exr", o.exr, "FILE.exr",
              "render into a 32-bit float target instead and write it as\n"
              "OpenEXR (float RGBA, unclamped, NaN and Inf kept), no PNG");
+    cli.choice("--lens", o.lens,
+               {{"frame", std::optional<int>(tp3::LensFrame)},
+                {"exact", std::optional<int>(tp3::LensExact)},
+                {"error", std::optional<int>(tp3::LensError)}},
+               "the accuracy lens (key l): exact writes the model's true shape\n"
+               "lit per pixel (rendered on the GPU) instead of the frame, error\n"
+               "the error map (the worst channel of frame - exact, diff.png's\n"
+               "scale: blue 1/255, cyan 4, green 16, yellow 64, red 255); not\n"
+               "for the teapot, which has no exact shape");
+    cli.flag("--lens-stats", o.lensStats,
+             "print one more line: the frame's RMSE and maximum error (1/255)\n"
+             "against the exact surface over the covered pixels off the\n"
+             "silhouette, and the GPU time of the frame and of the exact image");
     cli.text("--device", o.device, "INDEX|NAME", "pick the Vulkan device (also TP3_DEVICE); see --list-devices");
     cli.flag("--list-devices", o.listDevices, "list the Vulkan devices and exit");
 }
@@ -95,6 +111,7 @@ tp3::State resolveState(const Options& o) {
         std::printf("%s\n", r.message.c_str());
         if (r.quit) break;
     }
+    if (o.lens) s.lens = *o.lens;
     return s;
 }
 
@@ -143,10 +160,16 @@ int run(const Options& o) {
     co = tp3::contextOptionsFromEnvironment(co);
     if (o.bench) return tp3cli::runShadingBench(co, o.framesGiven ? o.frames : 30);
     tp3::State s = resolveState(o);
+    const bool lensAsked = s.lens != tp3::LensFrame || o.lensStats;
+    if (lensAsked && tp3::exactShapeOf(s.model) < 0)
+        throw UsageError(std::string(o.lensStats ? "--lens-stats" : "--lens") + ": the " + tp3::modelName(s.model) +
+                         " has no exact shape (tp3-bench's reference for it is a CPU fine mesh); the lens needs "
+                         "the cube, torus, sphere, second cube, cylinder or cone");
 
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = o.shading;
+    ro.measureLens = o.lensStats;
     if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
     const bool exr = !o.exr.empty();
     tp3::createHeadless(h, co, exr ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM, ro);
@@ -171,6 +194,8 @@ int run(const Options& o) {
     }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::optional<tp3::LensStats> lens;
+    if (o.lensStats) lens = tp3::lensStats(h.renderer, 0);
     std::printf("device: %s\n", h.ctx.properties.deviceName);
     if (o.listPipelines) {
         tp3::finishBuilding(h.ctx, h.renderer.modelPipelines);
@@ -189,6 +214,9 @@ int run(const Options& o) {
     std::printf("wrote %s (%dx%d, %d frame%s in %.1f ms, %s in %.1f ms)\n",
                 (exr ? o.exr : o.out).c_str(), width, height, o.frames, o.frames > 1 ? "s" : "", ms,
                 exr ? "EXR" : "PNG", pngMs);
+    if (lens)
+        std::printf("lens: RMSE %.2f, max %d (1/255) over %llu covered pixels; frame %.2f ms, exact %.2f ms\n", lens->rmse,
+                    lens->maxError, static_cast<unsigned long long>(lens->pixels), lens->frameMs, lens->exactMs);
     return tp3::validationExitCode(*log, co.validate, "tp3-dump");
 }
 

@@ -261,7 +261,8 @@ void buildUberPipelines(Renderer& r, ModelPipelines& m, bool layers) {
 const std::vector<std::string>& shaderStageNames() {
     static const std::vector<std::string> names{"model.vert",         "model.geom",      "model.frag",
                                                 "line.vert",          "line.frag",       "model_partial.frag",
-                                                "fullscreen.vert",    "layers_resolve.frag"};
+                                                "fullscreen.vert",    "layers_resolve.frag",
+                                                "exact.frag",         "lens.frag"};
     return names;
 }
 
@@ -279,10 +280,13 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
     finishBuilding(ctx, r.modelPipelines);  // no worker still builds from the old modules
     OverlayPipelines overlays;
     LayersResolve resolve;
+    LensShaders lens;
     ModelPipelines fresh;
     try {
         overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
+        lens = buildLensShaders(ctx, r.lens, r.layout, r.colourFormat, r.pipelineCache.cache, spirv.at(6),
+                                spirv.at(8), spirv.at(9));
         initModelPipelines(r, spirv, r.modelPipelines, fresh);
         // Every über stage layout, plus what was in use, now, except in hybrid mode: there the
         // über pipelines draw while the workers build the variants again as frames ask for
@@ -295,14 +299,17 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
         destroyModelPipelines(ctx, fresh);
         destroyOverlays(ctx, overlays);
         destroyLayersResolve(ctx, resolve);
+        destroyLensShaders(ctx, lens);
         throw;
     }
     destroyModelPipelines(ctx, r.modelPipelines);
     destroyOverlays(ctx, r.overlays);
     destroyLayersResolve(ctx, r.layersResolve);
+    destroyLensShaders(ctx, r.lensShaders);
     r.modelPipelines = std::move(fresh);
     r.overlays = overlays;
     r.layersResolve = resolve;
+    r.lensShaders = std::move(lens);
     if (r.modelPipelines.warm) warmShaders(*r.modelPipelines.warm, spirv);
 }
 
@@ -340,6 +347,9 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         const std::vector<std::vector<uint32_t>> spirv = builtShaderSpirv();
         r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
+        createLens(ctx, r.lens, r.setLayout, framesInFlight);
+        r.lensShaders = buildLensShaders(ctx, r.lens, r.layout, colourFormat, r.pipelineCache.cache, spirv.at(6),
+                                         spirv.at(8), spirv.at(9));
         ModelPipelines like;
         like.shading = options.shading;
         like.guards = options.guards;
@@ -382,6 +392,8 @@ void destroyRenderer(Renderer& r) {
     destroyOverlays(ctx, r.overlays);
     destroyLayersResolve(ctx, r.layersResolve);
     destroyLayers(ctx, r.layers);
+    destroyLensShaders(ctx, r.lensShaders);
+    destroyLens(ctx, r.lens);
     if (r.pool) vkDestroyDescriptorPool(dev, r.pool, nullptr);
     if (r.layout) vkDestroyPipelineLayout(dev, r.layout, nullptr);
     if (r.setLayout) vkDestroyDescriptorSetLayout(dev, r.setLayout, nullptr);
@@ -449,14 +461,22 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
         plan.passCount = seen.backFacesHidden ? 1 : 2;  // a closed mesh seen from outside hides them
     }
+    // The lens, for a model with an exact shape (the teapot has none: its frame shows as drawn).
+    const int shape = exactShapeOf(s.model);
+    if (shape >= 0 && (s.lens != LensFrame || r.options.measureLens)) {
+        plan.lens = s.lens == LensExact ? LensOutput::Exact : s.lens == LensError ? LensOutput::Error : LensOutput::Frame;
+        prepareLens(*r.ctx, r.lens, uint32_t(s.width), uint32_t(s.height), r.colourFormat);
+        plan.exactPipeline = exactPipelineFor(*r.ctx, r.lensShaders, r.pipelineCache.cache, shape);
+        plan.exactPush = exactPushOf(s);
+    }
     return plan;
 }
 
-void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
+namespace {
+
+void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
                  const RenderTarget& target, uint32_t slotIndex) {
     FrameSlot& slot = r.slots.at(slotIndex);
-    bindTexture(r, slot, plan.textureView, plan.sampler);
-    writeUniforms(r, slot, plan.uniforms);
     const FrameMatrices& m = plan.matrices;
     if (plan.layered) {
         // This slot's previous frame is done: if its lists overflowed, prepare grows them.
@@ -492,5 +512,27 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     vkCmdEndRendering(cmd);
     if (plan.layered) recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex);
 }
+
+}  // namespace
+
+void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
+                 const RenderTarget& target, uint32_t slotIndex) {
+    FrameSlot& slot = r.slots.at(slotIndex);
+    bindTexture(r, slot, plan.textureView, plan.sampler);
+    writeUniforms(r, slot, plan.uniforms);
+    if (!plan.lens) {
+        if (slotIndex < r.lens.recorded.size()) r.lens.recorded[slotIndex] = false;
+        recordScene(r, cmd, s, plan, target, slotIndex);
+        return;
+    }
+    // The slot is not in flight: its previous lens frame, if any, has finished.
+    if (std::optional<LensStats> previous = readLensStats(*r.ctx, r.lens, slotIndex)) r.lastLensStats = previous;
+    recordLensBegin(cmd, r.lens, slotIndex);
+    recordScene(r, cmd, s, plan, lensFrameTarget(r.lens), slotIndex);
+    recordLensEnd(cmd, r.lens, r.lensShaders, plan.exactPipeline, slot.set, plan.exactPush, s, *plan.lens, target,
+                  slotIndex);
+}
+
+std::optional<LensStats> lensStats(Renderer& r, uint32_t slot) { return readLensStats(*r.ctx, r.lens, slot); }
 
 }  // namespace tp3

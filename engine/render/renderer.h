@@ -5,6 +5,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "render/effects.h"
 #include "render/frame_data.h"
 #include "render/layers.h"
+#include "render/lens.h"
 #include "render/model_pipelines.h"
 #include "scene/mesh_bounds.h"
 #include "scene/state.h"
@@ -53,6 +55,9 @@ struct RendererOptions {
     // false: transparent texels by two blended passes (back faces, then front faces), as on a
     // device that cannot keep per-pixel lists; for the benchmark that prices the lists.
     bool transparencyLists = true;
+    // The lens pass runs even with the lens off (showing the frame as drawn), so that its
+    // numbers exist: tp3-dump --lens-stats.
+    bool measureLens = false;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -74,6 +79,11 @@ struct Renderer {
     OverlayPipelines overlays;
     Layers layers;             // transparent texels in depth order
     LayersResolve layersResolve;
+    Lens lens;  // the accuracy lens (render/lens.h)
+    LensShaders lensShaders;
+    // The numbers of the latest lens frame known to have finished (read when its slot is
+    // recorded again), for the window.
+    std::optional<LensStats> lastLensStats;
     std::vector<FrameSlot> slots;
     VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
     Image whiteTexture;  // binding 4 while no texture is chosen
@@ -97,6 +107,10 @@ struct FramePlan {
     uint32_t passCount = 0;
     bool layered = false;  // the passes are the opaque and partial layers: clear and resolve them
     VkRect2D layersArea{};  // layered: the pixels the model can cover (the resolve's only work)
+    // The lens: none (its passes are not recorded), or what the lens pass shows.
+    std::optional<LensOutput> lens;
+    VkPipeline exactPipeline = VK_NULL_HANDLE;
+    ExactPush exactPush{};
 };
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
@@ -106,7 +120,8 @@ void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
-// "line.vert", "line.frag", "model_partial.frag", "fullscreen.vert", "layers_resolve.frag").
+// "line.vert", "line.frag", "model_partial.frag", "fullscreen.vert", "layers_resolve.frag",
+// "exact.frag", "lens.frag").
 const std::vector<std::string>& shaderStageNames();
 // The build's SPIR-V (spirvDirectory()) of every stage of shaderStageNames(), in that order.
 std::vector<std::vector<uint32_t>> builtShaderSpirv();
@@ -124,8 +139,12 @@ void prepareTexture(Renderer& r, int texnumero);
 // for them, so call it outside any command buffer. Throws TextureError (nothing changes).
 FramePlan prepareFrame(Renderer& r, const State& s);
 // Writes the slot's uniforms and texture binding (the slot must not be in flight) and records
-// the frame into cmd. Loads nothing. The colour image ends in COLOR_ATTACHMENT_OPTIMAL.
+// the frame into cmd. Loads nothing. The colour image ends in COLOR_ATTACHMENT_OPTIMAL. With the
+// lens on (plan.lens), the frame goes to the lens's image and the target shows the lens.
 void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
                  const RenderTarget& target, uint32_t slot);
+// The lens's numbers of the last lens frame recorded into slot, once that frame has finished
+// (the window reads them before recording the slot again); nullopt if there is none.
+std::optional<LensStats> lensStats(Renderer& r, uint32_t slot);
 
 }  // namespace tp3

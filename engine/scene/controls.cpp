@@ -101,6 +101,25 @@ std::string lightMessage(const State& s) {
     return "light position = " + vecText(glm::vec3(s.LightSource.position));
 }
 
+const char* const kLensNames[] = {"frame", "exact surface", "error map"};
+
+std::string lensMessage(const State& s) {
+    std::string line = "lens = " + std::to_string(s.lens) + " (" + kLensNames[s.lens] + ")";
+    if (s.lens != LensFrame && s.model == Teapot)
+        line += ": the teapot has no exact shape (tp3-bench's reference for it is a CPU fine mesh); the frame shows";
+    return line;
+}
+
+// The lens's tessellation steps: powers of two from 8 to 256, since the error depends on it.
+State scaleTessellation(const State& s, bool finer) {
+    State r = s;
+    const int now = s.tessellation > 0 ? s.tessellation : 32;
+    r.tessellation = std::clamp(finer ? now * 2 : now / 2, 8, 256);
+    return r;
+}
+
+std::string tessellationMessage(const State& s) { return "tessellation = " + std::to_string(s.tessellation); }
+
 // ---- the tables ----
 
 const std::vector<KeyEntry> kKeys = {
@@ -258,6 +277,21 @@ const std::vector<KeyEntry> kKeys = {
          return r;
      },
      .message = [](const State& s) { return "afficheNormales = " + flag(s.varsUnif.afficheNormales); }},
+    {.tokens = {"l"},
+     .help = "cycle the accuracy lens: the frame, the exact surface, the error map (not the course's)",
+     .available = true,
+     .apply = [](const State& s) { State r = s; r.lens = cycle(s.lens, 3); return r; },
+     .message = lensMessage},
+    {.tokens = {"1"},
+     .help = "halve the tessellation, down to 8 (not the course's; 0, the default, counts as 32)",
+     .available = true,
+     .apply = [](const State& s) { return scaleTessellation(s, false); },
+     .message = tessellationMessage},
+    {.tokens = {"2"},
+     .help = "double the tessellation, up to 256 (not the course's; 0, the default, counts as 32)",
+     .available = true,
+     .apply = [](const State& s) { return scaleTessellation(s, true); },
+     .message = tessellationMessage},
     {.tokens = {"SPACE"},
      .help = "start or stop the animation",
      .available = true,

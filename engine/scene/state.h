@@ -8,6 +8,8 @@ namespace tp3 {
 enum Illumination : int { Lambert = 0, Gouraud = 1, Phong = 2 };
 enum TextureChoice : int { TextureNone = 0, TextureDice = 1, TextureCheckerboard = 2 };
 enum BlackTexel : int { BlackTexelBlack = 0, BlackTexelHalf = 1, BlackTexelTransparent = 2 };
+// The accuracy lens (render/lens.h): the frame as drawn, the exact surface, the error map.
+enum LensView : int { LensFrame = 0, LensExact = 1, LensError = 2 };
 enum Model : int { Cube = 0, Torus, Sphere, Teapot, SecondCube, Cylinder, Cone, ModelCount };
 
 // LightSource[0] (light position in world coordinates; the frame packing moves it to eye space)
@@ -95,6 +97,10 @@ struct State {
     // texture units per second of a nominal 60 Hz frame clock.
     bool textureSliding = false;
     glm::vec2 textureScroll{0.25f, 0.125f};
+
+    // What the window shows (key l): LensView. Not the course's: the error of the frame against
+    // the models' true shapes.
+    int lens = LensFrame;
 };
 
 }  // namespace tp3

@@ -109,6 +109,7 @@ const Field kFields[] = {
     {"scene", "axesLength", TP3_AT(axesLength), nonNegative, "a number >= 0"},
     {"scene", "showLightMarker", TP3_AT(showLightMarker), anyNumber, kBool},
     {"scene", "wireframe", TP3_AT(wireframe), anyNumber, kBool},
+    {"scene", "lens", TP3_AT(lens), zeroToTwo, "an integer in 0..2 (0 frame, 1 exact surface, 2 error map)", true},
     {"scene", "anisotropicFiltering", TP3_AT(anisotropicFiltering), anyNumber, kBool},
 
     {"view", "cameraDistance", TP3_AT(cameraDistance), positive, "a number > 0"},

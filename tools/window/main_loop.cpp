@@ -91,10 +91,18 @@ void runWindow(App& app, const Options& o, tp3::State s,
     const double interval = frameInterval(o.maxFps, o.frames, refreshRate);
     say(describePacing(o.maxFps, o.frames, refreshRate));
     double due = glfwGetTime();
+    // The lens's console line, once its numbers are those of a frame drawn after the last input
+    // (a slot's numbers are read when the slot is recorded again, kFramesInFlight frames on).
+    const int lensDelay = int(kFramesInFlight) + 1;
+    int lensLineIn = s.lens != tp3::LensFrame ? lensDelay : -1;
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
         soak.beforeFrame(app, s, presented);
+        const bool hadInput = !app.input.events.empty();
+        const int lensBefore = s.lens;
         if (!drainInput(app, o, s)) return;
+        if (s.lens == tp3::LensFrame) lensLineIn = -1;
+        else if (hadInput || lensBefore == tp3::LensFrame) lensLineIn = lensDelay;
         if (o.resizeAt && !resized && presented == o.resizeAt->frame) {
             resizeWindow(app, o.resizeAt->width, o.resizeAt->height);
             resized = true;
@@ -133,10 +141,12 @@ void runWindow(App& app, const Options& o, tp3::State s,
         soak.afterFrame(presented, s);
         if (afterFrame) afterFrame(presented);
         if (capture) saveScreenshot(o, shot);
+        if (lensLineIn > 0 && --lensLineIn == 0 && app.renderer.lastLensStats)
+            say(lensLine(s, *app.renderer.lastLensStats));
         const double now = glfwGetTime();
         due = nextDue(due, now, interval);
         if (now - titleStart >= kTitleInterval) {
-            setTitle(app, windowTitle(s, titleFrames / (now - titleStart)));
+            setTitle(app, windowTitle(s, titleFrames / (now - titleStart), app.renderer.lastLensStats));
             titleStart = now;
             titleFrames = 0;
         }

@@ -18,7 +18,17 @@ const char* pick(const char* const* names, int count, int i) {
 
 }  // namespace
 
-std::string windowTitle(const tp3::State& s, double fps) {
+std::string lensLine(const tp3::State& s, const tp3::LensStats& l) {
+    const char* const views[] = {"frame", "exact surface", "error map"};
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "lens %s: RMSE %.2f, max %d (1/255) over %llu covered pixels; frame %.2f ms, exact %.2f ms",
+                  pick(views, 3, s.lens), l.rmse, l.maxError, static_cast<unsigned long long>(l.pixels), l.frameMs,
+                  l.exactMs);
+    return buf;
+}
+
+std::string windowTitle(const tp3::State& s, double fps, const std::optional<tp3::LensStats>& lens) {
     const tp3::VarsUnif& v = s.varsUnif;
     char buf[512];
     std::snprintf(buf, sizeof buf,
@@ -30,6 +40,7 @@ std::string windowTitle(const tp3::State& s, double fps) {
                   s.LightSource.spotExponent, s.FrontMaterial.shininess,
                   pick(kTextures, 3, v.texnumero), pick(kBlackTexels, 3, v.afficheTexelNoir),
                   s.perspective ? "perspective" : "orthographic", fps);
+    if (s.lens != tp3::LensFrame && lens) return std::string(buf) + " | " + lensLine(s, *lens);
     return buf;
 }
 

@@ -1,0 +1,95 @@
+// The accuracy lens: the exact surface rendered on the GPU (shaders/exact.frag: one ray per pixel
+// against the model's true shape, the twin of engine/reference/exact.h's castExact and
+// shadeExact), and the error of the frame against it (shaders/lens.frag). With the lens on, the
+// renderer draws the frame into an image of its own, the exact surface into another, then shows
+// one of frame, exact image or error map in the target, counting the error as it goes; with it
+// off nothing of this is recorded.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+#include "gpu/context.h"
+#include "gpu/memory.h"
+#include "gpu/targets.h"
+#include "scene/state.h"
+
+namespace tp3 {
+
+// What the lens pass writes into the target (lens.frag's mode).
+enum class LensOutput : int32_t { Frame = 0, Exact = 1, Error = 2 };
+
+// The exact pass's push constants (exact.frag's ExactMatrices).
+struct ExactPush {
+    glm::mat4 pixelToShape;  // inverse(projection * view * model), from window pixels
+    glm::mat4 modelView;
+};
+static_assert(sizeof(ExactPush) == 128);
+
+// The modules and pipelines, remade with the shaders (key v).
+struct LensShaders {
+    VkShaderModule vertex = VK_NULL_HANDLE, exact = VK_NULL_HANDLE, lens = VK_NULL_HANDLE;
+    VkPipeline lensPipeline = VK_NULL_HANDLE;
+    std::map<int, VkPipeline> exactPipelines;  // by exact.frag's SC_SHAPE, made on first use
+    VkPipelineLayout sceneLayout = VK_NULL_HANDLE;  // the renderer's (not owned)
+    VkFormat colourFormat = VK_FORMAT_UNDEFINED;
+};
+
+struct Lens {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // set 1 of the lens pass
+    VkPipelineLayout layout = VK_NULL_HANDLE;          // set 0 the scene's, set 1 the lens's
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE;  // nearest (lens.frag only fetches texels)
+    // Shared by the frames in flight, like the transparency lists: each frame's commands are
+    // ordered after the previous frame's by the barriers at their start.
+    Image frameColour, frameDepth, exactColour;
+    VkFormat frameFormat = VK_FORMAT_UNDEFINED;
+    Buffer stats;  // host-visible, one LensCounts (lens.frag) per frame slot
+    VkQueryPool timestamps = VK_NULL_HANDLE;  // 3 per slot: start, frame done, exact done
+    bool timed = false;                       // the queue has timestamps
+    std::vector<bool> recorded;               // per slot: a lens frame was recorded into it
+};
+
+// The lens's numbers for one frame, as tp3-bench's measureError counts them: the covered pixels
+// off the silhouette, errors in 1/255.
+struct LensStats {
+    uint64_t pixels = 0;
+    double rmse = 0.0;  // over the three channels
+    int maxError = 0;   // worst channel
+    double frameMs = 0.0, exactMs = 0.0;  // GPU time of each image (0 without timestamps)
+};
+
+// The exact.frag specialization of a model, or -1 for a model without an exact shape (the teapot).
+int exactShapeOf(int model);
+ExactPush exactPushOf(const State& s);
+
+void createLens(Context& ctx, Lens& l, VkDescriptorSetLayout sceneSet, uint32_t slots);
+void destroyLens(Context& ctx, Lens& l);
+// From the SPIR-V of fullscreen.vert, exact.frag and lens.frag; builds the lens pipeline and the
+// cube's exact pipeline now (so a broken shader is found at once); throws, having made nothing.
+LensShaders buildLensShaders(Context& ctx, const Lens& l, VkPipelineLayout sceneLayout, VkFormat colourFormat,
+                             VkPipelineCache cache, const std::vector<uint32_t>& vertex,
+                             const std::vector<uint32_t>& exact, const std::vector<uint32_t>& lens);
+void destroyLensShaders(Context& ctx, LensShaders& s);
+VkPipeline exactPipelineFor(Context& ctx, LensShaders& s, VkPipelineCache cache, int shape);
+// Outside any command buffer: the frame's and the exact image at width x height (waits for the
+// device when they change). frameFormat is the renderer's colour format.
+void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkFormat frameFormat);
+// The lens's own frame target (the frame is drawn there while the lens is on).
+RenderTarget lensFrameTarget(const Lens& l);
+
+// Before the frame is recorded into lensFrameTarget: clears slot's counts, starts its clock.
+void recordLensBegin(VkCommandBuffer cmd, Lens& l, uint32_t slot);
+// After the frame: the exact surface (scene set bound at set 0 of sceneLayout), then the lens
+// pass into target. target's colour ends in COLOR_ATTACHMENT_OPTIMAL.
+void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkPipeline exactPipeline,
+                   VkDescriptorSet sceneSet, const ExactPush& push, const State& s, LensOutput output,
+                   const RenderTarget& target, uint32_t slot);
+// Slot's numbers, once its frame has finished; nullopt if no lens frame was recorded into it.
+std::optional<LensStats> readLensStats(Context& ctx, const Lens& l, uint32_t slot);
+
+}  // namespace tp3
