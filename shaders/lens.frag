@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // The accuracy lens: from the frame and the exact image (exact.frag, alpha 0 where it missed),
-// writes what the lens shows (the exact image, the error map, or the frame itself) and counts
+// writes what the lens shows (the exact image or the error map) and counts
 // the error over the pixels off the silhouette, as tp3-bench's measureError does: pixels that
 // the exact surface and the frame both cover and where no neighbour's exact coverage differs.
 #define TP3_OWN_PUSH_CONSTANTS
@@ -19,7 +19,7 @@ layout(std430, set = 1, binding = 2) buffer LensStats { LensCounts counts[]; } s
 
 layout(push_constant) uniform LensPush {
     vec4 background;  // the state's, as the frame clears to it
-    int mode;         // 0 the frame, 1 the exact image, 2 the error map
+    int mode;         // 1 the exact image, 2 the error map
     uint slot;
 } lens;
 
@@ -65,9 +65,7 @@ void main() {
         atomicAdd(stats.counts[lens.slot].worst[worst], 1u);
     }
 
-    if (lens.mode == 0) {
-        outColour = frame;
-    } else if (lens.mode == 1) {
+    if (lens.mode == 1) {
         // The reference's alpha: the material's where the surface is, the background's elsewhere.
         outColour = covered ? vec4(exactTexel.rgb, FrontMaterial.diffuseProduct.a) : clamp(lens.background, 0.0, 1.0);
     } else if (worst > 0) {

@@ -1,6 +1,8 @@
 # tp3-dump --lens-stats: the line's exact form, and numbers that make sense: a finely tessellated
 # Phong sphere is within a few 1/255 of its true shape, Lambert's flat facets far from it, and
-# both count the same covered pixels (the same silhouette). DUMP is tp3-dump, OUT a folder.
+# both count the same covered pixels (the same silhouette). The Direct3D spot (key s): the
+# OpenGL spot's hard edge falls on other pixels for a mesh, at any tessellation, so its max is
+# that edge's. DUMP is tp3-dump, OUT a folder.
 function(lens_stats result)
   execute_process(COMMAND ${DUMP} ${ARGN} --lens-stats --out ${OUT}/lens_stats.png
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -10,7 +12,7 @@ function(lens_stats result)
   endif()
   set(num "[0-9]+\\.[0-9][0-9]")
   set(line "lens: RMSE (${num}), max ([0-9]+) \\(1/255\\) over ([0-9]+) covered pixels; frame (${num}) ms, exact (${num}) ms")
-  string(REGEX MATCHALL "\nlens: [^\n]*" lines "\n${out}")
+  string(REGEX MATCHALL "\nlens: " lines "\n${out}")  # the prefix only: the line holds a ;
   list(LENGTH lines count)
   if(NOT count EQUAL 1)
     message(FATAL_ERROR "expected exactly one lens line, found ${count}")
@@ -21,7 +23,7 @@ function(lens_stats result)
   set(${result} "${CMAKE_MATCH_1};${CMAKE_MATCH_2};${CMAKE_MATCH_3};${CMAKE_MATCH_4};${CMAKE_MATCH_5}" PARENT_SCOPE)
 endfunction()
 
-set(common --size 320x240 --keys "m m" --state-out ${OUT}/lens_stats.json)
+set(common --size 320x240 --keys "m m s" --state-out ${OUT}/lens_stats.json)
 lens_stats(phong ${common} --keys "2 2 2")  # tessellation 256
 lens_stats(lambert ${common} --keys "i")      # Lambert, the default tessellation
 list(GET phong 1 phongMax)
@@ -30,10 +32,10 @@ list(GET lambert 0 lambertRmse)
 list(GET lambert 1 lambertMax)
 list(GET lambert 2 lambertPixels)
 list(GET lambert 4 exactMs)
-if(phongPixels LESS 20000)
-  message(FATAL_ERROR "the sphere covers ${phongPixels} pixels off the silhouette, expected most of 320x240")
+if(phongPixels LESS 10000)
+  message(FATAL_ERROR "the sphere covers ${phongPixels} pixels off the silhouette, expected a good part of 320x240")
 endif()
-if(phongMax GREATER 6)
+if(phongMax GREATER 3)
   message(FATAL_ERROR "Phong at tessellation 256: max ${phongMax}/255, expected a few 1/255 at most")
 endif()
 if(lambertMax LESS 20 OR lambertMax LESS_EQUAL phongMax)

@@ -169,7 +169,6 @@ int run(const Options& o) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = o.shading;
-    ro.measureLens = o.lensStats;
     if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
     const bool exr = !o.exr.empty();
     tp3::createHeadless(h, co, exr ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM, ro);
@@ -195,7 +194,19 @@ int run(const Options& o) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::optional<tp3::LensStats> lens;
-    if (o.lensStats) lens = tp3::lensStats(h.renderer, 0);
+    if (o.lensStats) {
+        // The lens measures the surface alone (the frame it compares has no axes, no light
+        // marker), twice, so that the figures are of a warm frame.
+        tp3::State measured = s;
+        if (measured.lens == tp3::LensFrame) measured.lens = tp3::LensError;
+        try {
+            for (int i = 0; i < 2; ++i) tp3::drawFrame(h, measured);
+        } catch (...) {
+            tp3::destroyHeadless(h);
+            throw;
+        }
+        lens = tp3::lensStats(h.renderer, 0);
+    }
     std::printf("device: %s\n", h.ctx.properties.deviceName);
     if (o.listPipelines) {
         tp3::finishBuilding(h.ctx, h.renderer.modelPipelines);

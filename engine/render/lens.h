@@ -20,7 +20,7 @@
 namespace tp3 {
 
 // What the lens pass writes into the target (lens.frag's mode).
-enum class LensOutput : int32_t { Frame = 0, Exact = 1, Error = 2 };
+enum class LensOutput : int32_t { Exact = 1, Error = 2 };
 
 // The exact pass's push constants (exact.frag's ExactMatrices).
 struct ExactPush {

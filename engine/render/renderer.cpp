@@ -463,8 +463,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     }
     // The lens, for a model with an exact shape (the teapot has none: its frame shows as drawn).
     const int shape = exactShapeOf(s.model);
-    if (shape >= 0 && (s.lens != LensFrame || r.options.measureLens)) {
-        plan.lens = s.lens == LensExact ? LensOutput::Exact : s.lens == LensError ? LensOutput::Error : LensOutput::Frame;
+    if (shape >= 0 && s.lens != LensFrame) {
+        plan.lens = s.lens == LensExact ? LensOutput::Exact : LensOutput::Error;
         prepareLens(*r.ctx, r.lens, uint32_t(s.width), uint32_t(s.height), r.colourFormat);
         plan.exactPipeline = exactPipelineFor(*r.ctx, r.lensShaders, r.pipelineCache.cache, shape);
         plan.exactPush = exactPushOf(s);
@@ -528,7 +528,9 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     // The slot is not in flight: its previous lens frame, if any, has finished.
     if (std::optional<LensStats> previous = readLensStats(*r.ctx, r.lens, slotIndex)) r.lastLensStats = previous;
     recordLensBegin(cmd, r.lens, slotIndex);
-    recordScene(r, cmd, s, plan, lensFrameTarget(r.lens), slotIndex);
+    State surfaceOnly = s;
+    surfaceOnly.showAxes = surfaceOnly.showLightMarker = false;
+    recordScene(r, cmd, surfaceOnly, plan, lensFrameTarget(r.lens), slotIndex);
     recordLensEnd(cmd, r.lens, r.lensShaders, plan.exactPipeline, slot.set, plan.exactPush, s, *plan.lens, target,
                   slotIndex);
 }

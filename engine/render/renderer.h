@@ -55,9 +55,6 @@ struct RendererOptions {
     // false: transparent texels by two blended passes (back faces, then front faces), as on a
     // device that cannot keep per-pixel lists; for the benchmark that prices the lists.
     bool transparencyLists = true;
-    // The lens pass runs even with the lens off (showing the frame as drawn), so that its
-    // numbers exist: tp3-dump --lens-stats.
-    bool measureLens = false;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -140,7 +137,8 @@ void prepareTexture(Renderer& r, int texnumero);
 FramePlan prepareFrame(Renderer& r, const State& s);
 // Writes the slot's uniforms and texture binding (the slot must not be in flight) and records
 // the frame into cmd. Loads nothing. The colour image ends in COLOR_ATTACHMENT_OPTIMAL. With the
-// lens on (plan.lens), the frame goes to the lens's image and the target shows the lens.
+// lens on (plan.lens), the frame goes to the lens's image, without the axes and the light marker
+// (they are not the surface, whose error the lens shows), and the target shows the lens.
 void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePlan& plan,
                  const RenderTarget& target, uint32_t slot);
 // The lens's numbers of the last lens frame recorded into slot, once that frame has finished
