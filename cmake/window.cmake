@@ -135,6 +135,13 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
       WINDOW ${x} ${tp3} ${p} --validate --keys ${keys} --frames 5 --screenshot ${w}/keys${sfx}.png
       DUMP ${dump} --validate --keys ${keys} --frames 5 --out ${w}/keys_dump${sfx}.png
       COMPARE ${w}/keys${sfx}.png ${w}/keys_dump${sfx}.png)
+    # The accuracy lens: key l twice shows the error map (tessellation doubled by key 2), the
+    # same bytes as tp3-dump's, with the lens's console line once its numbers are in.
+    tp3_window_test(window_lens${sfx}
+      PATTERN "${uses}tessellation = 64.*lens = 2 \\(error map\\).*lens error map: RMSE [0-9]+\\.[0-9][0-9], max [0-9]+ \\(1/255\\) over [0-9]+ covered pixels; frame [0-9.]+ ms, exact [0-9.]+ ms.*wrote"
+      WINDOW ${x} ${tp3} ${p} --validate --keys "m m s 2 l l" --frames 6 --screenshot ${w}/lens${sfx}.png
+      DUMP ${dump} --validate --keys "m m s 2 l l" --frames 6 --out ${w}/lens_dump${sfx}.png
+      COMPARE ${w}/lens${sfx}.png ${w}/lens_dump${sfx}.png)
     tp3_window_test(window_resize${sfx} PATTERN "${uses}wrote [^ ]*resize${sfx}.png \\(640x480"
       WINDOW ${x} ${tp3} ${p} --validate --resize-at 2:640x480 --frames 4
              --screenshot ${w}/resize${sfx}.png
