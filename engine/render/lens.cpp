@@ -193,7 +193,8 @@ void destroyLens(Context& ctx, Lens& l) {
 
 LensShaders buildLensShaders(Context& ctx, const Lens& l, VkPipelineLayout sceneLayout, VkFormat colourFormat,
                              VkPipelineCache cache, const std::vector<uint32_t>& vertex,
-                             const std::vector<uint32_t>& exact, const std::vector<uint32_t>& lens) {
+                             const std::vector<uint32_t>& exact, const std::vector<uint32_t>& lens,
+                             bool pipelinesNow) {
     LensShaders s;
     s.sceneLayout = sceneLayout;
     s.colourFormat = colourFormat;
@@ -201,8 +202,10 @@ LensShaders buildLensShaders(Context& ctx, const Lens& l, VkPipelineLayout scene
         s.vertex = createShaderModule(ctx, vertex);
         s.exact = createShaderModule(ctx, exact);
         s.lens = createShaderModule(ctx, lens);
-        s.lensPipeline = createGraphicsPipeline(ctx, l.layout, fullScreen(s.vertex, s.lens, colourFormat, cache));
-        exactPipelineFor(ctx, s, cache, 0);
+        if (pipelinesNow) {
+            prepareLensPipeline(ctx, l, s, cache);
+            exactPipelineFor(ctx, s, cache, 0);
+        }
     } catch (...) {
         destroyLensShaders(ctx, s);
         throw;
@@ -216,6 +219,11 @@ void destroyLensShaders(Context& ctx, LensShaders& s) {
     for (VkShaderModule m : {s.vertex, s.exact, s.lens})
         if (m) vkDestroyShaderModule(ctx.device, m, nullptr);
     s = LensShaders{};
+}
+
+void prepareLensPipeline(Context& ctx, const Lens& l, LensShaders& s, VkPipelineCache cache) {
+    if (!s.lensPipeline)
+        s.lensPipeline = createGraphicsPipeline(ctx, l.layout, fullScreen(s.vertex, s.lens, s.colourFormat, cache));
 }
 
 VkPipeline exactPipelineFor(Context& ctx, LensShaders& s, VkPipelineCache cache, int shape) {

@@ -69,13 +69,17 @@ ExactPush exactPushOf(const State& s);
 
 void createLens(Context& ctx, Lens& l, VkDescriptorSetLayout sceneSet, uint32_t slots);
 void destroyLens(Context& ctx, Lens& l);
-// From the SPIR-V of fullscreen.vert, exact.frag and lens.frag; builds the lens pipeline and the
-// cube's exact pipeline now (so a broken shader is found at once); throws, having made nothing.
+// From the SPIR-V of fullscreen.vert, exact.frag and lens.frag. With pipelinesNow (a reload:
+// a broken shader must be found at once) it builds the lens pipeline and the cube's exact one;
+// otherwise they are made on the lens's first use, so that a renderer that never turns the lens
+// on compiles nothing for it. Throws, having made nothing.
 LensShaders buildLensShaders(Context& ctx, const Lens& l, VkPipelineLayout sceneLayout, VkFormat colourFormat,
                              VkPipelineCache cache, const std::vector<uint32_t>& vertex,
-                             const std::vector<uint32_t>& exact, const std::vector<uint32_t>& lens);
+                             const std::vector<uint32_t>& exact, const std::vector<uint32_t>& lens,
+                             bool pipelinesNow);
 void destroyLensShaders(Context& ctx, LensShaders& s);
 VkPipeline exactPipelineFor(Context& ctx, LensShaders& s, VkPipelineCache cache, int shape);
+void prepareLensPipeline(Context& ctx, const Lens& l, LensShaders& s, VkPipelineCache cache);
 // Outside any command buffer: the frame's and the exact image at width x height (waits for the
 // device when they change). frameFormat is the renderer's colour format.
 void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkFormat frameFormat);

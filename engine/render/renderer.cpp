@@ -286,7 +286,7 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
         overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
         lens = buildLensShaders(ctx, r.lens, r.layout, r.colourFormat, r.pipelineCache.cache, spirv.at(6),
-                                spirv.at(8), spirv.at(9));
+                                spirv.at(8), spirv.at(9), true);
         initModelPipelines(r, spirv, r.modelPipelines, fresh);
         // Every über stage layout, plus what was in use, now, except in hybrid mode: there the
         // über pipelines draw while the workers build the variants again as frames ask for
@@ -349,7 +349,7 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
         createLens(ctx, r.lens, r.setLayout, framesInFlight);
         r.lensShaders = buildLensShaders(ctx, r.lens, r.layout, colourFormat, r.pipelineCache.cache, spirv.at(6),
-                                         spirv.at(8), spirv.at(9));
+                                         spirv.at(8), spirv.at(9), false);
         ModelPipelines like;
         like.shading = options.shading;
         like.guards = options.guards;
@@ -466,6 +466,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     if (shape >= 0 && s.lens != LensFrame) {
         plan.lens = s.lens == LensExact ? LensOutput::Exact : LensOutput::Error;
         prepareLens(*r.ctx, r.lens, uint32_t(s.width), uint32_t(s.height), r.colourFormat);
+        prepareLensPipeline(*r.ctx, r.lens, r.lensShaders, r.pipelineCache.cache);
         plan.exactPipeline = exactPipelineFor(*r.ctx, r.lensShaders, r.pipelineCache.cache, shape);
         plan.exactPush = exactPushOf(s);
     }
