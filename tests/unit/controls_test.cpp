@@ -80,6 +80,27 @@ TEST(ControlsKeys, QuitAndReload) {
     EXPECT_FALSE(applyInput(s, "x").quit);
 }
 
+// The lens's keys (not the course's): l cycles frame, exact surface, error map; 1 and 2 halve
+// and double the tessellation within 8..256, the default 0 counting as 32.
+TEST(ControlsKeys, LensAndTessellation) {
+    State s;
+    EXPECT_EQ(press(s, "l").lens, LensExact);
+    EXPECT_EQ(press(s, "l", 2).lens, LensError);
+    EXPECT_EQ(press(s, "l", 3).lens, LensFrame);
+    EXPECT_EQ(applyInput(s, "l").message, "lens = 1 (exact surface)");
+    s.model = Teapot;
+    EXPECT_NE(applyInput(s, "l").message.find("the teapot has no exact shape"), std::string::npos);
+    s = State{};
+    EXPECT_EQ(press(s, "2").tessellation, 64);
+    EXPECT_EQ(press(s, "1").tessellation, 16);
+    EXPECT_EQ(press(s, "2", 5).tessellation, 256);
+    EXPECT_EQ(press(s, "1", 5).tessellation, 8);
+    s.tessellation = 100;
+    EXPECT_EQ(press(s, "2").tessellation, 200);
+    EXPECT_EQ(press(s, "2", 2).tessellation, 256);
+    EXPECT_EQ(applyInput(s, "1").message, "tessellation = 50");
+}
+
 TEST(ControlsKeys, Toggles) {
     const State s;
     EXPECT_EQ(press(s, "x").showAxes, !s.showAxes);

@@ -245,6 +245,19 @@ TEST(StateJson, FieldsAddedLaterMayBeAbsent) {
     expectSameState(read, s);
 }
 
+// The lens (scene.lens) came later too: absent, the frame; present, kept; out of 0..2, refused.
+TEST(StateJson, LensIsOptionalAndChecked) {
+    State s = modifiedState();
+    s.lens = LensError;
+    json j = stateToJson(s);
+    EXPECT_EQ(j["scene"]["lens"].get<int>(), LensError);
+    EXPECT_EQ(stateFromJson(j).lens, LensError);
+    j["scene"].erase("lens");
+    EXPECT_EQ(stateFromJson(j).lens, LensFrame);
+    j["scene"]["lens"] = 3;
+    EXPECT_NE(errorOf(j).find("scene.lens"), std::string::npos) << errorOf(j);
+}
+
 TEST(StateJsonErrors, UnknownFieldNamesItsPath) {
     EXPECT_EQ(errorOf(withValue("/LightSource/spotCutof", 15)),
               "LightSource.spotCutof: unknown field");
