@@ -522,7 +522,9 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     bindTexture(r, slot, plan.textureView, plan.sampler);
     writeUniforms(r, slot, plan.uniforms);
     if (!plan.lens) {
+        // No lens here (off, or the teapot): no numbers to show.
         if (slotIndex < r.lens.recorded.size()) r.lens.recorded[slotIndex] = false;
+        r.lastLensStats.reset();
         recordScene(r, cmd, s, plan, target, slotIndex);
         return;
     }
