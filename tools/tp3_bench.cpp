@@ -104,8 +104,8 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
                "default specular and spot only");
     cli.flag("--cpu-reference", o.cpuReference,
              "the exact image of every model by the CPU's double-precision ray\n"
-             "caster (minutes); by default the models with an exact shape take\n"
-             "the GPU's (the accuracy lens, checked against the CPU's by\n"
+             "caster; by default the models with an exact shape take the GPU's\n"
+             "(the accuracy lens, checked against the CPU's by\n"
              "tests/render/exact_lens_test.cpp) and only the teapot the CPU's");
     cli.flag("--no-plots", o.plots, "do not run tools/bench_plots.py", false);
     cli.flag("--validate", o.validate,

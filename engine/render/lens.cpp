@@ -6,7 +6,9 @@
 #include "gpu/pipelines.h"
 #include "gpu/shaders.h"
 #include "gpu/textures.h"
+#include "render/visibility.h"
 #include "scene/camera.h"
+#include "scene/mesh_bounds.h"
 
 namespace tp3 {
 namespace {
@@ -128,6 +130,23 @@ ExactPush exactPushOf(const State& s) {
     pixelToNdc[3][0] = -1.0;
     pixelToNdc[3][1] = 1.0;
     return {glm::mat4(clipToShape * pixelToNdc), glm::mat4(modelView)};
+}
+
+VkRect2D exactAreaOf(int shape, const State& s) {
+    // The true shapes' boxes in their own coordinates (exact_shapes.glsl): a mesh's vertices may
+    // miss the extremes (a torus of 10 segments has no vertex on top of its tube).
+    MeshBounds b;
+    switch (shape) {
+        case 2: b.lo = {-1.2f, -1.2f, -0.4f}, b.hi = {1.2f, 1.2f, 0.4f}; break;
+        case 3: b.lo = {-0.3f, -0.3f, 0.0f}, b.hi = {0.3f, 0.3f, 3.0f}; break;
+        case 4: b.lo = {-0.5f, -0.5f, 0.0f}, b.hi = {0.5f, 0.5f, 3.0f}; break;
+        default: b.lo = glm::vec3(-1.0f), b.hi = glm::vec3(1.0f); break;  // cubes, sphere
+    }
+    b.centre = 0.5f * (b.lo + b.hi);
+    b.radius = glm::length(b.hi - b.centre);
+    const FrameMatrices m = computeMatrices(s);
+    return screenRectOf(b, m.view * m.model, m.projection, s.nearPlane,
+                        {uint32_t(std::max(s.width, 1)), uint32_t(std::max(s.height, 1))});
 }
 
 void createLens(Context& ctx, Lens& l, VkDescriptorSetLayout sceneSet, uint32_t slots) {
@@ -277,8 +296,8 @@ void recordLensBegin(VkCommandBuffer cmd, Lens& l, uint32_t slot) {
 }
 
 void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkPipeline exactPipeline,
-                   VkDescriptorSet sceneSet, const ExactPush& push, const State& s, LensOutput output,
-                   const RenderTarget& target, uint32_t slot) {
+                   VkDescriptorSet sceneSet, const ExactPush& push, VkRect2D exactArea, const State& s,
+                   LensOutput output, const RenderTarget& target, uint32_t slot) {
     if (l.timed)
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, l.timestamps, kQueriesPerSlot * slot + 1);
     toShaderRead(cmd, l.frameColour);
@@ -287,6 +306,7 @@ void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkP
     toAttachment(cmd, l.exactColour.image);
     beginColourOnly(cmd, l.exactColour.view, l.exactColour.extent, VK_ATTACHMENT_LOAD_OP_CLEAR,
                     glm::vec4(glm::vec3(s.background), 0.0f));
+    vkCmdSetScissor(cmd, 0, 1, &exactArea);  // the clear covers the rest
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, exactPipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shaders.sceneLayout, 0, 1, &sceneSet, 0, nullptr);
     vkCmdPushConstants(cmd, shaders.sceneLayout,

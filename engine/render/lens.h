@@ -66,6 +66,9 @@ struct LensStats {
 // The exact.frag specialization of a model, or -1 for a model without an exact shape (the teapot).
 int exactShapeOf(int model);
 ExactPush exactPushOf(const State& s);
+// The pixels the exact surface of shape can cover (its true box, projected; render/visibility.h):
+// the exact pass shades only those, the clear gives the rest.
+VkRect2D exactAreaOf(int shape, const State& s);
 
 void createLens(Context& ctx, Lens& l, VkDescriptorSetLayout sceneSet, uint32_t slots);
 void destroyLens(Context& ctx, Lens& l);
@@ -91,8 +94,8 @@ void recordLensBegin(VkCommandBuffer cmd, Lens& l, uint32_t slot);
 // After the frame: the exact surface (scene set bound at set 0 of sceneLayout), then the lens
 // pass into target. target's colour ends in COLOR_ATTACHMENT_OPTIMAL.
 void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkPipeline exactPipeline,
-                   VkDescriptorSet sceneSet, const ExactPush& push, const State& s, LensOutput output,
-                   const RenderTarget& target, uint32_t slot);
+                   VkDescriptorSet sceneSet, const ExactPush& push, VkRect2D exactArea, const State& s,
+                   LensOutput output, const RenderTarget& target, uint32_t slot);
 // Slot's numbers, once its frame has finished; nullopt if no lens frame was recorded into it.
 std::optional<LensStats> readLensStats(Context& ctx, const Lens& l, uint32_t slot);
 

@@ -469,6 +469,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         prepareLensPipeline(*r.ctx, r.lens, r.lensShaders, r.pipelineCache.cache);
         plan.exactPipeline = exactPipelineFor(*r.ctx, r.lensShaders, r.pipelineCache.cache, shape);
         plan.exactPush = exactPushOf(s);
+        plan.exactArea = exactAreaOf(shape, s);
     }
     return plan;
 }
@@ -534,8 +535,8 @@ void recordFrame(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     State surfaceOnly = s;
     surfaceOnly.showAxes = surfaceOnly.showLightMarker = false;
     recordScene(r, cmd, surfaceOnly, plan, lensFrameTarget(r.lens), slotIndex);
-    recordLensEnd(cmd, r.lens, r.lensShaders, plan.exactPipeline, slot.set, plan.exactPush, s, *plan.lens, target,
-                  slotIndex);
+    recordLensEnd(cmd, r.lens, r.lensShaders, plan.exactPipeline, slot.set, plan.exactPush, plan.exactArea, s,
+                  *plan.lens, target, slotIndex);
 }
 
 std::optional<LensStats> lensStats(Renderer& r, uint32_t slot) { return readLensStats(*r.ctx, r.lens, slot); }

@@ -108,6 +108,7 @@ struct FramePlan {
     std::optional<LensOutput> lens;
     VkPipeline exactPipeline = VK_NULL_HANDLE;
     ExactPush exactPush{};
+    VkRect2D exactArea{};  // the pixels the exact pass shades
 };
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
