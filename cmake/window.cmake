@@ -14,7 +14,7 @@ pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
 set(TP3_WINDOW_SOURCES
   tools/window/app.cpp tools/window/bench.cpp tools/window/input.cpp tools/window/main_loop.cpp
   tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
-  tools/window/frame_times.cpp tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
+  tools/window/frame_log.cpp tools/window/frame_times.cpp tools/window/soak.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp tools/window/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
@@ -106,6 +106,14 @@ endif()
 if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
   set(keys "i m p LMB:30,-10 MMB:5,5 RMB:-20,10 WHEEL:3 a d j SPACE")
+
+  # tp3 --frame-log with scripted inputs: the file's format (tests/window/frame_log_check.cmake).
+  add_test(NAME window_frame_log COMMAND ${CMAKE_COMMAND}
+    "-DWINDOW=${x};${tp3};--validate;--keys;i r LMB:30,-10;--frames;4;--frame-log;${w}/frame_log.tsv"
+    "-DKEYS=i r LMB:30,-10" -DFRAMES=4 -DLOG=${w}/frame_log.tsv
+    -P ${CMAKE_SOURCE_DIR}/tests/window/frame_log_check.cmake)
+  set_tests_properties(window_frame_log PROPERTIES LABELS window ENVIRONMENT "${TP3_WINDOW_TEST_ENV}"
+                       RESOURCE_LOCK tp3_xvfb TIMEOUT 60)
 
   # The screenshot tests on both present paths: auto (lavapipe on Xvfb: shm, the pixels through
   # MIT-SHM) and the swapchain; each frame must equal tp3-dump's byte for byte.

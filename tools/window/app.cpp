@@ -57,6 +57,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);  // Vulkan draws; no OpenGL context
     app.window = glfwCreateWindow(width, height, "tp3", nullptr, nullptr);
     if (!app.window) throw std::runtime_error("cannot create the window");
+    app.opened = std::chrono::steady_clock::now();
     installInputCallbacks(app.window, &app.input);
 
     uint32_t count = 0;

@@ -1,6 +1,7 @@
 // Everything the window program holds, created in order and destroyed in reverse: the GLFW
 // window, the Vulkan context, the surface (swapchain path only), the renderer and the presenter.
 #pragma once
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vulkan/vulkan.h>
@@ -21,6 +22,7 @@ struct App {
     tp3::Renderer renderer;
     std::unique_ptr<Presenter> presenter;
     InputQueue input;
+    std::chrono::steady_clock::time_point opened;  // when the window was created (--frame-log)
 
     App() = default;
     App(const App&) = delete;

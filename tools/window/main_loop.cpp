@@ -6,6 +6,7 @@
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/texture_io.h"
+#include "window/frame_log.h"
 #include "window/pacing.h"
 #include "window/soak.h"
 #include "window/title.h"
@@ -23,11 +24,12 @@ void say(const std::string& line) {
 // Applies one token; returns false if it asks to quit. A texture the new state shows is
 // uploaded before the state is taken, so a file that cannot be used refuses the key that asked
 // for it (this throws TextureError and the state stays) rather than a later frame.
-bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) {
+bool apply(App& app, const Options& o, tp3::State& s, const std::string& token, FrameLog& log) {
     const tp3::InputResult r = tp3::applyInput(s, token);
     if (r.state.varsUnif.texnumero != s.varsUnif.texnumero)
         tp3::prepareTexture(app.renderer, r.state.varsUnif.texnumero);
     s = r.state;
+    log.input(token);
     say(r.message);
     if (r.reloadShaders) reloadShaders(app, o.shaderDir);
     return !r.quit;
@@ -35,7 +37,7 @@ bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) 
 
 // Interactive input: a key that fails (unknown, not available yet, a drag out of range) says
 // why and leaves the state as it was.
-bool drainInput(App& app, const Options& o, tp3::State& s) {
+bool drainInput(App& app, const Options& o, tp3::State& s, FrameLog& log) {
     std::vector<InputEvent> events;
     events.swap(app.input.events);  // leaves the queue empty for the next events
     for (const InputEvent& event : events) {
@@ -44,7 +46,7 @@ bool drainInput(App& app, const Options& o, tp3::State& s) {
             continue;
         }
         try {
-            if (!apply(app, o, s, event.text)) return false;
+            if (!apply(app, o, s, event.text, log)) return false;
         } catch (const tp3::InputError& e) {
             say(e.what());
         } catch (const tp3::TextureError& e) {
@@ -79,9 +81,10 @@ void saveScreenshot(const Options& o, const Capture& c) {
 
 void runWindow(App& app, const Options& o, tp3::State s,
                const std::function<void(int presented)>& afterFrame) {
+    FrameLog log(o.frameLog, app.opened);
     tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
     for (const std::string& token : tp3::splitInputs(o.keys))
-        if (!apply(app, o, s, token)) return;
+        if (!apply(app, o, s, token, log)) return;
     int presented = 0, titleFrames = 0;
     double titleStart = glfwGetTime();
     setTitle(app, windowTitle(s, 0.0));
@@ -93,8 +96,9 @@ void runWindow(App& app, const Options& o, tp3::State s,
     double due = glfwGetTime();
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
+        const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
         soak.beforeFrame(app, s, presented);
-        if (!drainInput(app, o, s)) return;
+        if (!drainInput(app, o, s, log)) return;
         if (o.resizeAt && !resized && presented == o.resizeAt->frame) {
             resizeWindow(app, o.resizeAt->width, o.resizeAt->height);
             resized = true;
@@ -129,6 +133,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
         }
         s = next;
         ++presented;
+        log.presented(presented, drawStart);
         ++titleFrames;
         soak.afterFrame(presented, s);
         if (afterFrame) afterFrame(presented);

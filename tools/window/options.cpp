@@ -36,6 +36,10 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
     cli->count("--frames", o.frames, 1, 1000000, "render N frames, then exit (default: until the window closes)");
     cli->text("--screenshot", o.screenshot, "FILE.png",
               "save the last frame as presented (implies --frames 1 if not given)");
+    cli->text("--frame-log", o.frameLog, "FILE",
+              "write one line per presented frame to FILE, tab-separated: frame,\n"
+              "present_ms (since the window opened), frame_ms (drawing it),\n"
+              "inputs (the tokens it applied, as --keys takes them)");
     cli->text("--shaders", o.shaderDir, "DIR",
               "GLSL sources that key v recompiles (default: the source tree's\nshaders/)");
     cli->flag("--validate", o.validate,

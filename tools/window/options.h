@@ -26,6 +26,7 @@ struct Options {
     std::string keys;
     int frames = 0;          // 0: run until the window is closed
     std::string screenshot;  // written after the last frame
+    std::string frameLog;    // --frame-log FILE: one line per presented frame (window/frame_log.h)
     std::string shaderDir;   // GLSL sources for key v
     bool validate = false;
     std::string device;
