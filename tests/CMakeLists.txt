@@ -77,7 +77,7 @@ add_test(NAME dump_no_geometry_shader COMMAND ${CMAKE_COMMAND}
          "-DABSENT=\\+geometry" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(dump_no_geometry_shader PROPERTIES LABELS cli
                      ENVIRONMENT "${TP3_TEST_ENV};TP3_NO_GEOMETRY_SHADER=1")
-tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*first variant frame.*a first run.*a later run.*uber.*first draw costs.*Lambert.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
+tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*first variant frame.*first draw off-screen.*uber.*first draw costs.*Lambert.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
 add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)

@@ -2,12 +2,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <vector>
-#include <unistd.h>
 #include "render/headless.h"
-#include "render/warmup.h"
 #include "scene/controls.h"
 
 namespace tp3cli {
@@ -69,20 +66,22 @@ Timing time(const tp3::ContextOptions& o, const tp3::RendererOptions& ro, const 
 struct ModeChange {
     double medianBefore = 0, worstAfter = 0;
     int firstVariantFrame = -1;  // the first frame from the key on that drew no über fallback
-    int warmDraws = 0;           // frames the warm-up device drew
+    int warmDraws = 0;           // off-screen first draws between the frames
+    double worstWarmDraw = 0;    // the longest of them (idle time in the paced window)
 };
 
-ModeChange modeChange(const tp3::ContextOptions& o, tp3::Shading shading, bool warm, const std::string& record) {
+ModeChange modeChange(const tp3::ContextOptions& o, tp3::Shading shading, bool warm) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = shading;
+    ro.warmDraws = warm;
     tp3::createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
-    std::shared_ptr<tp3::Warmup> warmup;
-    if (warm) tp3::setWarmup(h.renderer, warmup = tp3::makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM, record));
     tp3::State s;
     std::vector<double> before, after;
     ModeChange m;
     for (int i = 0; i < 40; ++i) {
+        const auto idle = Clock::now();
+        if (tp3::warmNextVariant(h.renderer)) m.worstWarmDraw = std::max(m.worstWarmDraw, msSince(idle));
         if (i == 10) s = tp3::applyInput(tp3::applyInput(s, "i").state, "i").state;  // Gouraud
         const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
         const auto start = Clock::now();
@@ -93,7 +92,7 @@ ModeChange modeChange(const tp3::ContextOptions& o, tp3::Shading shading, bool w
             m.firstVariantFrame = i;
     }
     tp3::finishBuilding(h.ctx, h.renderer.modelPipelines);
-    if (warmup) m.warmDraws = tp3::warmDrawCount(*warmup);
+    m.warmDraws = h.renderer.warmFrames;
     tp3::destroyHeadless(h);
     m.medianBefore = median(before);
     m.worstAfter = *std::max_element(after.begin(), after.end());
@@ -188,30 +187,25 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
     }
     std::printf("\nMode change (Phong -> Gouraud before frame 10 of 40, frames back to back):\n\n");
     std::printf("| shading | median frame before | worst frame from the key on | first variant frame | "
-                "warm-up draws |\n|---|---:|---:|---:|---:|\n");
+                "off-screen first draws (worst) |\n|---|---:|---:|---:|---:|\n");
     struct Mode {
         tp3::Shading shading;
         bool warm;
         const char* name;
     };
-    // The warm-up record of these rows only (not the user's): empty for the first warm-up row, as
-    // on a first run; the second row reads what the first wrote, as a later run does.
-    const std::string record =
-        (std::filesystem::temp_directory_path() / ("tp3-bench-warmed-" + std::to_string(getpid()) + ".txt")).string();
-    std::filesystem::remove(record);
+    // The off-screen first draw runs between two frames here, in the window's idle time there.
     for (const Mode& m : {Mode{tp3::Shading::Specialized, false, "specialized"},
-                          Mode{tp3::Shading::Hybrid, false, "hybrid, no warm-up device"},
-                          Mode{tp3::Shading::Hybrid, true, "hybrid, warm-up device, a first run"},
-                          Mode{tp3::Shading::Hybrid, true, "hybrid, warm-up device, a later run (the default)"},
+                          Mode{tp3::Shading::Hybrid, false, "hybrid, variant first drawn on a frame"},
+                          Mode{tp3::Shading::Hybrid, true, "hybrid, first draw off-screen (the default)"},
                           Mode{tp3::Shading::Uber, false, "uber"}}) {
-        const ModeChange c = modeChange(o, m.shading, m.warm, record);
+        const ModeChange c = modeChange(o, m.shading, m.warm);
         const std::string variantFrame = c.firstVariantFrame < 0 ? "-" : std::to_string(c.firstVariantFrame);
-        const std::string warmDraws = m.warm ? std::to_string(c.warmDraws) : "-";
+        char warmDraws[48] = "-";
+        if (m.warm) std::snprintf(warmDraws, sizeof warmDraws, "%d (%.1f ms)", c.warmDraws, c.worstWarmDraw);
         std::printf("| %s | %.2f ms | %.1f ms | %s | %s |\n", m.name, c.medianBefore, c.worstAfter,
-                    variantFrame.c_str(), warmDraws.c_str());
+                    variantFrame.c_str(), warmDraws);
         std::fflush(stdout);
     }
-    std::filesystem::remove(record);
     firstDrawTable(o);
     safetyTable(o, frames);
     transparencyTable(o, frames);

@@ -147,6 +147,7 @@ int run(const Options& o) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = o.shading;
+    ro.warmDraws = true;  // hybrid: a variant's first draw off-screen, between two frames
     if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
     const bool exr = !o.exr.empty();
     tp3::createHeadless(h, co, exr ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM, ro);
@@ -161,7 +162,10 @@ int run(const Options& o) {
                              std::to_string(h.ctx.properties.limits.maxImageDimension2D) +
                              " pixels a side");
         for (int i = 0; i < o.frames; ++i) {
-            if (i > 0) s = tp3::advanceAnimation(s);
+            if (i > 0) {
+                tp3::warmNextVariant(h.renderer);  // hybrid: what a worker made since
+                s = tp3::advanceAnimation(s);
+            }
             if (exr) frameFloat = tp3::renderFrameFloat(h, s);
             else tp3::renderFrameInto(h, s, frame);
         }

@@ -63,6 +63,7 @@ int run(const Options& o) {
         App app;
         tp3::RendererOptions ro;
         ro.shading = o.shading;
+        ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
         if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
         tp3w::openApp(app, windowWidth, windowHeight, co, ro, o.present);
         log = app.ctx.log;

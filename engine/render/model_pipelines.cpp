@@ -3,7 +3,6 @@
 #include <cstdio>
 #include "gpu/pipelines.h"
 #include "gpu/targets.h"
-#include "render/warmup.h"
 
 namespace tp3 {
 
@@ -56,8 +55,14 @@ void collect(ModelPipelines& m, bool wait) {
         const PipelineKey key = it->first;
         std::future<VkPipeline> result = std::move(it->second);
         it = m.building.erase(it);
+        auto asked = m.askedBy.find(key);
+        State askedBy = asked != m.askedBy.end() ? asked->second : State{};
+        const bool toWarm = m.warmFirst && asked != m.askedBy.end();
+        if (asked != m.askedBy.end()) m.askedBy.erase(asked);
         try {
-            m.ready[key] = result.get();
+            VkPipeline p = result.get();
+            if (toWarm) m.created[key] = {p, std::move(askedBy)};
+            else m.ready[key] = p;
             m.built.push_back(key);
         } catch (const std::exception& e) {
             m.failed.insert(key);
@@ -75,6 +80,7 @@ VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& ke
     VkPipeline p = build(ctx, m.sources, key);
     m.ready[key] = p;
     m.built.push_back(key);
+    ++m.mainThreadBuilds;
     return p;
 }
 
@@ -82,23 +88,21 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
                        const State* state, bool* fallback) {
     if (fallback) *fallback = false;
     pass.constants = kUberSpecialization;
-    if (m.shading == Shading::Uber) return pipelineForKey(ctx, m, pass);
+    if (m.shading == Shading::Uber || m.uberOnly) return pipelineForKey(ctx, m, pass);
     PipelineKey variant = pass;
     variant.constants = specializationOf(effects, m.guards);
     if (m.shading == Shading::Specialized) return pipelineForKey(ctx, m, variant);
 
     collect(m, false);
     if (auto it = m.ready.find(variant); it != m.ready.end()) return it->second;
-    if (!m.building.count(variant) && !m.failed.count(variant)) {
+    if (!m.building.count(variant) && !m.failed.count(variant) && !m.created.count(variant)) {
+        if (state) m.askedBy[variant] = *state;
         // By value: the worker owns its copies (the renderer may replace its own meanwhile).
-        m.building[variant] = std::async(
-            std::launch::async, [&ctx, sources = m.sources, variant, warm = m.warm,
-                                 before = m.beforeBuild, s = state ? *state : State{}, drawIt = state != nullptr] {
-                if (before) before(variant);
-                VkPipeline p = build(ctx, sources, variant);
-                if (warm && drawIt) warmDraw(*warm, s, variant);
-                return p;
-            });
+        m.building[variant] = std::async(std::launch::async,
+                                         [&ctx, sources = m.sources, variant, before = m.beforeBuild] {
+                                             if (before) before(variant);
+                                             return build(ctx, sources, variant);
+                                         });
     }
     ++m.fallbackDraws;
     if (fallback) *fallback = true;
@@ -107,9 +111,13 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
 
 void finishBuilding(Context&, ModelPipelines& m) { collect(m, true); }
 
+void collectBuilt(ModelPipelines& m) { collect(m, false); }
+
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     collect(m, true);  // no worker may still use the modules or the cache below
     for (auto& [key, p] : m.ready) vkDestroyPipeline(ctx.device, p, nullptr);
+    for (auto& [key, c] : m.created) vkDestroyPipeline(ctx.device, c.pipeline, nullptr);
+    m.created.clear();
     for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment, m.sources.partialFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();

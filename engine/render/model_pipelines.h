@@ -1,6 +1,12 @@
 // The model's pipelines: made lazily per key and kept; über or specialized by the effect set;
 // in hybrid mode a missing variant is built on a worker thread while the über one draws.
 // ModelPipelines owns the model's shader modules: the one place they are held.
+//
+// llvmpipe (lavapipe) compiles a pipeline's code at its first draw, on the queue thread, not in
+// vkCreateGraphicsPipelines: a variant the worker has created would still cost its first frame
+// 4-8 ms (Mesa's cache warm) to 100 ms (cold). With warmFirst, a created variant waits in
+// `created` until the renderer has drawn one frame with it off-screen (renderer.h
+// warmNextVariant, in the window's idle time), and only then joins `ready`.
 #pragma once
 #include <functional>
 #include <future>
@@ -15,8 +21,6 @@
 #include "scene/state.h"
 
 namespace tp3 {
-
-struct Warmup;  // render/warmup.h
 
 // Which fragments a pass of the model draws (transparent black texels, render/layers.h).
 enum class ModelLayer {
@@ -51,13 +55,22 @@ struct ModelPipelines {
     PipelineSources sources;  // its three shader modules are owned here
     std::map<PipelineKey, VkPipeline> ready;
     std::map<PipelineKey, std::future<VkPipeline>> building;  // hybrid only
+    // Hybrid with warmFirst: created by a worker, not drawn yet; the state of the frame that
+    // asked for it is what its off-screen first draw shows.
+    struct Created {
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        State askedBy;
+    };
+    std::map<PipelineKey, Created> created;
+    std::map<PipelineKey, State> askedBy;  // for the variants being built
+    bool warmFirst = false;
     std::set<PipelineKey> failed;    // hybrid: variants whose build failed; über draws them
     std::vector<PipelineKey> built;  // every pipeline made, in order (for reports and tests)
+    std::vector<PipelineKey> warmed; // every variant first drawn off-screen, in order
     int fallbackDraws = 0;           // hybrid: draws that used the über pipeline meanwhile
-    // Hybrid: drawn by the worker after the variant is created and before it is used. llvmpipe
-    // compiles a pipeline at its first draw, not at creation, so a device of its own draws the
-    // frame once: Mesa's shader cache then holds the compiled variant (render/warmup.h).
-    std::shared_ptr<Warmup> warm;
+    int mainThreadBuilds = 0;        // pipelines created on the calling (main) thread
+    // Start-up warm draws: every pass draws with its über pipeline, whatever the shading.
+    bool uberOnly = false;
     // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
     std::function<void(const PipelineKey&)> beforeBuild;
 };
@@ -69,9 +82,12 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
                        const State* state = nullptr, bool* fallback = nullptr);
 // Exactly this pipeline, built now if it is not ready.
 VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& key);
-// Waits for every worker (hybrid) and moves what they made into ready; a failed build is
-// reported on stderr and its variant drawn by über from then on. Never throws for a worker.
+// Waits for every worker (hybrid) and moves what they made into ready (created with
+// warmFirst); a failed build is reported on stderr and its variant drawn by über from then on.
+// Never throws for a worker.
 void finishBuilding(Context& ctx, ModelPipelines& m);
+// Moves the workers that have finished, without waiting for the others.
+void collectBuilt(ModelPipelines& m);
 // Waits for every worker, then destroys the pipelines and the shader modules.
 void destroyModelPipelines(Context& ctx, ModelPipelines& m);
 

@@ -10,7 +10,6 @@
 #include "gpu/textures.h"
 #include "render/overlays.h"
 #include "render/visibility.h"
-#include "render/warmup.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
 #include "scene/texture_io.h"
@@ -224,7 +223,7 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
     m = ModelPipelines{};
     m.shading = like.shading;
     m.guards = like.guards;
-    m.warm = like.warm;
+    m.warmFirst = like.warmFirst;
     m.beforeBuild = like.beforeBuild;
     m.sources.layout = r.layout;
     m.sources.colourFormat = r.colourFormat;
@@ -245,14 +244,18 @@ std::vector<ModelLayer> transparentLayers(const Renderer& r) {
     return {ModelLayer::Blended};
 }
 
-// Every über stage layout: the fallbacks hybrid draws with while a variant is built, and what
-// a reload checks links, so a broken geometry or layer variant is found at once.
-void buildUberPipelines(Renderer& r, ModelPipelines& m, bool layers) {
+// Every über stage layout (geometry stage, wireframe, each transparency pass): the fallbacks
+// hybrid draws with while a variant is built, so no key makes one on its frame, and what a
+// reload checks links, so a broken geometry or layer variant is found at once.
+void buildUberPipelines(Renderer& r, ModelPipelines& m) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
-        pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert});
-        if (!layers) continue;
-        for (ModelLayer layer : transparentLayers(r)) pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, layer});
+        for (bool wireframe : {false, true}) {
+            if (wireframe && !r.ctx->features.fillModeNonSolid) continue;
+            pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe});
+            for (ModelLayer layer : transparentLayers(r))
+                pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer});
+        }
     }
 }
 
@@ -290,7 +293,7 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
         // 7 s for 152 variants, issue 17).
         if (r.modelPipelines.shading != Shading::Hybrid)
             for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
-        buildUberPipelines(r, fresh, true);
+        buildUberPipelines(r, fresh);
     } catch (...) {
         destroyModelPipelines(ctx, fresh);
         destroyOverlays(ctx, overlays);
@@ -303,12 +306,6 @@ void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv
     r.modelPipelines = std::move(fresh);
     r.overlays = overlays;
     r.layersResolve = resolve;
-    if (r.modelPipelines.warm) warmShaders(*r.modelPipelines.warm, spirv);
-}
-
-void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup) {
-    finishBuilding(*r.ctx, r.modelPipelines);  // workers copied the previous one
-    r.modelPipelines.warm = std::move(warmup);
 }
 
 std::vector<std::string> builtPipelines(const Renderer& r) {
@@ -330,27 +327,31 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         }
         r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
         r.setLayout = createSceneSetLayout(ctx);
-        createLayers(ctx, r.layers, framesInFlight);
+        // One slot more than the frames in flight: the off-screen first draws' (warmFrame).
+        const uint32_t slotCount = framesInFlight + 1;
+        r.warmSlot = framesInFlight;
+        createLayers(ctx, r.layers, slotCount);
         if (!r.layers.supported)
             std::printf("%s cannot store from fragment shaders: transparent texels are drawn by two "
                         "blended passes, exact on convex models only\n",
                         ctx.properties.deviceName);
         r.layout = createScenePipelineLayout(ctx, r.setLayout, r.layers.setLayout);
-        r.pool = createScenePool(ctx, framesInFlight);
+        r.pool = createScenePool(ctx, slotCount);
         const std::vector<std::vector<uint32_t>> spirv = builtShaderSpirv();
         r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
         ModelPipelines like;
         like.shading = options.shading;
         like.guards = options.guards;
+        like.warmFirst = options.shading == Shading::Hybrid && warmDrawsOn(r);
         initModelPipelines(r, spirv, like, r.modelPipelines);
         if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
-            buildUberPipelines(r, r.modelPipelines, false);
+            buildUberPipelines(r, r.modelPipelines);
         r.whiteTexture = createWhiteTexture(ctx);
         r.whiteSampler = createTextureSampler(ctx, TextureFilter::Nearest);
         r.sampler = createTextureSampler(ctx, TextureFilter::Trilinear);
         r.anisotropicSampler = createTextureSampler(ctx, TextureFilter::Anisotropic);
-        createSlots(r, framesInFlight);
+        createSlots(r, slotCount);
         r.axes = uploadMesh(ctx, makeAxes(1.0f), nullptr);
         r.markerSphere = uploadMesh(ctx, makeMarkerSphere(0.5f, {1.0f, 1.0f, 0.6f}), nullptr);
         const glm::vec3 yellow(1, 1, 0);
@@ -368,7 +369,8 @@ void destroyRenderer(Renderer& r) {
     VkDevice dev = ctx.device;
     vkDeviceWaitIdle(dev);
     destroyModelPipelines(ctx, r.modelPipelines);  // waits for the workers first
-    r.modelPipelines.warm.reset();
+    destroyOffscreenTarget(ctx, r.warmTarget);
+    destroyFrameCommands(ctx, r.warmCommands);
     for (auto& [key, mesh] : r.meshes) destroyMesh(ctx, mesh);
     destroyMesh(ctx, r.axes);
     destroyMesh(ctx, r.markerSphere);
@@ -389,6 +391,84 @@ void destroyRenderer(Renderer& r) {
 }
 
 void prepareTexture(Renderer& r, int texnumero) { (void)textureFor(r, texnumero); }
+
+bool warmDrawsOn(const Renderer& r) {
+    return r.options.warmDraws && r.ctx && r.ctx->properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
+void warmFrame(Renderer& r, const State& s) {
+    Context& ctx = *r.ctx;
+    // Small: llvmpipe's code does not depend on the target's size, only on its formats.
+    if (!r.warmTarget.colour.image) r.warmTarget = createOffscreenTarget(ctx, {16, 16}, r.colourFormat);
+    if (!r.warmCommands.cmd) createFrameCommands(ctx, r.warmCommands);
+    // The plan of the frame itself (its size: the same passes, culls and layers).
+    const FramePlan plan = prepareFrame(r, s);
+    VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
+    recordFrame(r, cmd, s, plan, renderTargetOf(r.warmTarget), r.warmSlot);
+    submitAndWait(ctx, r.warmCommands);
+    ++r.warmFrames;
+}
+
+bool warmNextVariant(Renderer& r) {
+    ModelPipelines& m = r.modelPipelines;
+    collectBuilt(m);
+    if (m.created.empty()) return false;
+    auto it = m.created.begin();
+    const PipelineKey key = it->first;
+    ModelPipelines::Created c = std::move(it->second);
+    m.created.erase(it);
+    m.ready[key] = c.pipeline;  // from here prepareFrame picks it for the state that asked
+    m.warmed.push_back(key);
+    warmFrame(r, c.askedBy);
+    return true;
+}
+
+WarmUpReport warmUp(Renderer& r, const State& like) {
+    WarmUpReport report;
+    ModelPipelines& m = r.modelPipelines;
+    const int builds = m.mainThreadBuilds;
+    for (int t : {TextureDice, TextureCheckerboard}) prepareTexture(r, t);
+    State base = like;
+    if (!r.ctx->features.geometryShader) base.lambertByDerivatives = true;
+    for (int model = 0; model < ModelCount; ++model) {
+        State s = base;
+        s.model = model;
+        for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)}) {
+            s.varsUnif.texnumero = t;
+            (void)modelMesh(r, s);
+        }
+    }
+    if (m.shading != Shading::Specialized) buildUberPipelines(r, m);
+    // Lines and the marker's triangles: the overlays' pipelines are drawn in every warm frame.
+    base.showAxes = base.showLightMarker = true;
+    if (m.shading != Shading::Specialized && warmDrawsOn(r)) {
+        m.uberOnly = true;  // hybrid: no variant is asked for by these frames
+        try {
+            for (int lambert : {0, 1}) {
+                for (bool wireframe : {false, true}) {
+                    for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)}) {
+                        for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
+                            if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
+                            State s = base;
+                            s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
+                            s.wireframe = wireframe;
+                            s.varsUnif.texnumero = t;
+                            s.varsUnif.afficheTexelNoir = black;
+                            warmFrame(r, s);
+                            ++report.frames;
+                        }
+                    }
+                }
+            }
+        } catch (...) {
+            m.uberOnly = false;
+            throw;
+        }
+        m.uberOnly = false;
+    }
+    report.pipelines = m.mainThreadBuilds - builds;
+    return report;
+}
 
 FramePlan prepareFrame(Renderer& r, const State& asked) {
     State s = asked;

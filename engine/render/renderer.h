@@ -10,6 +10,7 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
+#include "gpu/frame_commands.h"
 #include "gpu/memory.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/targets.h"
@@ -53,6 +54,11 @@ struct RendererOptions {
     // false: transparent texels by two blended passes (back faces, then front faces), as on a
     // device that cannot keep per-pixel lists; for the benchmark that prices the lists.
     bool transparencyLists = true;
+    // On a CPU device (llvmpipe compiles a pipeline's code at its first draw, keyed on the
+    // render state): hybrid variants are first drawn off-screen (warmNextVariant) before frames
+    // use them, and warmUp draws every über pipeline once. Ignored on other devices, whose
+    // drivers compile in vkCreateGraphicsPipelines.
+    bool warmDraws = false;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -83,6 +89,13 @@ struct Renderer {
     VkSampler anisotropicSampler = VK_NULL_HANDLE;  // trilinear and anisotropic
     std::map<std::tuple<int, int, int>, GpuMesh> meshes;  // (model, tessellation, texnumero)
     GpuMesh axes, markerSphere, markerLine;
+    // The off-screen first draws: a small target of the frame's formats, its own command
+    // buffer and a frame slot of its own (the last of slots), bound to the frame's texture and
+    // sampler, so the real frames' slots are never touched while in flight.
+    OffscreenTarget warmTarget;
+    FrameCommands warmCommands;
+    uint32_t warmSlot = 0;
+    int warmFrames = 0;  // off-screen first draws so far
 };
 
 // Everything one frame draws with, resolved by prepareFrame.
@@ -101,8 +114,25 @@ struct FramePlan {
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
                     const RendererOptions& options = {});
-// Hybrid shading: the device that compiles each new variant before the renderer uses it.
-void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup);
+// Whether warm draws run here: options.warmDraws on a CPU device.
+bool warmDrawsOn(const Renderer& r);
+// Before the first frame: everything a key can need that does not depend on the scene's
+// numbers. Both textures decoded and uploaded, every model's mesh at like's tessellation, the
+// über pipelines of every pass and stage (geometry stage, wireframe, the transparency layers,
+// blended; hybrid and über shading), and with warm draws one off-screen frame per combination
+// of those pipelines with each texture and sampler a key can pick (axes and marker drawn, so
+// the overlays' pipelines too), so that llvmpipe has compiled what the frames will use.
+struct WarmUpReport {
+    int pipelines = 0;  // made now
+    int frames = 0;     // off-screen frames drawn
+};
+WarmUpReport warmUp(Renderer& r, const State& like);
+// Hybrid with warm draws: takes one variant a worker has finished, draws the frame that asked
+// for it once off-screen with it, then lets the frames use it. Returns whether it drew (false:
+// nothing was waiting). For the window's idle time, or between two unpaced frames.
+bool warmNextVariant(Renderer& r);
+// Draws s once into the small off-screen target with the pipelines prepareFrame picks.
+void warmFrame(Renderer& r, const State& s);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
@@ -112,8 +142,7 @@ const std::vector<std::string>& shaderStageNames();
 std::vector<std::vector<uint32_t>> builtShaderSpirv();
 // Live reload (key v): new SPIR-V for every stage of shaderStageNames(), in that order. The
 // device must be idle. Builds everything first and swaps only if all of it succeeded, so a
-// failure leaves the previous shaders and pipelines in use; throws with the reason. The
-// warm-up device, if any, compiles the new shaders from then on.
+// failure leaves the previous shaders and pipelines in use; throws with the reason.
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv);
 void destroyRenderer(Renderer& r);
 // Loads, mipmaps and uploads texture texnumero now unless it already is; throws TextureError

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <optional>
 #include <set>
-#include <unistd.h>
 #include "compare.h"
 #include "gpu_fixture.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/shaders.h"
 #include "render/effects.h"
-#include "render/warmup.h"
 #include "scene/controls.h"
 #include "compare.h"
 #include "reference/oracle.h"
@@ -118,8 +113,7 @@ TEST(Effects, SceneConstantsSelectTheirSwitches) {
 
 class SpecializedVsUber : public GpuTest {};
 
-// A headless renderer in hybrid mode with validation on; returns its context options (for a
-// warm-up device made alike).
+// A headless renderer in hybrid mode with validation on; returns its context options.
 ContextOptions createHybrid(Headless& h) {
     ContextOptions o = contextOptionsFromEnvironment({});
     o.validate = true;
@@ -195,16 +189,20 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// Hybrid: the first frame of a new effect set draws with the über pipeline while the worker
-// builds (and warms, on its own device) the variant; later frames use the variant.
-TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
-    Headless h;
-    const ContextOptions o = createHybrid(h);
-    setWarmup(h.renderer, makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM));
+State smallGouraud() {
     State s;
     s.width = 96;
     s.height = 64;
     s.varsUnif.typeIllumination = Gouraud;
+    return s;
+}
+
+// Hybrid: the first frame of a new effect set draws with the über pipeline while the worker
+// builds the variant; later frames use the variant (no off-screen first draw asked for).
+TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
+    Headless h;
+    createHybrid(h);
+    const State s = smallGouraud();
     const FrameRGBA8 first = renderFrame(h, s);
     EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, 1);
     finishBuilding(h.ctx, h.renderer.modelPipelines);
@@ -217,105 +215,77 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// REVIEW R1: a shader reload keeps the warm-up device, and the warm-up compiles the new shaders.
-TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
+// llvmpipe compiles a pipeline's code at its first draw: with warm draws on (a CPU device), a
+// variant a worker has made is not used by a frame until the main device has drawn the frame
+// that asked for it once off-screen (warmNextVariant); each variant is so drawn once, before
+// the switch, and über draws until then.
+TEST_F(SpecializedVsUber, HybridWarmsEachVariantOnceBeforeTheSwitch) {
     Headless h;
-    const ContextOptions o = createHybrid(h);
-    std::shared_ptr<Warmup> warmup = makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM);
-    setWarmup(h.renderer, warmup);
-    replaceShaders(h.renderer, builtShaderSpirv());
-    EXPECT_EQ(h.renderer.modelPipelines.warm, warmup) << "the reload dropped the warm-up device";
-    State s;
-    s.width = 96;
-    s.height = 64;
-    s.varsUnif.typeIllumination = Gouraud;  // a variant not built yet: the worker warms it
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    ro.warmDraws = true;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    ASSERT_EQ(h.ctx.properties.deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU) << "these tests run on lavapipe";
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State s = smallGouraud();
+    const FrameRGBA8 first = renderFrame(h, s);
+    finishBuilding(h.ctx, m);
+    EXPECT_EQ(m.created.size(), 1u) << "the worker's variant waits for its first draw";
     renderFrame(h, s);
-    finishBuilding(h.ctx, h.renderer.modelPipelines);
-    EXPECT_EQ(warmShaderGeneration(*warmup), 1) << "the warm-up drew with the build's shaders";
+    EXPECT_EQ(m.fallbackDraws, 2) << "a variant not yet drawn off-screen was used by a frame";
+    EXPECT_EQ(h.renderer.warmFrames, 0);
+    EXPECT_TRUE(warmNextVariant(h.renderer));
+    EXPECT_EQ(h.renderer.warmFrames, 1);
+    ASSERT_EQ(m.warmed.size(), 1u);
+    EXPECT_EQ(describe(m.warmed[0]), "specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]");
+    const FrameRGBA8 switched = renderFrame(h, s);
+    EXPECT_EQ(m.fallbackDraws, 2) << "the variant is used once first drawn";
+    EXPECT_FALSE(warmNextVariant(h.renderer)) << "nothing else waits";
+    renderFrame(h, s);
+    EXPECT_EQ(h.renderer.warmFrames, 1) << "a variant was first drawn twice";
     destroyHeadless(h);
+    EXPECT_TRUE(sameFrame(first, switched, 0)) << "über and the warmed variant draw the same image";
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// Sets (or, with nullptr, removes) an environment variable for one test.
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : name_(name) {
-        if (const char* old = std::getenv(name)) saved_ = old;
-        if (value) setenv(name, value, 1);
-        else unsetenv(name);
+// After warmUp (before the window's first frame), no key that changes only uniforms or
+// switches between pipelines already made creates a pipeline on the main thread: the über
+// pipelines of every pass and stage (geometry stage, wireframe, transparency layers) exist, both
+// textures are uploaded, and hybrid's variants come from the workers. Each key's frame is
+// drawn in the state after every key of the sequence so far.
+TEST_F(SpecializedVsUber, AfterWarmUpNoKeyBuildsOnTheMainThread) {
+    for (Shading shading : {Shading::Hybrid, Shading::Uber}) {
+        Headless h;
+        RendererOptions ro;
+        ro.shading = shading;
+        ro.warmDraws = true;
+        ContextOptions o = contextOptionsFromEnvironment({});
+        o.validate = true;
+        createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+        State s;
+        s.width = 96;
+        s.height = 64;
+        const WarmUpReport w = warmUp(h.renderer, s);
+        EXPECT_GT(w.frames, 0) << "no off-screen first draw on a CPU device";
+        EXPECT_EQ(h.renderer.textures.size(), 2u) << "both textures are uploaded before the first key";
+        const int builds = h.renderer.modelPipelines.mainThreadBuilds;
+        const size_t textures = h.renderer.textures.size(), meshes = h.renderer.meshes.size();
+        for (const char* key : {"x", "i", "g", "g", "i", "t", "o", "o", "g", "i", "i", "r", "s", "n", "t", "c",
+                                "p", "m", "m", "i", "o", "t", "g", "x"}) {
+            s = withKeys(s, key);
+            renderFrame(h, s);
+            warmNextVariant(h.renderer);
+            EXPECT_EQ(h.renderer.modelPipelines.mainThreadBuilds, builds)
+                << "key " << key << " made a pipeline on the main thread (shading "
+                << (shading == Shading::Uber ? "uber" : "hybrid") << ")";
+        }
+        EXPECT_EQ(h.renderer.textures.size(), textures);
+        EXPECT_EQ(h.renderer.meshes.size(), meshes) << "a key made a mesh on its frame";
+        destroyHeadless(h);
+        EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
     }
-    ~ScopedEnv() {
-        if (saved_) setenv(name_, saved_->c_str(), 1);
-        else unsetenv(name_);
-    }
-
-private:
-    const char* name_;
-    std::optional<std::string> saved_;
-};
-
-// One hybrid run that draws s once, with a warm-up device keeping its record in record; how many
-// frames the warm-up device drew, and whether the variant was used once built.
-int hybridRunWarmDraws(const State& s, const std::string& record) {
-    Headless h;
-    const ContextOptions o = createHybrid(h);
-    std::shared_ptr<Warmup> warmup = makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM, record);
-    setWarmup(h.renderer, warmup);
-    renderFrame(h, s);
-    finishBuilding(h.ctx, h.renderer.modelPipelines);
-    const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
-    renderFrame(h, s);
-    EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, fallbacks) << "the variant is used once built";
-    const int draws = warmDrawCount(*warmup);
-    destroyHeadless(h);
-    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
-    return draws;
-}
-
-State smallGouraud() {
-    State s;
-    s.width = 96;
-    s.height = 64;
-    s.varsUnif.typeIllumination = Gouraud;
-    return s;
-}
-
-std::vector<std::string> fileLines(const std::string& path) {
-    std::ifstream in(path);
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-}
-
-// REVIEW R11: a warm-up draw only fills Mesa's on-disk cache and takes CPU from the frames, so a
-// variant is warmed once: the record (a file kept between runs) lists what was drawn, for this
-// driver, these shaders and this Mesa cache, and a later run draws nothing for it (and makes no
-// warm-up device) while a variant the record lacks is still warmed.
-TEST_F(SpecializedVsUber, HybridWarmsEachVariantOnceAcrossRuns) {
-    ScopedEnv cacheOn("MESA_SHADER_CACHE_DISABLE", nullptr);
-    const std::string record = ::testing::TempDir() + "tp3-warmed-" + std::to_string(getpid()) + ".txt";
-    std::filesystem::remove(record);
-    const State gouraud = smallGouraud();
-    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 1) << "a first run warms the variant";
-    const std::vector<std::string> lines = fileLines(record);
-    ASSERT_EQ(lines.size(), 1u);
-    EXPECT_NE(lines[0].find("specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]"), std::string::npos) << lines[0];
-    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0) << "a later run warmed the variant again";
-    State textured = withKeys(gouraud, "t");
-    EXPECT_EQ(hybridRunWarmDraws(textured, record), 1) << "a variant the record lacks was not warmed";
-    EXPECT_EQ(fileLines(record).size(), 2u);
-    std::filesystem::remove(record);
-}
-
-// With Mesa's shader cache off the warm-up device cannot help the main device: it is not made,
-// and the variants are still built and used.
-TEST_F(SpecializedVsUber, HybridDoesNotWarmWithMesasCacheOff) {
-    ScopedEnv cacheOff("MESA_SHADER_CACHE_DISABLE", "true");
-    const std::string record = ::testing::TempDir() + "tp3-warmed-off-" + std::to_string(getpid()) + ".txt";
-    std::filesystem::remove(record);
-    const State gouraud = smallGouraud();
-    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0);
-    EXPECT_FALSE(std::filesystem::exists(record));
 }
 
 // Issue 17: in hybrid mode a reload builds the über pipelines only, not again every variant of

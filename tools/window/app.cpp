@@ -1,5 +1,4 @@
 #include "window/app.h"
-#include "render/warmup.h"
 #include <cstdio>
 #include <stdexcept>
 #define GLFW_INCLUDE_VULKAN
@@ -81,9 +80,6 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     }
     try {
         tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
-        if (rendererOptions.shading == tp3::Shading::Hybrid)
-            tp3::setWarmup(app.renderer, tp3::makeWarmup(app.ctx, options, format,
-                                                         tp3::warmupRecordPath(rendererOptions.pipelineCachePath)));
     } catch (...) {
         closeX11Shm(x);
         throw;

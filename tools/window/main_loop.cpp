@@ -83,6 +83,14 @@ void runWindow(App& app, const Options& o, tp3::State s,
                const std::function<void(int presented)>& afterFrame) {
     FrameLog log(o.frameLog, app.opened);
     tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
+    {
+        const double start = glfwGetTime();
+        const tp3::WarmUpReport w = tp3::warmUp(app.renderer, s);
+        char line[160];
+        std::snprintf(line, sizeof line, "warm-up: %d pipelines made, %d off-screen first draws, in %.0f ms",
+                      w.pipelines, w.frames, (glfwGetTime() - start) * 1000.0);
+        say(line);
+    }
     for (const std::string& token : tp3::splitInputs(o.keys))
         if (!apply(app, o, s, token, log)) return;
     int presented = 0, titleFrames = 0;
@@ -95,6 +103,11 @@ void runWindow(App& app, const Options& o, tp3::State s,
     say(describePacing(o.maxFps, o.frames, refreshRate));
     double due = glfwGetTime();
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
+        // Idle time before the frame is due: the first draws of the variants the workers have
+        // made, so no frame pays one (llvmpipe compiles at the first draw). Unpaced: one
+        // between two frames.
+        if (interval <= 0.0) tp3::warmNextVariant(app.renderer);
+        else while (glfwGetTime() < due && tp3::warmNextVariant(app.renderer)) {}
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
         const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
         soak.beforeFrame(app, s, presented);

@@ -48,11 +48,12 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                 "uber: one shader reads every switch from uniforms (statement 3.2);\n"
                 "specialized: one pipeline per effect set, built when first needed;\n"
                 "hybrid (default): specialized, drawing with the uber pipeline\n"
-                "while a variant is built on a worker thread");
+                "while a variant is built on a worker thread and, on a CPU device,\n"
+                "first drawn off-screen in the idle time between frames");
     cli->choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
     cli->flag("--no-pipeline-cache", o.pipelineCache,
-              "do not load or save the pipeline cache, nor the record of the\n"
-              "variants already warmed ($XDG_CACHE_HOME/tp3 or ~/.cache/tp3)", false);
+              "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
+              "~/.cache/tp3)", false);
     cli->choice("--present", o.present,
                 {{"auto", PresentPath::Auto}, {"swapchain", PresentPath::Swapchain}, {"shm", PresentPath::Shm}},
                 "how frames reach the window: swapchain (Vulkan's), shm (drawn\n"
