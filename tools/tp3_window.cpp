@@ -64,6 +64,7 @@ int run(const Options& o) {
         tp3::RendererOptions ro;
         ro.shading = o.shading;
         ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
+        if (o.maxVariants) ro.maxVariants = size_t(*o.maxVariants);
         if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
         tp3w::openApp(app, windowWidth, windowHeight, co, ro, o.present);
         log = app.ctx.log;

@@ -44,6 +44,26 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     return createGraphicsPipeline(ctx, s.layout, d);
 }
 
+bool isVariant(const PipelineKey& k) { return k.constants != kUberSpecialization; }
+
+void evictBeyondBound(ModelPipelines& m) {
+    if (m.maxVariants == 0) return;
+    size_t variants = m.lastDrawn.size();
+    while (variants > m.maxVariants) {
+        auto oldest = m.lastDrawn.begin();
+        for (auto it = m.lastDrawn.begin(); it != m.lastDrawn.end(); ++it)
+            if (it->second < oldest->second) oldest = it;
+        auto ready = m.ready.find(oldest->first);
+        // A frame prepared as late as frame F may be in flight until framesInFlight more have
+        // been prepared (each waits for its slot's previous frame after its preparation).
+        m.retired.push_back({ready->second, oldest->second + m.framesInFlight + 1});
+        m.ready.erase(ready);
+        m.lastDrawn.erase(oldest);
+        ++m.evictions;
+        --variants;
+    }
+}
+
 // Moves finished workers' pipelines into ready; with wait, waits for all of them. Each future
 // leaves the map before its result is read, so a failure cannot leave an empty future behind.
 void collect(ModelPipelines& m, bool wait) {
@@ -62,7 +82,7 @@ void collect(ModelPipelines& m, bool wait) {
         try {
             VkPipeline p = result.get();
             if (toWarm) m.created[key] = {p, std::move(askedBy)};
-            else m.ready[key] = p;
+            else addReadyVariant(m, key, p);
             m.built.push_back(key);
         } catch (const std::exception& e) {
             m.failed.insert(key);
@@ -94,7 +114,10 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
     if (m.shading == Shading::Specialized) return pipelineForKey(ctx, m, variant);
 
     collect(m, false);
-    if (auto it = m.ready.find(variant); it != m.ready.end()) return it->second;
+    if (auto it = m.ready.find(variant); it != m.ready.end()) {
+        m.lastDrawn[variant] = m.frame;
+        return it->second;
+    }
     if (!m.building.count(variant) && !m.failed.count(variant) && !m.created.count(variant)) {
         if (state) m.askedBy[variant] = *state;
         // By value: the worker owns its copies (the renderer may replace its own meanwhile).
@@ -113,11 +136,30 @@ void finishBuilding(Context&, ModelPipelines& m) { collect(m, true); }
 
 void collectBuilt(ModelPipelines& m) { collect(m, false); }
 
+void beginFramePipelines(Context& ctx, ModelPipelines& m) {
+    ++m.frame;
+    std::erase_if(m.retired, [&](const ModelPipelines::Retired& r) {
+        if (r.destroyAt > m.frame) return false;
+        vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
+        return true;
+    });
+}
+
+void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p) {
+    m.ready[key] = p;
+    if (!isVariant(key)) return;
+    m.lastDrawn[key] = m.frame;  // new: not the first to go
+    evictBeyondBound(m);
+}
+
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     collect(m, true);  // no worker may still use the modules or the cache below
     for (auto& [key, p] : m.ready) vkDestroyPipeline(ctx.device, p, nullptr);
     for (auto& [key, c] : m.created) vkDestroyPipeline(ctx.device, c.pipeline, nullptr);
     m.created.clear();
+    for (const ModelPipelines::Retired& r : m.retired) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
+    m.retired.clear();
+    m.lastDrawn.clear();
     for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment, m.sources.partialFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();

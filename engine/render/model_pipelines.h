@@ -30,6 +30,9 @@ enum class ModelLayer {
     Blended,      // where the lists are not supported: everything, alpha-blended
 };
 
+// Hybrid's bound on the variants kept (RendererOptions::maxVariants).
+constexpr size_t kDefaultMaxVariants = 32;
+
 struct PipelineKey {
     SpecializationValues constants = kUberSpecialization;
     bool lambert = false;  // the geometry-shader stage
@@ -71,6 +74,20 @@ struct ModelPipelines {
     int mainThreadBuilds = 0;        // pipelines created on the calling (main) thread
     // Start-up warm draws: every pass draws with its über pipeline, whatever the shading.
     bool uberOnly = false;
+    // Hybrid: at most maxVariants variants are kept (0: no bound; the über pipelines are not
+    // counted and always kept); past it the least recently drawn one is retired, and destroyed
+    // once no frame in flight can use it: framesInFlight frames after the last that drew it.
+    // Drawn again, it is built again by a worker like any new variant.
+    size_t maxVariants = 0;
+    uint32_t framesInFlight = 1;
+    uint64_t frame = 0;                         // prepareFrame calls so far
+    std::map<PipelineKey, uint64_t> lastDrawn;  // variants in ready: the frame that last drew each
+    struct Retired {
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        uint64_t destroyAt = 0;  // the first frame that cannot find it in flight
+    };
+    std::vector<Retired> retired;
+    int evictions = 0;
     // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
     std::function<void(const PipelineKey&)> beforeBuild;
 };
@@ -88,6 +105,12 @@ VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& ke
 void finishBuilding(Context& ctx, ModelPipelines& m);
 // Moves the workers that have finished, without waiting for the others.
 void collectBuilt(ModelPipelines& m);
+// At the start of each frame's preparation: counts it, and destroys the retired pipelines no
+// frame in flight can still use.
+void beginFramePipelines(Context& ctx, ModelPipelines& m);
+// A variant joins ready (drawn from now on); past maxVariants the least recently drawn other
+// variant is retired.
+void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p);
 // Waits for every worker, then destroys the pipelines and the shader modules.
 void destroyModelPipelines(Context& ctx, ModelPipelines& m);
 

@@ -224,6 +224,8 @@ void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& s
     m.shading = like.shading;
     m.guards = like.guards;
     m.warmFirst = like.warmFirst;
+    m.maxVariants = like.maxVariants;
+    m.framesInFlight = like.framesInFlight;
     m.beforeBuild = like.beforeBuild;
     m.sources.layout = r.layout;
     m.sources.colourFormat = r.colourFormat;
@@ -344,6 +346,8 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         like.shading = options.shading;
         like.guards = options.guards;
         like.warmFirst = options.shading == Shading::Hybrid && warmDrawsOn(r);
+        like.maxVariants = options.shading == Shading::Hybrid ? options.maxVariants : 0;
+        like.framesInFlight = framesInFlight;
         initModelPipelines(r, spirv, like, r.modelPipelines);
         if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
             buildUberPipelines(r, r.modelPipelines);
@@ -417,7 +421,7 @@ bool warmNextVariant(Renderer& r) {
     const PipelineKey key = it->first;
     ModelPipelines::Created c = std::move(it->second);
     m.created.erase(it);
-    m.ready[key] = c.pipeline;  // from here prepareFrame picks it for the state that asked
+    addReadyVariant(m, key, c.pipeline);  // from here prepareFrame picks it for the state that asked
     m.warmed.push_back(key);
     warmFrame(r, c.askedBy);
     return true;
@@ -473,6 +477,7 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
 FramePlan prepareFrame(Renderer& r, const State& asked) {
     State s = asked;
     if (!r.ctx->features.geometryShader) s.lambertByDerivatives = true;  // no other way here
+    beginFramePipelines(*r.ctx, r.modelPipelines);
     FramePlan plan;
     // First what can fail on bad input (a texture file), so that nothing changes then.
     const Image& texture = textureFor(r, s.varsUnif.texnumero);

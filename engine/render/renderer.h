@@ -59,6 +59,9 @@ struct RendererOptions {
     // use them, and warmUp draws every über pipeline once. Ignored on other devices, whose
     // drivers compile in vkCreateGraphicsPipelines.
     bool warmDraws = false;
+    // Hybrid: the variants kept at most (the least recently drawn go first; über pipelines are
+    // always kept); 0: no bound. What one costs: model_pipelines.h, kDefaultMaxVariants.
+    size_t maxVariants = kDefaultMaxVariants;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.

@@ -6,6 +6,7 @@
 #include <set>
 #include "compare.h"
 #include "gpu_fixture.h"
+#include "gpu/check.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/shaders.h"
 #include "render/effects.h"
@@ -286,6 +287,109 @@ TEST_F(SpecializedVsUber, AfterWarmUpNoKeyBuildsOnTheMainThread) {
         destroyHeadless(h);
         EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
     }
+}
+
+// A hybrid renderer that first-draws its variants off-screen and keeps at most maxVariants.
+void createBoundedHybrid(Headless& h, size_t maxVariants) {
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    ro.warmDraws = true;
+    ro.maxVariants = maxVariants;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+}
+
+// Draws s until its variant is in use: the über frame, the worker, the off-screen first draw.
+void drawUntilSwitched(Headless& h, const State& s) {
+    renderFrame(h, s);
+    finishBuilding(h.ctx, h.renderer.modelPipelines);
+    while (warmNextVariant(h.renderer)) {}
+    renderFrame(h, s);
+}
+
+// The variant cache is bounded: past maxVariants the least recently drawn variant goes (über
+// stays), it is destroyed only frames later, and drawn again it comes back the way it came
+// first: über meanwhile, a worker, an off-screen first draw.
+TEST_F(SpecializedVsUber, HybridEvictsTheLeastRecentlyDrawnAndBuildsItAgain) {
+    Headless h;
+    createBoundedHybrid(h, 2);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State a = smallGouraud(), b = withKeys(a, "r"), c = withKeys(a, "s");
+    auto variants = [&m] {
+        size_t n = 0;
+        for (const auto& [key, p] : m.ready) n += key.constants != kUberSpecialization;
+        return n;
+    };
+    const size_t uber = m.ready.size();
+    drawUntilSwitched(h, a);
+    drawUntilSwitched(h, b);
+    renderFrame(h, a);  // a drawn after b: b is now the least recently drawn
+    EXPECT_EQ(variants(), 2u);
+    EXPECT_EQ(m.evictions, 0);
+    drawUntilSwitched(h, c);
+    EXPECT_EQ(variants(), 2u) << "the bound was not kept";
+    EXPECT_EQ(m.ready.size(), uber + 2) << "an über pipeline went";
+    EXPECT_EQ(m.evictions, 1);
+    EXPECT_TRUE(m.ready.count({specializationOf(effectsOf(a))})) << "the most recently drawn variant went";
+    EXPECT_FALSE(m.ready.count({specializationOf(effectsOf(b))})) << "the least recently drawn variant stayed";
+    for (int i = 0; i < 4; ++i) renderFrame(h, c);
+    EXPECT_TRUE(m.retired.empty()) << "a retired variant was never destroyed";
+    const int fallbacks = m.fallbackDraws, warmed = int(m.warmed.size());
+    drawUntilSwitched(h, b);
+    EXPECT_EQ(m.fallbackDraws, fallbacks + 1) << "über draws an evicted variant until it is back";
+    EXPECT_EQ(int(m.warmed.size()), warmed + 1) << "the variant came back without its off-screen first draw";
+    EXPECT_EQ(describe(m.warmed.back()), describe(PipelineKey{specializationOf(effectsOf(b))}));
+    EXPECT_EQ(m.fallbackDraws, fallbacks + 1) << "the variant is not used again after its first draw";
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Two frames in flight, as the swapchain path keeps them, and one variant kept for three
+// effect sets drawn in turn: every frame evicts a variant the previous frame (still in flight)
+// drew. The validation layer reports destroying a pipeline a pending command buffer uses.
+TEST_F(SpecializedVsUber, EvictionNeverDestroysAPipelineInFlight) {
+    Headless h;
+    createBoundedHybrid(h, 0);  // its device and validation log; the renderer under test is r
+    Renderer r;
+    RendererOptions ro = h.renderer.options;
+    ro.maxVariants = 1;
+    createRenderer(r, h.ctx, VK_FORMAT_R8G8B8A8_UNORM, 2, ro);
+    OffscreenTarget targets[2] = {createOffscreenTarget(h.ctx, {64, 48}, VK_FORMAT_R8G8B8A8_UNORM),
+                                  createOffscreenTarget(h.ctx, {64, 48}, VK_FORMAT_R8G8B8A8_UNORM)};
+    FrameCommands commands[2];
+    for (FrameCommands& f : commands) createFrameCommands(h.ctx, f, true);
+    State states[3] = {smallGouraud(), withKeys(smallGouraud(), "r"), withKeys(smallGouraud(), "s")};
+    for (State& s : states) {
+        s.width = 64;
+        s.height = 48;
+    }
+    for (int frame = 0; frame < 30; ++frame) {
+        const State& s = states[frame % 3];
+        const FramePlan plan = prepareFrame(r, s);
+        const uint32_t slot = uint32_t(frame % 2);
+        FrameCommands& f = commands[slot];
+        VK_CHECK(vkWaitForFences(h.ctx.device, 1, &f.done, VK_TRUE, UINT64_MAX));  // after prepare, as the swapchain path
+        VkCommandBuffer cmd = beginFrameCommands(f);
+        recordFrame(r, cmd, s, plan, renderTargetOf(targets[slot]), slot);
+        VK_CHECK(vkEndCommandBuffer(cmd));
+        VkCommandBufferSubmitInfo c{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        c.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &c;
+        VK_CHECK(vkResetFences(h.ctx.device, 1, &f.done));
+        VK_CHECK(vkQueueSubmit2(h.ctx.queue, 1, &submit, f.done));  // not waited: in flight
+        if (frame % 3 == 2) finishBuilding(h.ctx, r.modelPipelines);
+        warmNextVariant(r);
+    }
+    EXPECT_GE(r.modelPipelines.evictions, 5) << "the test did not evict";
+    VK_CHECK(vkDeviceWaitIdle(h.ctx.device));
+    for (FrameCommands& f : commands) destroyFrameCommands(h.ctx, f);
+    for (OffscreenTarget& t : targets) destroyOffscreenTarget(h.ctx, t);
+    destroyRenderer(r);
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
 // Issue 17: in hybrid mode a reload builds the über pipelines only, not again every variant of

@@ -6,8 +6,9 @@
 #     shaders, and printed its median and worst frame;
 #   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
 #     percent of its resident memory at the reference (frame 1000, both printed);
-#   - when CHECK_PIPELINES is on (hybrid), the model pipelines at the end are those of the
-#     reference: every variant the soak reaches existed there.
+#   - when CHECK_PIPELINES is on (hybrid), the model pipelines at the end are as many as at the
+#     reference, and at most MAX_PIPELINES (the über pipelines and the bounded variant cache:
+#     the least recently drawn variants are destroyed past the bound).
 # Under AddressSanitizer CHECK_MEMORY is off: the allocator's quarantine (freed memory held back
 # to catch use-after-free) grows the RSS by design.
 list(REMOVE_ITEM CMD "")
@@ -62,7 +63,11 @@ endif()
 set(atEnd ${CMAKE_MATCH_1})
 if(CHECK_PIPELINES AND NOT CMAKE_MATCH_2 EQUAL pipelines)
   message(FATAL_ERROR "${pipelines} model pipelines at frame ${reference}, ${CMAKE_MATCH_2} at the end: "
-                      "the warm-up tour did not reach every variant")
+                      "the variant cache was not full at the reference")
+endif()
+if(CHECK_PIPELINES AND (pipelines GREATER MAX_PIPELINES OR CMAKE_MATCH_2 GREATER MAX_PIPELINES))
+  message(FATAL_ERROR "${pipelines} model pipelines at frame ${reference}, ${CMAKE_MATCH_2} at the end: "
+                      "more than the bound, ${MAX_PIPELINES}")
 endif()
 math(EXPR growth "${atEnd} - ${atReference}")
 math(EXPR permille "1000 * ${growth} / ${atReference}")

@@ -40,6 +40,7 @@ struct Options {
     std::optional<int> maxFps;
     BenchOptions bench;  // --bench and its options (window/bench.h)
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
+    std::optional<int> maxVariants;    // hidden: hybrid's variant bound (measuring what it costs)
     SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/soak.h)
 };
 
