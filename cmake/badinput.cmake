@@ -179,8 +179,8 @@ tp3_bad_input(badinput_display_lost_swapchain EXPECT 0 LABEL window
 # The resident memory after the last frame must be within 5% of the memory at frame 1,000.
 #   soak            --shading uber, lavapipe's default present path (shm), 10,000 frames
 #   soak_hybrid     hybrid (the default shading), shm, 10,000 frames: the tours reach every
-#                   variant (152), of which the cache keeps the 32 most recently drawn
-#                   (kDefaultMaxVariants) beside the 16 über pipelines: 48 model pipelines at
+#                   variant (152), of which the cache keeps the 12 most recently drawn
+#                   (kDefaultMaxVariants) beside the 16 über pipelines: 28 model pipelines at
 #                   frame 1,000 and at the end
 #   soak_swapchain  --shading uber on the swapchain path, 3,000 frames (its resize path)
 # Under the sanitizers the memory check is off (their allocator holds freed memory back on
@@ -200,7 +200,7 @@ function(tp3_soak name frames seed pipelines)
   string(REPLACE ";" "\\;" options "${ARGN}")
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
     "-DCMD=${x};${tp3};--validate;${ARGN};--size;320x240;--soak;${frames};--seed;${seed};--soak-log;${CMAKE_BINARY_DIR}/soak/${name}.log"
-    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DMAX_PIPELINES=48 -DTOLERANCE=5
+    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DMAX_PIPELINES=28 -DTOLERANCE=5
     -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
   set_tests_properties(${name} PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
                        RESOURCE_LOCK tp3_xvfb TIMEOUT 900)

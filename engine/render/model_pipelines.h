@@ -30,8 +30,12 @@ enum class ModelLayer {
     Blended,      // where the lists are not supported: everything, alpha-blended
 };
 
-// Hybrid's bound on the variants kept (RendererOptions::maxVariants).
-constexpr size_t kDefaultMaxVariants = 32;
+// Hybrid's bound on the variants kept (RendererOptions::maxVariants). One variant costs about
+// 2.1-3.6 MB resident on lavapipe (its driver code and state; tp3 --soak 1000 at 320x240 with
+// --max-variants 8, 12, 16, 48 and none: 253, 268, 291, 359 and 586 MB against über's 200 MB),
+// so 12 keeps the hybrid soak at about 1.35x über's memory, under the 1.5x asked, while the
+// effect sets of a session's last dozen keys stay ready.
+constexpr size_t kDefaultMaxVariants = 12;
 
 struct PipelineKey {
     SpecializationValues constants = kUberSpecialization;

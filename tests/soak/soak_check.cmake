@@ -5,7 +5,8 @@
 #     no validation or sanitizer message in its output, each press of v having reloaded the
 #     shaders, and printed its median and worst frame;
 #   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
-#     percent of its resident memory at the reference (frame 1000, both printed);
+#     percent of its resident memory at the reference (frame 1000, both printed); in hybrid
+#     (CHECK_PIPELINES) at most TOLERANCE percent above it;
 #   - when CHECK_PIPELINES is on (hybrid), the model pipelines at the end are as many as at the
 #     reference, and at most MAX_PIPELINES (the über pipelines and the bounded variant cache:
 #     the least recently drawn variants are destroyed past the bound).
@@ -75,7 +76,10 @@ message("soak: resident memory ${atReference} kB after ${reference} frames, ${at
         "(${growth} kB, ${permille} per mille)")
 if(CHECK_MEMORY)
   math(EXPR limit "${TOLERANCE} * 10")
-  if(permille GREATER limit OR permille LESS -${limit})
+  # Hybrid keeps the most recently drawn variants only, so the ones held at the end are not
+  # those of the reference: there the memory may drop (what a variant costs varies), and only a
+  # growth would be a leak.
+  if(permille GREATER limit OR (NOT CHECK_PIPELINES AND permille LESS -${limit}))
     message(FATAL_ERROR "the resident memory moved by more than ${TOLERANCE}% between frame "
                         "${reference} and frame ${FRAMES}")
   endif()
