@@ -191,7 +191,7 @@ void destroyOverlays(Context& ctx, OverlayPipelines& o) {
     o = OverlayPipelines{};
 }
 
-OverlayPipelines buildOverlays(Renderer& r, const std::vector<uint32_t>& vertex,
+OverlayPipelines buildOverlays(const Renderer& r, const std::vector<uint32_t>& vertex,
                                const std::vector<uint32_t>& fragment) {
     Context& ctx = *r.ctx;
     OverlayPipelines o;
@@ -217,7 +217,7 @@ OverlayPipelines buildOverlays(Renderer& r, const std::vector<uint32_t>& vertex,
 
 // An empty set of model pipelines over new modules, into m (so that the caller can destroy
 // what was made when a later module fails).
-void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv,
+void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_t>>& spirv,
                         const ModelPipelines& like, ModelPipelines& m) {
     Context& ctx = *r.ctx;
     m = ModelPipelines{};
@@ -249,7 +249,7 @@ std::vector<ModelLayer> transparentLayers(const Renderer& r) {
 // Every über stage layout (geometry stage, wireframe, each transparency pass): the fallbacks
 // hybrid draws with while a variant is built, so no key makes one on its frame, and what a
 // reload checks links, so a broken geometry or layer variant is found at once.
-void buildUberPipelines(Renderer& r, ModelPipelines& m) {
+void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
         for (bool wireframe : {false, true}) {
@@ -277,37 +277,102 @@ std::vector<std::vector<uint32_t>> builtShaderSpirv() {
     return spirv;
 }
 
-void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
+ShaderSetRecipe shaderSetRecipe(const Renderer& r) {
+    const ModelPipelines& m = r.modelPipelines;
+    ShaderSetRecipe recipe;
+    recipe.shading = m.shading;
+    recipe.guards = m.guards;
+    recipe.warmFirst = m.warmFirst;
+    recipe.maxVariants = m.maxVariants;
+    recipe.framesInFlight = m.framesInFlight;
+    recipe.beforeBuild = m.beforeBuild;
+    // Every über stage layout, plus what was in use, except in hybrid mode: there the über
+    // pipelines draw while the workers build the variants again as frames ask for them.
+    // Rebuilding a long session's variants here froze the window (the hybrid soak: 7 s for 152
+    // variants).
+    if (m.shading != Shading::Hybrid)
+        for (const auto& [key, p] : m.ready) recipe.keep.push_back(key);
+    return recipe;
+}
+
+std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetRecipe& recipe,
+                                          const std::vector<std::vector<uint32_t>>& spirv) {
     if (spirv.size() != shaderStageNames().size())
         throw std::invalid_argument("replaceShaders: one SPIR-V blob per stage is needed");
     Context& ctx = *r.ctx;
-    finishBuilding(ctx, r.modelPipelines);  // no worker still builds from the old modules
-    OverlayPipelines overlays;
-    LayersResolve resolve;
-    ModelPipelines fresh;
+    auto set = std::make_unique<ShaderSet>();
     try {
-        overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
-        resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
-        initModelPipelines(r, spirv, r.modelPipelines, fresh);
-        // Every über stage layout, plus what was in use, now, except in hybrid mode: there the
-        // über pipelines draw while the workers build the variants again as frames ask for
-        // them. Rebuilding a long session's variants here froze the window (the hybrid soak:
-        // 7 s for 152 variants, issue 17).
-        if (r.modelPipelines.shading != Shading::Hybrid)
-            for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
-        buildUberPipelines(r, fresh);
+        set->overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
+        set->resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
+        ModelPipelines like;
+        like.shading = recipe.shading;
+        like.guards = recipe.guards;
+        like.warmFirst = recipe.warmFirst;
+        like.maxVariants = recipe.maxVariants;
+        like.framesInFlight = recipe.framesInFlight;
+        like.beforeBuild = recipe.beforeBuild;
+        initModelPipelines(r, spirv, like, set->model);
+        for (const PipelineKey& key : recipe.keep) pipelineForKey(ctx, set->model, key);
+        buildUberPipelines(r, set->model);
     } catch (...) {
-        destroyModelPipelines(ctx, fresh);
-        destroyOverlays(ctx, overlays);
-        destroyLayersResolve(ctx, resolve);
+        destroyShaderSet(ctx, *set);
         throw;
     }
-    destroyModelPipelines(ctx, r.modelPipelines);
-    destroyOverlays(ctx, r.overlays);
-    destroyLayersResolve(ctx, r.layersResolve);
-    r.modelPipelines = std::move(fresh);
-    r.overlays = overlays;
-    r.layersResolve = resolve;
+    return set;
+}
+
+void destroyShaderSet(Context& ctx, ShaderSet& set) {
+    destroyModelPipelines(ctx, set.model);
+    destroyOverlays(ctx, set.overlays);
+    destroyLayersResolve(ctx, set.resolve);
+}
+
+namespace {
+
+// The renderer's pipelines and the set's change places (moves only).
+void swapShaderSet(Renderer& r, ShaderSet& set) {
+    std::swap(r.modelPipelines, set.model);
+    std::swap(r.overlays, set.overlays);
+    std::swap(r.layersResolve, set.resolve);
+}
+
+}  // namespace
+
+bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like) {
+    if (!warmDrawsOn(r) || set.model.shading == Shading::Specialized) return false;
+    const std::vector<State> states = warmUpStates(r, like);
+    if (set.warmed >= states.size()) return false;
+    swapShaderSet(r, set);
+    r.modelPipelines.uberOnly = true;
+    try {
+        warmFrame(r, states[set.warmed]);
+    } catch (...) {
+        r.modelPipelines.uberOnly = false;
+        swapShaderSet(r, set);
+        throw;
+    }
+    r.modelPipelines.uberOnly = false;
+    swapShaderSet(r, set);
+    ++set.warmed;
+    return true;
+}
+
+void installShaderSet(Renderer& r, ShaderSet& set) {
+    Context& ctx = *r.ctx;
+    swapShaderSet(r, set);
+    destroyShaderSet(ctx, set);  // the previous pipelines: waits for their workers first
+}
+
+void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
+    finishBuilding(*r.ctx, r.modelPipelines);  // no worker still builds from the old modules
+    std::unique_ptr<ShaderSet> set = buildShaderSet(r, shaderSetRecipe(r), spirv);
+    try {
+        while (warmShaderSetStep(r, *set, State{})) {}
+    } catch (...) {
+        destroyShaderSet(*r.ctx, *set);
+        throw;
+    }
+    installShaderSet(r, *set);
 }
 
 std::vector<std::string> builtPipelines(const Renderer& r) {
@@ -427,6 +492,27 @@ bool warmNextVariant(Renderer& r) {
     return true;
 }
 
+std::vector<State> warmUpStates(const Renderer& r, const State& like) {
+    State base = like;
+    if (!r.ctx->features.geometryShader) base.lambertByDerivatives = true;
+    // Lines and the marker's triangles: the overlays' pipelines are drawn in every warm frame.
+    base.showAxes = base.showLightMarker = true;
+    std::vector<State> states;
+    for (int lambert : {0, 1})
+        for (bool wireframe : {false, true})
+            for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)})
+                for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
+                    if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
+                    State s = base;
+                    s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
+                    s.wireframe = wireframe;
+                    s.varsUnif.texnumero = t;
+                    s.varsUnif.afficheTexelNoir = black;
+                    states.push_back(s);
+                }
+    return states;
+}
+
 WarmUpReport warmUp(Renderer& r, const State& like) {
     WarmUpReport report;
     ModelPipelines& m = r.modelPipelines;
@@ -443,26 +529,12 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
         }
     }
     if (m.shading != Shading::Specialized) buildUberPipelines(r, m);
-    // Lines and the marker's triangles: the overlays' pipelines are drawn in every warm frame.
-    base.showAxes = base.showLightMarker = true;
     if (m.shading != Shading::Specialized && warmDrawsOn(r)) {
         m.uberOnly = true;  // hybrid: no variant is asked for by these frames
         try {
-            for (int lambert : {0, 1}) {
-                for (bool wireframe : {false, true}) {
-                    for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)}) {
-                        for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
-                            if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
-                            State s = base;
-                            s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
-                            s.wireframe = wireframe;
-                            s.varsUnif.texnumero = t;
-                            s.varsUnif.afficheTexelNoir = black;
-                            warmFrame(r, s);
-                            ++report.frames;
-                        }
-                    }
-                }
+            for (const State& s : warmUpStates(r, like)) {
+                warmFrame(r, s);
+                ++report.frames;
             }
         } catch (...) {
             m.uberOnly = false;

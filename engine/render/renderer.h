@@ -3,6 +3,7 @@
 // builds) whatever the state needs; recordFrame only writes the slot's uniforms and commands.
 #pragma once
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -130,6 +131,8 @@ struct WarmUpReport {
     int frames = 0;     // off-screen frames drawn
 };
 WarmUpReport warmUp(Renderer& r, const State& like);
+// The off-screen frames warmUp draws: each über pass and stage with each texture and sampler.
+std::vector<State> warmUpStates(const Renderer& r, const State& like);
 // Hybrid with warm draws: takes one variant a worker has finished, draws the frame that asked
 // for it once off-screen with it, then lets the frames use it. Returns whether it drew (false:
 // nothing was waiting). For the window's idle time, or between two unpaced frames.
@@ -147,6 +150,36 @@ std::vector<std::vector<uint32_t>> builtShaderSpirv();
 // device must be idle. Builds everything first and swaps only if all of it succeeded, so a
 // failure leaves the previous shaders and pipelines in use; throws with the reason.
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv);
+
+// The same in steps, so that the window keeps drawing with the previous pipelines meanwhile:
+// the recipe is taken on the main thread; the set is built from it on any thread (it reads
+// only what the renderer never changes after creation: device, layouts, formats); its über
+// pipelines are first drawn off-screen one per call of warmShaderSetStep in the idle time
+// between frames; installShaderSet then swaps all of it in at once (the device idle).
+struct ShaderSetRecipe {
+    Shading shading = Shading::Specialized;
+    bool guards = true, warmFirst = false;
+    size_t maxVariants = 0;
+    uint32_t framesInFlight = 1;
+    std::function<void(const PipelineKey&)> beforeBuild;
+    std::vector<PipelineKey> keep;  // rebuilt too (not in hybrid mode: the workers do that)
+};
+struct ShaderSet {
+    OverlayPipelines overlays;
+    LayersResolve resolve;
+    ModelPipelines model;
+    size_t warmed = 0;  // warmUpStates drawn so far
+};
+ShaderSetRecipe shaderSetRecipe(const Renderer& r);
+// Throws with the reason, having made nothing, if a pipeline cannot be built.
+std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetRecipe& recipe,
+                                          const std::vector<std::vector<uint32_t>>& spirv);
+// One off-screen first draw with the set's pipelines (the renderer's own are untouched);
+// false once all are drawn, or where warm draws do not run.
+bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like);
+// Swaps the set in; the previous pipelines are destroyed (no frame may be in flight).
+void installShaderSet(Renderer& r, ShaderSet& set);
+void destroyShaderSet(Context& ctx, ShaderSet& set);
 void destroyRenderer(Renderer& r);
 // Loads, mipmaps and uploads texture texnumero now unless it already is; throws TextureError
 // for an unusable file, and then nothing changes. Once uploaded, a texture is kept: its file

@@ -1,6 +1,8 @@
 // Issue "effects": the specialized pipelines draw exactly what the über shader draws, and a
 // run builds only the variants its frames need.
 #include <algorithm>
+#include <chrono>
+#include <future>
 #include <cstdlib>
 #include <cstring>
 #include <set>
@@ -419,6 +421,49 @@ TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
     finishBuilding(h.ctx, h.renderer.modelPipelines);
     EXPECT_EQ(variants(), 1u);
     destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Key v in the window: the new pipelines are built on another thread while frames go on with
+// the old ones, first drawn off-screen one per step, and swapped in all at once; a set that
+// cannot be built changes nothing.
+TEST_F(SpecializedVsUber, ShaderSetBuiltAwayFromTheFramesThenSwappedIn) {
+    Headless h;
+    createBoundedHybrid(h, kDefaultMaxVariants);
+    const State s = smallGouraud();
+    drawUntilSwitched(h, s);
+    const PipelineKey uberKey{};
+    const VkPipeline oldUber = h.renderer.modelPipelines.ready.at(uberKey);
+    auto building = std::async(std::launch::async, [&h, recipe = shaderSetRecipe(h.renderer)] {
+        return buildShaderSet(h.renderer, recipe, builtShaderSpirv());
+    });
+    int meanwhile = 0;
+    while (building.wait_for(std::chrono::seconds(0)) != std::future_status::ready && meanwhile < 1000) {
+        renderFrame(h, s);  // the old pipelines draw meanwhile
+        ++meanwhile;
+    }
+    std::unique_ptr<ShaderSet> set = building.get();
+    const int warmFrames = h.renderer.warmFrames;
+    size_t steps = 0;
+    while (warmShaderSetStep(h.renderer, *set, s)) {
+        ++steps;
+        EXPECT_EQ(h.renderer.modelPipelines.ready.at(uberKey), oldUber) << "a step swapped the pipelines in";
+        renderFrame(h, s);
+    }
+    EXPECT_EQ(steps, warmUpStates(h.renderer, s).size()) << "not every new über pipeline was first drawn";
+    EXPECT_EQ(h.renderer.warmFrames, warmFrames + int(steps));
+    const VkPipeline newUber = set->model.ready.at(uberKey);
+    installShaderSet(h.renderer, *set);
+    EXPECT_EQ(h.renderer.modelPipelines.ready.at(uberKey), newUber);
+    const FrameRGBA8 after = renderFrame(h, s);
+    EXPECT_FALSE(after.rgba.empty());
+    // A set that cannot be made (a stage missing): nothing built, nothing changed.
+    std::vector<std::vector<uint32_t>> broken = builtShaderSpirv();
+    broken.pop_back();
+    EXPECT_ANY_THROW(buildShaderSet(h.renderer, shaderSetRecipe(h.renderer), broken));
+    EXPECT_EQ(h.renderer.modelPipelines.ready.at(uberKey), newUber);
+    destroyHeadless(h);
+    std::printf("%d frames drawn while the set was built, %zu first draws\n", meanwhile, steps);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 

@@ -33,6 +33,16 @@ std::string tryShm(App& app, PresentPath path, X11Shm& x) {
 }  // namespace
 
 void App::close() {
+    if (reload) {
+        if (reload->building.valid()) {
+            try {
+                reload->set = reload->building.get();
+            } catch (...) {  // nothing was made
+            }
+        }
+        if (reload->set) tp3::destroyShaderSet(ctx, *reload->set);
+        reload.reset();
+    }
     presenter.reset();  // waits for the device, then the swapchain or the segments go
     tp3::destroyRenderer(renderer);
     if (surface) vkDestroySurfaceKHR(ctx.instance, surface, nullptr);  // before the instance
@@ -107,6 +117,60 @@ bool reloadShaders(App& app, const std::string& dir) {
     std::printf("shaders reloaded from %s\n", dir.c_str());
     std::fflush(stdout);
     return true;
+}
+
+void startShaderReload(App& app, const std::string& dir) {
+    if (app.reload) {
+        std::printf("a shader reload is under way: this v is ignored\n");
+        std::fflush(stdout);
+        return;
+    }
+    auto reload = std::make_unique<App::Reload>();
+    reload->dir = dir;
+    // By value: the worker reads the renderer's immutable parts only (render/renderer.h).
+    reload->building = std::async(std::launch::async, [&r = app.renderer, recipe = tp3::shaderSetRecipe(app.renderer), dir] {
+        const auto spirv = tp3::compileShaderSet(dir, tp3::shaderStageNames());
+        return tp3::buildShaderSet(r, recipe, spirv);
+    });
+    app.reload = std::move(reload);
+}
+
+bool stepShaderReload(App& app, const tp3::State& s) {
+    if (!app.reload) return false;
+    App::Reload& reload = *app.reload;
+    if (!reload.set) {
+        if (reload.building.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+        try {
+            reload.set = reload.building.get();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\nshader reload failed: the previous shaders stay in use\n", e.what());
+            std::fflush(stderr);
+            app.reload.reset();
+            return true;
+        }
+    }
+    try {
+        if (tp3::warmShaderSetStep(app.renderer, *reload.set, s)) return true;
+        VK_CHECK(vkDeviceWaitIdle(app.ctx.device));  // no frame in flight uses the old pipelines
+        tp3::installShaderSet(app.renderer, *reload.set);
+    } catch (const std::exception& e) {
+        tp3::destroyShaderSet(app.ctx, *reload.set);
+        std::fprintf(stderr, "%s\nshader reload failed: the previous shaders stay in use\n", e.what());
+        std::fflush(stderr);
+        app.reload.reset();
+        return true;
+    }
+    std::printf("shaders reloaded from %s\n", reload.dir.c_str());
+    std::fflush(stdout);
+    app.reload.reset();
+    return true;
+}
+
+void finishShaderReload(App& app, const tp3::State& s) {
+    while (app.reload) {
+        if (!app.reload->set) app.reload->building.wait();
+        stepShaderReload(app, s);
+    }
 }
 
 void setTitle(App& app, const std::string& title) { glfwSetWindowTitle(app.window, title.c_str()); }

@@ -2,6 +2,7 @@
 // window, the Vulkan context, the surface (swapchain path only), the renderer and the presenter.
 #pragma once
 #include <chrono>
+#include <future>
 #include <memory>
 #include <string>
 #include <vulkan/vulkan.h>
@@ -23,6 +24,14 @@ struct App {
     std::unique_ptr<Presenter> presenter;
     InputQueue input;
     std::chrono::steady_clock::time_point opened;  // when the window was created (--frame-log)
+    // Key v in the window: the shaders compiled and the pipelines built on a worker, then
+    // first drawn off-screen in idle time, then swapped in (stepShaderReload).
+    struct Reload {
+        std::string dir;
+        std::future<std::unique_ptr<tp3::ShaderSet>> building;
+        std::unique_ptr<tp3::ShaderSet> set;  // built: being first drawn
+    };
+    std::unique_ptr<Reload> reload;
 
     App() = default;
     App(const App&) = delete;
@@ -43,6 +52,15 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
 // pipeline) error it prints glslang's log and keeps the previous pipelines; never throws for a
 // broken shader. Returns whether the new shaders are in use.
 bool reloadShaders(App& app, const std::string& dir);
+// Key v while the window runs: starts the same in the background (the previous pipelines keep
+// drawing); a second v while one is under way is refused with a line.
+void startShaderReload(App& app, const std::string& dir);
+// In the idle time between frames: takes the built set (or prints the compile error and drops
+// it), first-draws one of its pipelines off-screen, or swaps it in when all are drawn and prints
+// "shaders reloaded from DIR". Returns whether it did anything.
+bool stepShaderReload(App& app, const tp3::State& s);
+// Waits for a reload under way and completes it (the soak's memory readings).
+void finishShaderReload(App& app, const tp3::State& s);
 
 void setTitle(App& app, const std::string& title);
 

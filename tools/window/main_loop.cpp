@@ -24,14 +24,18 @@ void say(const std::string& line) {
 // Applies one token; returns false if it asks to quit. A texture the new state shows is
 // uploaded before the state is taken, so a file that cannot be used refuses the key that asked
 // for it (this throws TextureError and the state stays) rather than a later frame.
-bool apply(App& app, const Options& o, tp3::State& s, const std::string& token, FrameLog& log) {
+bool apply(App& app, const Options& o, tp3::State& s, const std::string& token, FrameLog& log,
+           bool background) {
     const tp3::InputResult r = tp3::applyInput(s, token);
     if (r.state.varsUnif.texnumero != s.varsUnif.texnumero)
         tp3::prepareTexture(app.renderer, r.state.varsUnif.texnumero);
     s = r.state;
     log.input(token);
     say(r.message);
-    if (r.reloadShaders) reloadShaders(app, o.shaderDir);
+    if (r.reloadShaders) {
+        if (background) startShaderReload(app, o.shaderDir);  // the frames go on meanwhile
+        else reloadShaders(app, o.shaderDir);                 // --keys: before the first frame
+    }
     return !r.quit;
 }
 
@@ -46,7 +50,7 @@ bool drainInput(App& app, const Options& o, tp3::State& s, FrameLog& log) {
             continue;
         }
         try {
-            if (!apply(app, o, s, event.text, log)) return false;
+            if (!apply(app, o, s, event.text, log, true)) return false;
         } catch (const tp3::InputError& e) {
             say(e.what());
         } catch (const tp3::TextureError& e) {
@@ -92,7 +96,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
         say(line);
     }
     for (const std::string& token : tp3::splitInputs(o.keys))
-        if (!apply(app, o, s, token, log)) return;
+        if (!apply(app, o, s, token, log, false)) return;
     int presented = 0, titleFrames = 0;
     double titleStart = glfwGetTime();
     setTitle(app, windowTitle(s, 0.0));
@@ -106,8 +110,10 @@ void runWindow(App& app, const Options& o, tp3::State s,
         // Idle time before the frame is due: the first draws of the variants the workers have
         // made, so no frame pays one (llvmpipe compiles at the first draw). Unpaced: one
         // between two frames.
-        if (interval <= 0.0) tp3::warmNextVariant(app.renderer);
-        else while (glfwGetTime() < due && tp3::warmNextVariant(app.renderer)) {}
+        // So is a reload's (key v): built on a worker, first drawn here, then swapped in.
+        auto idleStep = [&] { return stepShaderReload(app, s) || tp3::warmNextVariant(app.renderer); };
+        if (interval <= 0.0) idleStep();
+        else while (glfwGetTime() < due && idleStep()) {}
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
         const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
         soak.beforeFrame(app, s, presented);

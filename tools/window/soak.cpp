@@ -175,6 +175,7 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     if (presented == kMemoryFrame - kStill || (finalStill && presented == frames_ - kStill)) {
         // Hybrid: the variants the tour asked for are built on a worker; both readings wait for
         // them, so that each sees every variant made (this frame is slow, and not checked).
+        finishShaderReload(app, s);  // a key v's pipelines, swapped in
         tp3::finishBuilding(app.ctx, app.renderer.modelPipelines);
         while (tp3::warmNextVariant(app.renderer)) {}  // and their first draws, done
         pipelines_ = app.renderer.modelPipelines.ready.size();
