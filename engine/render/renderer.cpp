@@ -503,6 +503,7 @@ std::vector<State> warmUpStates(const Renderer& r, const State& like) {
             for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)})
                 for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
                     if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
+                    if (t != TextureNone && !r.textures.count(t)) continue;  // its file is unusable
                     State s = base;
                     s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
                     s.wireframe = wireframe;
@@ -517,7 +518,13 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
     WarmUpReport report;
     ModelPipelines& m = r.modelPipelines;
     const int builds = m.mainThreadBuilds;
-    for (int t : {TextureDice, TextureCheckerboard}) prepareTexture(r, t);
+    for (int t : {TextureDice, TextureCheckerboard}) {
+        try {
+            prepareTexture(r, t);
+        } catch (const TextureError&) {
+            // An unusable file: the key that asks for it says so then, and the state stays.
+        }
+    }
     State base = like;
     if (!r.ctx->features.geometryShader) base.lambertByDerivatives = true;
     for (int model = 0; model < ModelCount; ++model) {

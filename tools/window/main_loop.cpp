@@ -89,7 +89,12 @@ void runWindow(App& app, const Options& o, tp3::State s,
     tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
     {
         const double start = glfwGetTime();
-        const tp3::WarmUpReport w = tp3::warmUp(app.renderer, s);
+        tp3::State like = s;  // at the framebuffer's size: the transparency lists are made for it
+        if (app.input.framebufferWidth > 0 && app.input.framebufferHeight > 0) {
+            like.width = app.input.framebufferWidth;
+            like.height = app.input.framebufferHeight;
+        }
+        const tp3::WarmUpReport w = tp3::warmUp(app.renderer, like);
         char line[160];
         std::snprintf(line, sizeof line, "warm-up: %d pipelines made, %d off-screen first draws, in %.0f ms",
                       w.pipelines, w.frames, (glfwGetTime() - start) * 1000.0);
@@ -107,13 +112,14 @@ void runWindow(App& app, const Options& o, tp3::State s,
     say(describePacing(o.maxFps, o.frames, refreshRate));
     double due = glfwGetTime();
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
-        // Idle time before the frame is due: the first draws of the variants the workers have
-        // made, so no frame pays one (llvmpipe compiles at the first draw). Unpaced: one
-        // between two frames.
-        // So is a reload's (key v): built on a worker, first drawn here, then swapped in.
+        // Idle time before the frame is due: the off-screen first draws of the variants the
+        // workers have made and of a reload's pipelines (key v), so no frame pays one (llvmpipe
+        // compiles at the first draw); a built reload is swapped in here too. One step between
+        // any two frames (frames slower than the pacing leave no idle time, and the variants
+        // must still come), more while time is left before the next is due.
         auto idleStep = [&] { return stepShaderReload(app, s) || tp3::warmNextVariant(app.renderer); };
-        if (interval <= 0.0) idleStep();
-        else while (glfwGetTime() < due && idleStep()) {}
+        if (idleStep())
+            while (interval > 0.0 && glfwGetTime() < due && idleStep()) {}
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
         const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
         soak.beforeFrame(app, s, presented);
