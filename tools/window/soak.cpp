@@ -167,6 +167,11 @@ int Soak::between(int lo, int hi) { return lo + int(draw(uint32_t(hi - lo + 1)))
 void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     if (options_.frames == 0 || presented == lastFrame_) return;
     lastFrame_ = presented;
+    // The window reloads in the background (key v); the soak's tour after each v is there to
+    // compile the new pipelines' driver variants before the memory reference, so the frame after
+    // the one that applied the v waits for the reload (that frame is checked against the
+    // reload's own limit).
+    if (presented + 1 == reloadFrame_) finishShaderReload(app, s);
     if (presented == kMemoryFrame - kStill) {
         reference_ = s;
         glfwGetWindowSize(app.window, &referenceWidth_, &referenceHeight_);
@@ -191,7 +196,7 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     if (presented == kReloads[0] || presented == kReloads[1] ||
         (presented > kMemoryFrame && presented % kReloadEvery == 0)) {
         press(app, "v");
-        reloadFrame_ = presented + 1;
+        reloadFrame_ = presented + 2;  // frame presented + 1 applies the v, the next one waits
         ++reloads_;
         tourStart_ = presented;  // new pipelines: the driver's variants are compiled again
         return;

@@ -84,7 +84,7 @@ private:
     int keys_ = 0, drags_ = 0, wheels_ = 0, resizes_ = 0, reloads_ = 0;
     std::unique_ptr<FrameTimes> times_;  // with --soak only
     size_t pipelines_ = 0;  // model pipelines at the last memory reading's wait
-    int reloadFrame_ = -1;  // the frame drawn after the last v (its time holds the reload)
+    int reloadFrame_ = -1;  // the frame whose time holds the last v's reload
 };
 
 }  // namespace tp3w
