@@ -10,7 +10,6 @@
 #include "gpu/textures.h"
 #include "render/overlays.h"
 #include "render/visibility.h"
-#include "render/warmup.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
 #include "scene/texture_io.h"
@@ -221,7 +220,7 @@ void destroyOverlays(Context& ctx, OverlayPipelines& o) {
     o = OverlayPipelines{};
 }
 
-OverlayPipelines buildOverlays(Renderer& r, const std::vector<uint32_t>& vertex,
+OverlayPipelines buildOverlays(const Renderer& r, const std::vector<uint32_t>& vertex,
                                const std::vector<uint32_t>& fragment) {
     Context& ctx = *r.ctx;
     OverlayPipelines o;
@@ -247,13 +246,15 @@ OverlayPipelines buildOverlays(Renderer& r, const std::vector<uint32_t>& vertex,
 
 // An empty set of model pipelines over new modules, into m (so that the caller can destroy
 // what was made when a later module fails).
-void initModelPipelines(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv,
+void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_t>>& spirv,
                         const ModelPipelines& like, ModelPipelines& m) {
     Context& ctx = *r.ctx;
     m = ModelPipelines{};
     m.shading = like.shading;
     m.guards = like.guards;
-    m.warm = like.warm;
+    m.warmFirst = like.warmFirst;
+    m.maxVariants = like.maxVariants;
+    m.framesInFlight = like.framesInFlight;
     m.beforeBuild = like.beforeBuild;
     m.sources.layout = r.layout;
     m.sources.colourFormat = r.colourFormat;
@@ -274,14 +275,18 @@ std::vector<ModelLayer> transparentLayers(const Renderer& r) {
     return {ModelLayer::Blended};
 }
 
-// Every über stage layout: the fallbacks hybrid draws with while a variant is built, and what
-// a reload checks links, so a broken geometry or layer variant is found at once.
-void buildUberPipelines(Renderer& r, ModelPipelines& m, bool layers) {
+// Every über stage layout (geometry stage, wireframe, each transparency pass): the fallbacks
+// hybrid draws with while a variant is built, so no key makes one on its frame, and what a
+// reload checks links, so a broken geometry or layer variant is found at once.
+void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
-        pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert});
-        if (!layers) continue;
-        for (ModelLayer layer : transparentLayers(r)) pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, false, layer});
+        for (bool wireframe : {false, true}) {
+            if (wireframe && !r.ctx->features.fillModeNonSolid) continue;
+            pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe});
+            for (ModelLayer layer : transparentLayers(r))
+                pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer});
+        }
     }
 }
 
@@ -302,49 +307,108 @@ std::vector<std::vector<uint32_t>> builtShaderSpirv() {
     return spirv;
 }
 
-void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
+ShaderSetRecipe shaderSetRecipe(const Renderer& r) {
+    const ModelPipelines& m = r.modelPipelines;
+    ShaderSetRecipe recipe;
+    recipe.shading = m.shading;
+    recipe.guards = m.guards;
+    recipe.warmFirst = m.warmFirst;
+    recipe.maxVariants = m.maxVariants;
+    recipe.framesInFlight = m.framesInFlight;
+    recipe.beforeBuild = m.beforeBuild;
+    // Every über stage layout, plus what was in use, except in hybrid mode: there the über
+    // pipelines draw while the workers build the variants again as frames ask for them.
+    // Rebuilding a long session's variants here froze the window (the hybrid soak: 7 s for 152
+    // variants).
+    if (m.shading != Shading::Hybrid)
+        for (const auto& [key, p] : m.ready) recipe.keep.push_back(key);
+    return recipe;
+}
+
+std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetRecipe& recipe,
+                                          const std::vector<std::vector<uint32_t>>& spirv) {
     if (spirv.size() != shaderStageNames().size())
         throw std::invalid_argument("replaceShaders: one SPIR-V blob per stage is needed");
     Context& ctx = *r.ctx;
-    finishBuilding(ctx, r.modelPipelines);  // no worker still builds from the old modules
-    OverlayPipelines overlays;
-    LayersResolve resolve;
-    LensShaders lens;
-    ModelPipelines fresh;
+    auto set = std::make_unique<ShaderSet>();
     try {
-        overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
-        resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
-        lens = buildLensShaders(ctx, r.lens, r.layout, r.colourFormat, r.pipelineCache.cache, spirv.at(6),
-                                spirv.at(8), spirv.at(9), true);
-        initModelPipelines(r, spirv, r.modelPipelines, fresh);
-        // Every über stage layout, plus what was in use, now, except in hybrid mode: there the
-        // über pipelines draw while the workers build the variants again as frames ask for
-        // them. Rebuilding a long session's variants here froze the window (the hybrid soak:
-        // 7 s for 152 variants).
-        if (r.modelPipelines.shading != Shading::Hybrid)
-            for (const auto& [key, p] : r.modelPipelines.ready) pipelineForKey(ctx, fresh, key);
-        buildUberPipelines(r, fresh, true);
+        set->overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
+        set->resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
+        // The lens's pipelines now too (pipelinesNow): a broken exact.frag or lens.frag is found
+        // by the reload, not by the next frame that turns the lens on.
+        set->lens = buildLensShaders(ctx, r.lens, r.layout, r.colourFormat, r.pipelineCache.cache, spirv.at(6),
+                                     spirv.at(8), spirv.at(9), true);
+        ModelPipelines like;
+        like.shading = recipe.shading;
+        like.guards = recipe.guards;
+        like.warmFirst = recipe.warmFirst;
+        like.maxVariants = recipe.maxVariants;
+        like.framesInFlight = recipe.framesInFlight;
+        like.beforeBuild = recipe.beforeBuild;
+        initModelPipelines(r, spirv, like, set->model);
+        for (const PipelineKey& key : recipe.keep) pipelineForKey(ctx, set->model, key);
+        buildUberPipelines(r, set->model);
     } catch (...) {
-        destroyModelPipelines(ctx, fresh);
-        destroyOverlays(ctx, overlays);
-        destroyLayersResolve(ctx, resolve);
-        destroyLensShaders(ctx, lens);
+        destroyShaderSet(ctx, *set);
         throw;
     }
-    destroyModelPipelines(ctx, r.modelPipelines);
-    destroyOverlays(ctx, r.overlays);
-    destroyLayersResolve(ctx, r.layersResolve);
-    destroyLensShaders(ctx, r.lensShaders);
-    r.modelPipelines = std::move(fresh);
-    r.overlays = overlays;
-    r.layersResolve = resolve;
-    r.lensShaders = std::move(lens);
-    if (r.modelPipelines.warm) warmShaders(*r.modelPipelines.warm, spirv);
+    return set;
 }
 
-void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup) {
-    finishBuilding(*r.ctx, r.modelPipelines);  // workers copied the previous one
-    r.modelPipelines.warm = std::move(warmup);
+void destroyShaderSet(Context& ctx, ShaderSet& set) {
+    destroyModelPipelines(ctx, set.model);
+    destroyOverlays(ctx, set.overlays);
+    destroyLayersResolve(ctx, set.resolve);
+    destroyLensShaders(ctx, set.lens);
+}
+
+namespace {
+
+// The renderer's pipelines and the set's change places (moves only).
+void swapShaderSet(Renderer& r, ShaderSet& set) {
+    std::swap(r.modelPipelines, set.model);
+    std::swap(r.overlays, set.overlays);
+    std::swap(r.layersResolve, set.resolve);
+    std::swap(r.lensShaders, set.lens);
+}
+
+}  // namespace
+
+bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like) {
+    if (!warmDrawsOn(r) || set.model.shading == Shading::Specialized) return false;
+    const std::vector<State> states = warmUpStates(r, like);
+    if (set.warmed >= states.size()) return false;
+    swapShaderSet(r, set);
+    r.modelPipelines.uberOnly = true;
+    try {
+        warmFrame(r, states[set.warmed]);
+    } catch (...) {
+        r.modelPipelines.uberOnly = false;
+        swapShaderSet(r, set);
+        throw;
+    }
+    r.modelPipelines.uberOnly = false;
+    swapShaderSet(r, set);
+    ++set.warmed;
+    return true;
+}
+
+void installShaderSet(Renderer& r, ShaderSet& set) {
+    Context& ctx = *r.ctx;
+    swapShaderSet(r, set);
+    destroyShaderSet(ctx, set);  // the previous pipelines: waits for their workers first
+}
+
+void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
+    finishBuilding(*r.ctx, r.modelPipelines);  // no worker still builds from the old modules
+    std::unique_ptr<ShaderSet> set = buildShaderSet(r, shaderSetRecipe(r), spirv);
+    try {
+        while (warmShaderSetStep(r, *set, State{})) {}
+    } catch (...) {
+        destroyShaderSet(*r.ctx, *set);
+        throw;
+    }
+    installShaderSet(r, *set);
 }
 
 std::vector<std::string> builtPipelines(const Renderer& r) {
@@ -366,13 +430,16 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         }
         r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
         r.setLayout = createSceneSetLayout(ctx);
-        createLayers(ctx, r.layers, framesInFlight);
+        // One slot more than the frames in flight: the off-screen first draws' (warmFrame).
+        const uint32_t slotCount = framesInFlight + 1;
+        r.warmSlot = framesInFlight;
+        createLayers(ctx, r.layers, slotCount);
         if (!r.layers.supported)
             std::printf("%s cannot store from fragment shaders: transparent texels are drawn by two "
                         "blended passes, exact on convex models only\n",
                         ctx.properties.deviceName);
         r.layout = createScenePipelineLayout(ctx, r.setLayout, r.layers.setLayout);
-        r.pool = createScenePool(ctx, framesInFlight);
+        r.pool = createScenePool(ctx, slotCount);
         const std::vector<std::vector<uint32_t>> spirv = builtShaderSpirv();
         r.overlays = buildOverlays(r, spirv.at(3), spirv.at(4));
         r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
@@ -382,14 +449,17 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         ModelPipelines like;
         like.shading = options.shading;
         like.guards = options.guards;
+        like.warmFirst = options.shading == Shading::Hybrid && warmDrawsOn(r);
+        like.maxVariants = options.shading == Shading::Hybrid ? options.maxVariants : 0;
+        like.framesInFlight = framesInFlight;
         initModelPipelines(r, spirv, like, r.modelPipelines);
         if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
-            buildUberPipelines(r, r.modelPipelines, false);
+            buildUberPipelines(r, r.modelPipelines);
         r.whiteTexture = createWhiteTexture(ctx);
         r.whiteSampler = createTextureSampler(ctx, TextureFilter::Nearest);
         r.sampler = createTextureSampler(ctx, TextureFilter::Trilinear);
         r.anisotropicSampler = createTextureSampler(ctx, TextureFilter::Anisotropic);
-        createSlots(r, framesInFlight);
+        createSlots(r, slotCount);
         r.axes = uploadMesh(ctx, makeAxes(1.0f), nullptr);
         r.markerSphere = uploadMesh(ctx, makeMarkerSphere(0.5f, {1.0f, 1.0f, 0.6f}), nullptr);
         const glm::vec3 yellow(1, 1, 0);
@@ -407,7 +477,8 @@ void destroyRenderer(Renderer& r) {
     VkDevice dev = ctx.device;
     vkDeviceWaitIdle(dev);
     destroyModelPipelines(ctx, r.modelPipelines);  // waits for the workers first
-    r.modelPipelines.warm.reset();
+    destroyOffscreenTarget(ctx, r.warmTarget);
+    destroyFrameCommands(ctx, r.warmCommands);
     for (auto& [key, mesh] : r.meshes) destroyMesh(ctx, mesh);
     destroyMesh(ctx, r.axes);
     destroyMesh(ctx, r.markerSphere);
@@ -431,9 +502,102 @@ void destroyRenderer(Renderer& r) {
 
 void prepareTexture(Renderer& r, int texnumero) { (void)textureFor(r, texnumero); }
 
+bool warmDrawsOn(const Renderer& r) {
+    return r.options.warmDraws && r.ctx && r.ctx->properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
+void warmFrame(Renderer& r, const State& s) {
+    Context& ctx = *r.ctx;
+    // Small: llvmpipe's code does not depend on the target's size, only on its formats.
+    if (!r.warmTarget.colour.image) r.warmTarget = createOffscreenTarget(ctx, {16, 16}, r.colourFormat);
+    if (!r.warmCommands.cmd) createFrameCommands(ctx, r.warmCommands);
+    // The plan of the frame itself (its size: the same passes, culls and layers).
+    const FramePlan plan = prepareFrame(r, s);
+    VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
+    recordFrame(r, cmd, s, plan, renderTargetOf(r.warmTarget), r.warmSlot);
+    submitAndWait(ctx, r.warmCommands);
+    ++r.warmFrames;
+}
+
+bool warmNextVariant(Renderer& r) {
+    ModelPipelines& m = r.modelPipelines;
+    collectBuilt(m);
+    if (m.created.empty()) return false;
+    auto it = m.created.begin();
+    const PipelineKey key = it->first;
+    ModelPipelines::Created c = std::move(it->second);
+    m.created.erase(it);
+    addReadyVariant(m, key, c.pipeline);  // from here prepareFrame picks it for the state that asked
+    m.warmed.push_back(key);
+    warmFrame(r, c.askedBy);
+    return true;
+}
+
+std::vector<State> warmUpStates(const Renderer& r, const State& like) {
+    State base = like;
+    if (!r.ctx->features.geometryShader) base.lambertByDerivatives = true;
+    // Lines and the marker's triangles: the overlays' pipelines are drawn in every warm frame.
+    base.showAxes = base.showLightMarker = true;
+    std::vector<State> states;
+    for (int lambert : {0, 1})
+        for (bool wireframe : {false, true})
+            for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)})
+                for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
+                    if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
+                    if (t != TextureNone && !r.textures.count(t)) continue;  // its file is unusable
+                    State s = base;
+                    s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
+                    s.wireframe = wireframe;
+                    s.varsUnif.texnumero = t;
+                    s.varsUnif.afficheTexelNoir = black;
+                    states.push_back(s);
+                }
+    return states;
+}
+
+WarmUpReport warmUp(Renderer& r, const State& like) {
+    WarmUpReport report;
+    ModelPipelines& m = r.modelPipelines;
+    const int builds = m.mainThreadBuilds;
+    for (int t : {TextureDice, TextureCheckerboard}) {
+        try {
+            prepareTexture(r, t);
+        } catch (const TextureError&) {
+            // An unusable file: the key that asks for it says so then, and the state stays.
+        }
+    }
+    State base = like;
+    if (!r.ctx->features.geometryShader) base.lambertByDerivatives = true;
+    for (int model = 0; model < ModelCount; ++model) {
+        State s = base;
+        s.model = model;
+        for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)}) {
+            s.varsUnif.texnumero = t;
+            (void)modelMesh(r, s);
+        }
+    }
+    if (m.shading != Shading::Specialized) buildUberPipelines(r, m);
+    if (m.shading != Shading::Specialized && warmDrawsOn(r)) {
+        m.uberOnly = true;  // hybrid: no variant is asked for by these frames
+        try {
+            for (const State& s : warmUpStates(r, like)) {
+                warmFrame(r, s);
+                ++report.frames;
+            }
+        } catch (...) {
+            m.uberOnly = false;
+            throw;
+        }
+        m.uberOnly = false;
+    }
+    report.pipelines = m.mainThreadBuilds - builds;
+    return report;
+}
+
 FramePlan prepareFrame(Renderer& r, const State& asked) {
     State s = asked;
     if (!r.ctx->features.geometryShader) s.lambertByDerivatives = true;  // no other way here
+    beginFramePipelines(*r.ctx, r.modelPipelines);
     FramePlan plan;
     // First what can fail on bad input (a texture file), so that nothing changes then.
     const Image& texture = textureFor(r, s.varsUnif.texnumero);

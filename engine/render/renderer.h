@@ -3,6 +3,7 @@
 // builds) whatever the state needs; recordFrame only writes the slot's uniforms and commands.
 #pragma once
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
+#include "gpu/frame_commands.h"
 #include "gpu/memory.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/targets.h"
@@ -58,6 +60,14 @@ struct RendererOptions {
     // Test seam: at most this many list nodes per band (0: what one storage buffer holds on
     // the device), so that a small frame is cut into several bands.
     uint32_t maxLayerNodes = 0;
+    // On a CPU device (llvmpipe compiles a pipeline's code at its first draw, keyed on the
+    // render state): hybrid variants are first drawn off-screen (warmNextVariant) before frames
+    // use them, and warmUp draws every über pipeline once. Ignored on other devices, whose
+    // drivers compile in vkCreateGraphicsPipelines.
+    bool warmDraws = false;
+    // Hybrid: the variants kept at most (the least recently drawn go first; über pipelines are
+    // always kept); 0: no bound. What one costs: model_pipelines.h, kDefaultMaxVariants.
+    size_t maxVariants = kDefaultMaxVariants;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -93,6 +103,13 @@ struct Renderer {
     VkSampler anisotropicSampler = VK_NULL_HANDLE;  // trilinear and anisotropic
     std::map<std::tuple<int, int, int>, GpuMesh> meshes;  // (model, tessellation, texnumero)
     GpuMesh axes, markerSphere, markerLine;
+    // The off-screen first draws: a small target of the frame's formats, its own command
+    // buffer and a frame slot of its own (the last of slots), bound to the frame's texture and
+    // sampler, so the real frames' slots are never touched while in flight.
+    OffscreenTarget warmTarget;
+    FrameCommands warmCommands;
+    uint32_t warmSlot = 0;
+    int warmFrames = 0;  // off-screen first draws so far
 };
 
 // Everything one frame draws with, resolved by prepareFrame.
@@ -116,8 +133,27 @@ struct FramePlan {
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,
                     const RendererOptions& options = {});
-// Hybrid shading: the device that compiles each new variant before the renderer uses it.
-void setWarmup(Renderer& r, std::shared_ptr<Warmup> warmup);
+// Whether warm draws run here: options.warmDraws on a CPU device.
+bool warmDrawsOn(const Renderer& r);
+// Before the first frame: everything a key can need that does not depend on the scene's
+// numbers. Both textures decoded and uploaded, every model's mesh at like's tessellation, the
+// über pipelines of every pass and stage (geometry stage, wireframe, the transparency layers,
+// blended; hybrid and über shading), and with warm draws one off-screen frame per combination
+// of those pipelines with each texture and sampler a key can pick (axes and marker drawn, so
+// the overlays' pipelines too), so that llvmpipe has compiled what the frames will use.
+struct WarmUpReport {
+    int pipelines = 0;  // made now
+    int frames = 0;     // off-screen frames drawn
+};
+WarmUpReport warmUp(Renderer& r, const State& like);
+// The off-screen frames warmUp draws: each über pass and stage with each texture and sampler.
+std::vector<State> warmUpStates(const Renderer& r, const State& like);
+// Hybrid with warm draws: takes one variant a worker has finished, draws the frame that asked
+// for it once off-screen with it, then lets the frames use it. Returns whether it drew (false:
+// nothing was waiting). For the window's idle time, or between two unpaced frames.
+bool warmNextVariant(Renderer& r);
+// Draws s once into the small off-screen target with the pipelines prepareFrame picks.
+void warmFrame(Renderer& r, const State& s);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
@@ -128,9 +164,39 @@ const std::vector<std::string>& shaderStageNames();
 std::vector<std::vector<uint32_t>> builtShaderSpirv();
 // Live reload (key v): new SPIR-V for every stage of shaderStageNames(), in that order. The
 // device must be idle. Builds everything first and swaps only if all of it succeeded, so a
-// failure leaves the previous shaders and pipelines in use; throws with the reason. The
-// warm-up device, if any, compiles the new shaders from then on.
+// failure leaves the previous shaders and pipelines in use; throws with the reason.
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv);
+
+// The same in steps, so that the window keeps drawing with the previous pipelines meanwhile:
+// the recipe is taken on the main thread; the set is built from it on any thread (it reads
+// only what the renderer never changes after creation: device, layouts, formats); its über
+// pipelines are first drawn off-screen one per call of warmShaderSetStep in the idle time
+// between frames; installShaderSet then swaps all of it in at once (the device idle).
+struct ShaderSetRecipe {
+    Shading shading = Shading::Specialized;
+    bool guards = true, warmFirst = false;
+    size_t maxVariants = 0;
+    uint32_t framesInFlight = 1;
+    std::function<void(const PipelineKey&)> beforeBuild;
+    std::vector<PipelineKey> keep;  // rebuilt too (not in hybrid mode: the workers do that)
+};
+struct ShaderSet {
+    OverlayPipelines overlays;
+    LayersResolve resolve;
+    LensShaders lens;
+    ModelPipelines model;
+    size_t warmed = 0;  // warmUpStates drawn so far
+};
+ShaderSetRecipe shaderSetRecipe(const Renderer& r);
+// Throws with the reason, having made nothing, if a pipeline cannot be built.
+std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetRecipe& recipe,
+                                          const std::vector<std::vector<uint32_t>>& spirv);
+// One off-screen first draw with the set's pipelines (the renderer's own are untouched);
+// false once all are drawn, or where warm draws do not run.
+bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like);
+// Swaps the set in; the previous pipelines are destroyed (no frame may be in flight).
+void installShaderSet(Renderer& r, ShaderSet& set);
+void destroyShaderSet(Context& ctx, ShaderSet& set);
 void destroyRenderer(Renderer& r);
 // Loads, mipmaps and uploads texture texnumero now unless it already is; throws TextureError
 // for an unusable file, and then nothing changes. Once uploaded, a texture is kept: its file

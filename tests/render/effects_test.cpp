@@ -1,19 +1,17 @@
 // Issue "effects": the specialized pipelines draw exactly what the über shader draws, and a
 // run builds only the variants its frames need.
 #include <algorithm>
+#include <chrono>
+#include <future>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <optional>
 #include <set>
-#include <unistd.h>
 #include "compare.h"
 #include "gpu_fixture.h"
+#include "gpu/check.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/shaders.h"
 #include "render/effects.h"
-#include "render/warmup.h"
 #include "scene/controls.h"
 #include "compare.h"
 #include "reference/oracle.h"
@@ -118,8 +116,7 @@ TEST(Effects, SceneConstantsSelectTheirSwitches) {
 
 class SpecializedVsUber : public GpuTest {};
 
-// A headless renderer in hybrid mode with validation on; returns its context options (for a
-// warm-up device made alike).
+// A headless renderer in hybrid mode with validation on; returns its context options.
 ContextOptions createHybrid(Headless& h) {
     ContextOptions o = contextOptionsFromEnvironment({});
     o.validate = true;
@@ -195,16 +192,20 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// Hybrid: the first frame of a new effect set draws with the über pipeline while the worker
-// builds (and warms, on its own device) the variant; later frames use the variant.
-TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
-    Headless h;
-    const ContextOptions o = createHybrid(h);
-    setWarmup(h.renderer, makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM));
+State smallGouraud() {
     State s;
     s.width = 96;
     s.height = 64;
     s.varsUnif.typeIllumination = Gouraud;
+    return s;
+}
+
+// Hybrid: the first frame of a new effect set draws with the über pipeline while the worker
+// builds the variant; later frames use the variant (no off-screen first draw asked for).
+TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
+    Headless h;
+    createHybrid(h);
+    const State s = smallGouraud();
     const FrameRGBA8 first = renderFrame(h, s);
     EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, 1);
     finishBuilding(h.ctx, h.renderer.modelPipelines);
@@ -217,105 +218,180 @@ TEST_F(SpecializedVsUber, HybridFallsBackThenSwitches) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// A shader reload keeps the warm-up device, and the warm-up compiles the new shaders.
-TEST_F(SpecializedVsUber, HybridReloadKeepsTheWarmupOnTheNewShaders) {
+// llvmpipe compiles a pipeline's code at its first draw: with warm draws on (a CPU device), a
+// variant a worker has made is not used by a frame until the main device has drawn the frame
+// that asked for it once off-screen (warmNextVariant); each variant is so drawn once, before
+// the switch, and über draws until then.
+TEST_F(SpecializedVsUber, HybridWarmsEachVariantOnceBeforeTheSwitch) {
     Headless h;
-    const ContextOptions o = createHybrid(h);
-    std::shared_ptr<Warmup> warmup = makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM);
-    setWarmup(h.renderer, warmup);
-    replaceShaders(h.renderer, builtShaderSpirv());
-    EXPECT_EQ(h.renderer.modelPipelines.warm, warmup) << "the reload dropped the warm-up device";
-    State s;
-    s.width = 96;
-    s.height = 64;
-    s.varsUnif.typeIllumination = Gouraud;  // a variant not built yet: the worker warms it
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    ro.warmDraws = true;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    ASSERT_EQ(h.ctx.properties.deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU) << "these tests run on lavapipe";
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State s = smallGouraud();
+    const FrameRGBA8 first = renderFrame(h, s);
+    finishBuilding(h.ctx, m);
+    EXPECT_EQ(m.created.size(), 1u) << "the worker's variant waits for its first draw";
+    renderFrame(h, s);
+    EXPECT_EQ(m.fallbackDraws, 2) << "a variant not yet drawn off-screen was used by a frame";
+    EXPECT_EQ(h.renderer.warmFrames, 0);
+    EXPECT_TRUE(warmNextVariant(h.renderer));
+    EXPECT_EQ(h.renderer.warmFrames, 1);
+    ASSERT_EQ(m.warmed.size(), 1u);
+    EXPECT_EQ(describe(m.warmed[0]), "specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]");
+    const FrameRGBA8 switched = renderFrame(h, s);
+    EXPECT_EQ(m.fallbackDraws, 2) << "the variant is used once first drawn";
+    EXPECT_FALSE(warmNextVariant(h.renderer)) << "nothing else waits";
+    renderFrame(h, s);
+    EXPECT_EQ(h.renderer.warmFrames, 1) << "a variant was first drawn twice";
+    destroyHeadless(h);
+    EXPECT_TRUE(sameFrame(first, switched, 0)) << "über and the warmed variant draw the same image";
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// After warmUp (before the window's first frame), no key that changes only uniforms or
+// switches between pipelines already made creates a pipeline on the main thread: the über
+// pipelines of every pass and stage (geometry stage, wireframe, transparency layers) exist, both
+// textures are uploaded, and hybrid's variants come from the workers. Each key's frame is
+// drawn in the state after every key of the sequence so far.
+TEST_F(SpecializedVsUber, AfterWarmUpNoKeyBuildsOnTheMainThread) {
+    for (Shading shading : {Shading::Hybrid, Shading::Uber}) {
+        Headless h;
+        RendererOptions ro;
+        ro.shading = shading;
+        ro.warmDraws = true;
+        ContextOptions o = contextOptionsFromEnvironment({});
+        o.validate = true;
+        createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+        State s;
+        s.width = 96;
+        s.height = 64;
+        const WarmUpReport w = warmUp(h.renderer, s);
+        EXPECT_GT(w.frames, 0) << "no off-screen first draw on a CPU device";
+        EXPECT_EQ(h.renderer.textures.size(), 2u) << "both textures are uploaded before the first key";
+        const int builds = h.renderer.modelPipelines.mainThreadBuilds;
+        const size_t textures = h.renderer.textures.size(), meshes = h.renderer.meshes.size();
+        for (const char* key : {"x", "i", "g", "g", "i", "t", "o", "o", "g", "i", "i", "r", "s", "n", "t", "c",
+                                "p", "m", "m", "i", "o", "t", "g", "x"}) {
+            s = withKeys(s, key);
+            renderFrame(h, s);
+            warmNextVariant(h.renderer);
+            EXPECT_EQ(h.renderer.modelPipelines.mainThreadBuilds, builds)
+                << "key " << key << " made a pipeline on the main thread (shading "
+                << (shading == Shading::Uber ? "uber" : "hybrid") << ")";
+        }
+        EXPECT_EQ(h.renderer.textures.size(), textures);
+        EXPECT_EQ(h.renderer.meshes.size(), meshes) << "a key made a mesh on its frame";
+        destroyHeadless(h);
+        EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+    }
+}
+
+// A hybrid renderer that first-draws its variants off-screen and keeps at most maxVariants.
+void createBoundedHybrid(Headless& h, size_t maxVariants) {
+    RendererOptions ro;
+    ro.shading = Shading::Hybrid;
+    ro.warmDraws = true;
+    ro.maxVariants = maxVariants;
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+}
+
+// Draws s until its variant is in use: the über frame, the worker, the off-screen first draw.
+void drawUntilSwitched(Headless& h, const State& s) {
     renderFrame(h, s);
     finishBuilding(h.ctx, h.renderer.modelPipelines);
-    EXPECT_EQ(warmShaderGeneration(*warmup), 1) << "the warm-up drew with the build's shaders";
+    while (warmNextVariant(h.renderer)) {}
+    renderFrame(h, s);
+}
+
+// The variant cache is bounded: past maxVariants the least recently drawn variant goes (über
+// stays), it is destroyed only frames later, and drawn again it comes back the way it came
+// first: über meanwhile, a worker, an off-screen first draw.
+TEST_F(SpecializedVsUber, HybridEvictsTheLeastRecentlyDrawnAndBuildsItAgain) {
+    Headless h;
+    createBoundedHybrid(h, 2);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State a = smallGouraud(), b = withKeys(a, "r"), c = withKeys(a, "s");
+    auto variants = [&m] {
+        size_t n = 0;
+        for (const auto& [key, p] : m.ready) n += key.constants != kUberSpecialization;
+        return n;
+    };
+    const size_t uber = m.ready.size();
+    drawUntilSwitched(h, a);
+    drawUntilSwitched(h, b);
+    renderFrame(h, a);  // a drawn after b: b is now the least recently drawn
+    EXPECT_EQ(variants(), 2u);
+    EXPECT_EQ(m.evictions, 0);
+    drawUntilSwitched(h, c);
+    EXPECT_EQ(variants(), 2u) << "the bound was not kept";
+    EXPECT_EQ(m.ready.size(), uber + 2) << "an über pipeline went";
+    EXPECT_EQ(m.evictions, 1);
+    EXPECT_TRUE(m.ready.count({specializationOf(effectsOf(a))})) << "the most recently drawn variant went";
+    EXPECT_FALSE(m.ready.count({specializationOf(effectsOf(b))})) << "the least recently drawn variant stayed";
+    for (int i = 0; i < 4; ++i) renderFrame(h, c);
+    EXPECT_TRUE(m.retired.empty()) << "a retired variant was never destroyed";
+    const int fallbacks = m.fallbackDraws, warmed = int(m.warmed.size());
+    drawUntilSwitched(h, b);
+    EXPECT_EQ(m.fallbackDraws, fallbacks + 1) << "über draws an evicted variant until it is back";
+    EXPECT_EQ(int(m.warmed.size()), warmed + 1) << "the variant came back without its off-screen first draw";
+    EXPECT_EQ(describe(m.warmed.back()), describe(PipelineKey{specializationOf(effectsOf(b))}));
+    EXPECT_EQ(m.fallbackDraws, fallbacks + 1) << "the variant is not used again after its first draw";
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// Sets (or, with nullptr, removes) an environment variable for one test.
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : name_(name) {
-        if (const char* old = std::getenv(name)) saved_ = old;
-        if (value) setenv(name, value, 1);
-        else unsetenv(name);
-    }
-    ~ScopedEnv() {
-        if (saved_) setenv(name_, saved_->c_str(), 1);
-        else unsetenv(name_);
-    }
-
-private:
-    const char* name_;
-    std::optional<std::string> saved_;
-};
-
-// One hybrid run that draws s once, with a warm-up device keeping its record in record; how many
-// frames the warm-up device drew, and whether the variant was used once built.
-int hybridRunWarmDraws(const State& s, const std::string& record) {
+// Two frames in flight, as the swapchain path keeps them, and one variant kept for three
+// effect sets drawn in turn: every frame evicts a variant the previous frame (still in flight)
+// drew. The validation layer reports destroying a pipeline a pending command buffer uses.
+TEST_F(SpecializedVsUber, EvictionNeverDestroysAPipelineInFlight) {
     Headless h;
-    const ContextOptions o = createHybrid(h);
-    std::shared_ptr<Warmup> warmup = makeWarmup(h.ctx, o, VK_FORMAT_R8G8B8A8_UNORM, record);
-    setWarmup(h.renderer, warmup);
-    renderFrame(h, s);
-    finishBuilding(h.ctx, h.renderer.modelPipelines);
-    const int fallbacks = h.renderer.modelPipelines.fallbackDraws;
-    renderFrame(h, s);
-    EXPECT_EQ(h.renderer.modelPipelines.fallbackDraws, fallbacks) << "the variant is used once built";
-    const int draws = warmDrawCount(*warmup);
+    createBoundedHybrid(h, 0);  // its device and validation log; the renderer under test is r
+    Renderer r;
+    RendererOptions ro = h.renderer.options;
+    ro.maxVariants = 1;
+    createRenderer(r, h.ctx, VK_FORMAT_R8G8B8A8_UNORM, 2, ro);
+    OffscreenTarget targets[2] = {createOffscreenTarget(h.ctx, {64, 48}, VK_FORMAT_R8G8B8A8_UNORM),
+                                  createOffscreenTarget(h.ctx, {64, 48}, VK_FORMAT_R8G8B8A8_UNORM)};
+    FrameCommands commands[2];
+    for (FrameCommands& f : commands) createFrameCommands(h.ctx, f, true);
+    State states[3] = {smallGouraud(), withKeys(smallGouraud(), "r"), withKeys(smallGouraud(), "s")};
+    for (State& s : states) {
+        s.width = 64;
+        s.height = 48;
+    }
+    for (int frame = 0; frame < 30; ++frame) {
+        const State& s = states[frame % 3];
+        const FramePlan plan = prepareFrame(r, s);
+        const uint32_t slot = uint32_t(frame % 2);
+        FrameCommands& f = commands[slot];
+        VK_CHECK(vkWaitForFences(h.ctx.device, 1, &f.done, VK_TRUE, UINT64_MAX));  // after prepare, as the swapchain path
+        VkCommandBuffer cmd = beginFrameCommands(f);
+        recordFrame(r, cmd, s, plan, renderTargetOf(targets[slot]), slot);
+        VK_CHECK(vkEndCommandBuffer(cmd));
+        VkCommandBufferSubmitInfo c{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        c.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &c;
+        VK_CHECK(vkResetFences(h.ctx.device, 1, &f.done));
+        VK_CHECK(vkQueueSubmit2(h.ctx.queue, 1, &submit, f.done));  // not waited: in flight
+        if (frame % 3 == 2) finishBuilding(h.ctx, r.modelPipelines);
+        warmNextVariant(r);
+    }
+    EXPECT_GE(r.modelPipelines.evictions, 5) << "the test did not evict";
+    VK_CHECK(vkDeviceWaitIdle(h.ctx.device));
+    for (FrameCommands& f : commands) destroyFrameCommands(h.ctx, f);
+    for (OffscreenTarget& t : targets) destroyOffscreenTarget(h.ctx, t);
+    destroyRenderer(r);
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
-    return draws;
-}
-
-State smallGouraud() {
-    State s;
-    s.width = 96;
-    s.height = 64;
-    s.varsUnif.typeIllumination = Gouraud;
-    return s;
-}
-
-std::vector<std::string> fileLines(const std::string& path) {
-    std::ifstream in(path);
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-}
-
-// A warm-up draw only fills Mesa's on-disk cache and takes CPU from the frames, so a
-// variant is warmed once: the record (a file kept between runs) lists what was drawn, for this
-// driver, these shaders and this Mesa cache, and a later run draws nothing for it (and makes no
-// warm-up device) while a variant the record lacks is still warmed.
-TEST_F(SpecializedVsUber, HybridWarmsEachVariantOnceAcrossRuns) {
-    ScopedEnv cacheOn("MESA_SHADER_CACHE_DISABLE", nullptr);
-    const std::string record = ::testing::TempDir() + "tp3-warmed-" + std::to_string(getpid()) + ".txt";
-    std::filesystem::remove(record);
-    const State gouraud = smallGouraud();
-    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 1) << "a first run warms the variant";
-    const std::vector<std::string> lines = fileLines(record);
-    ASSERT_EQ(lines.size(), 1u);
-    EXPECT_NE(lines[0].find("specialized[1,0,0,0,0,0,1,0,1,0,0,0,0,-1]"), std::string::npos) << lines[0];
-    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0) << "a later run warmed the variant again";
-    State textured = withKeys(gouraud, "t");
-    EXPECT_EQ(hybridRunWarmDraws(textured, record), 1) << "a variant the record lacks was not warmed";
-    EXPECT_EQ(fileLines(record).size(), 2u);
-    std::filesystem::remove(record);
-}
-
-// With Mesa's shader cache off the warm-up device cannot help the main device: it is not made,
-// and the variants are still built and used.
-TEST_F(SpecializedVsUber, HybridDoesNotWarmWithMesasCacheOff) {
-    ScopedEnv cacheOff("MESA_SHADER_CACHE_DISABLE", "true");
-    const std::string record = ::testing::TempDir() + "tp3-warmed-off-" + std::to_string(getpid()) + ".txt";
-    std::filesystem::remove(record);
-    const State gouraud = smallGouraud();
-    EXPECT_EQ(hybridRunWarmDraws(gouraud, record), 0);
-    EXPECT_FALSE(std::filesystem::exists(record));
 }
 
 // In hybrid mode a reload builds the über pipelines only, not again every variant of
@@ -345,6 +421,49 @@ TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
     finishBuilding(h.ctx, h.renderer.modelPipelines);
     EXPECT_EQ(variants(), 1u);
     destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Key v in the window: the new pipelines are built on another thread while frames go on with
+// the old ones, first drawn off-screen one per step, and swapped in all at once; a set that
+// cannot be built changes nothing.
+TEST_F(SpecializedVsUber, ShaderSetBuiltAwayFromTheFramesThenSwappedIn) {
+    Headless h;
+    createBoundedHybrid(h, kDefaultMaxVariants);
+    const State s = smallGouraud();
+    drawUntilSwitched(h, s);
+    const PipelineKey uberKey{};
+    const VkPipeline oldUber = h.renderer.modelPipelines.ready.at(uberKey);
+    auto building = std::async(std::launch::async, [&h, recipe = shaderSetRecipe(h.renderer)] {
+        return buildShaderSet(h.renderer, recipe, builtShaderSpirv());
+    });
+    int meanwhile = 0;
+    while (building.wait_for(std::chrono::seconds(0)) != std::future_status::ready && meanwhile < 1000) {
+        renderFrame(h, s);  // the old pipelines draw meanwhile
+        ++meanwhile;
+    }
+    std::unique_ptr<ShaderSet> set = building.get();
+    const int warmFrames = h.renderer.warmFrames;
+    size_t steps = 0;
+    while (warmShaderSetStep(h.renderer, *set, s)) {
+        ++steps;
+        EXPECT_EQ(h.renderer.modelPipelines.ready.at(uberKey), oldUber) << "a step swapped the pipelines in";
+        renderFrame(h, s);
+    }
+    EXPECT_EQ(steps, warmUpStates(h.renderer, s).size()) << "not every new über pipeline was first drawn";
+    EXPECT_EQ(h.renderer.warmFrames, warmFrames + int(steps));
+    const VkPipeline newUber = set->model.ready.at(uberKey);
+    installShaderSet(h.renderer, *set);
+    EXPECT_EQ(h.renderer.modelPipelines.ready.at(uberKey), newUber);
+    const FrameRGBA8 after = renderFrame(h, s);
+    EXPECT_FALSE(after.rgba.empty());
+    // A set that cannot be made (a stage missing): nothing built, nothing changed.
+    std::vector<std::vector<uint32_t>> broken = builtShaderSpirv();
+    broken.pop_back();
+    EXPECT_ANY_THROW(buildShaderSet(h.renderer, shaderSetRecipe(h.renderer), broken));
+    EXPECT_EQ(h.renderer.modelPipelines.ready.at(uberKey), newUber);
+    destroyHeadless(h);
+    std::printf("%d frames drawn while the set was built, %zu first draws\n", meanwhile, steps);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 

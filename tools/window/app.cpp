@@ -1,5 +1,4 @@
 #include "window/app.h"
-#include "render/warmup.h"
 #include <cstdio>
 #include <stdexcept>
 #define GLFW_INCLUDE_VULKAN
@@ -37,6 +36,16 @@ std::string tryShm(App& app, PresentPath path, X11Shm& x) {
 }  // namespace
 
 void App::close() {
+    if (reload) {
+        if (reload->building.valid()) {
+            try {
+                reload->set = reload->building.get();
+            } catch (...) {  // nothing was made
+            }
+        }
+        if (reload->set) tp3::destroyShaderSet(ctx, *reload->set);
+        reload.reset();
+    }
     presenter.reset();  // waits for the device, then the swapchain or the segments go
     tp3::destroyRenderer(renderer);
     if (surface) vkDestroySurfaceKHR(ctx.instance, surface, nullptr);  // before the instance
@@ -61,6 +70,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);  // Vulkan draws; no OpenGL context
     app.window = glfwCreateWindow(width, height, "tp3", nullptr, nullptr);
     if (!app.window) throw std::runtime_error("cannot create the window");
+    app.opened = std::chrono::steady_clock::now();
     installInputCallbacks(app.window, &app.input);
 
     uint32_t count = 0;
@@ -85,9 +95,6 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
     }
     try {
         tp3::createRenderer(app.renderer, app.ctx, format, kFramesInFlight, rendererOptions);
-        if (rendererOptions.shading == tp3::Shading::Hybrid)
-            tp3::setWarmup(app.renderer, tp3::makeWarmup(app.ctx, options, format,
-                                                         tp3::warmupRecordPath(rendererOptions.pipelineCachePath)));
     } catch (...) {
         closeX11Shm(x);
         throw;
@@ -115,6 +122,60 @@ bool reloadShaders(App& app, const std::string& dir) {
     std::printf("shaders reloaded from %s\n", dir.c_str());
     std::fflush(stdout);
     return true;
+}
+
+void startShaderReload(App& app, const std::string& dir) {
+    if (app.reload) {
+        std::printf("a shader reload is under way: this v is ignored\n");
+        std::fflush(stdout);
+        return;
+    }
+    auto reload = std::make_unique<App::Reload>();
+    reload->dir = dir;
+    // By value: the worker reads the renderer's immutable parts only (render/renderer.h).
+    reload->building = std::async(std::launch::async, [&r = app.renderer, recipe = tp3::shaderSetRecipe(app.renderer), dir] {
+        const auto spirv = tp3::compileShaderSet(dir, tp3::shaderStageNames());
+        return tp3::buildShaderSet(r, recipe, spirv);
+    });
+    app.reload = std::move(reload);
+}
+
+bool stepShaderReload(App& app, const tp3::State& s) {
+    if (!app.reload) return false;
+    App::Reload& reload = *app.reload;
+    if (!reload.set) {
+        if (reload.building.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+        try {
+            reload.set = reload.building.get();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\nshader reload failed: the previous shaders stay in use\n", e.what());
+            std::fflush(stderr);
+            app.reload.reset();
+            return true;
+        }
+    }
+    try {
+        if (tp3::warmShaderSetStep(app.renderer, *reload.set, s)) return true;
+        VK_CHECK(vkDeviceWaitIdle(app.ctx.device));  // no frame in flight uses the old pipelines
+        tp3::installShaderSet(app.renderer, *reload.set);
+    } catch (const std::exception& e) {
+        tp3::destroyShaderSet(app.ctx, *reload.set);
+        std::fprintf(stderr, "%s\nshader reload failed: the previous shaders stay in use\n", e.what());
+        std::fflush(stderr);
+        app.reload.reset();
+        return true;
+    }
+    std::printf("shaders reloaded from %s\n", reload.dir.c_str());
+    std::fflush(stdout);
+    app.reload.reset();
+    return true;
+}
+
+void finishShaderReload(App& app, const tp3::State& s) {
+    while (app.reload) {
+        if (!app.reload->set) app.reload->building.wait();
+        stepShaderReload(app, s);
+    }
 }
 
 void setTitle(App& app, const std::string& title) { glfwSetWindowTitle(app.window, title.c_str()); }

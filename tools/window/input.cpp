@@ -134,9 +134,11 @@ DragResult applyDrag(const tp3::State& s, const InputEvent& drag) {
     std::string message;
     for (const auto& [dx, dy] : drag.moves) {
         try {
-            const tp3::InputResult one = tp3::applyInput(r.state, *dragToken(drag.dragButton, dx, dy));
+            const std::string token = *dragToken(drag.dragButton, dx, dy);
+            const tp3::InputResult one = tp3::applyInput(r.state, token);
             r.state = one.state;
             message = one.message;
+            r.applied.push_back(token);
         } catch (const tp3::InputError& e) {
             r.lines.push_back(e.what());
         }

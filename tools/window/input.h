@@ -47,6 +47,7 @@ struct InputQueue {
 struct DragResult {
     tp3::State state;
     std::vector<std::string> lines;
+    std::vector<std::string> applied;  // the motions taken, as --keys tokens (the frame log's)
 };
 DragResult applyDrag(const tp3::State& s, const InputEvent& drag);
 

@@ -6,6 +6,7 @@
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/texture_io.h"
+#include "window/frame_log.h"
 #include "window/pacing.h"
 #include "window/bench/soak.h"
 #include "window/title.h"
@@ -23,19 +24,24 @@ void say(const std::string& line) {
 // Applies one token; returns false if it asks to quit. A texture the new state shows is
 // uploaded before the state is taken, so a file that cannot be used refuses the key that asked
 // for it (this throws TextureError and the state stays) rather than a later frame.
-bool apply(App& app, const Options& o, tp3::State& s, const std::string& token) {
+bool apply(App& app, const Options& o, tp3::State& s, const std::string& token, FrameLog& log,
+           bool background) {
     const tp3::InputResult r = tp3::applyInput(s, token);
     if (r.state.varsUnif.texnumero != s.varsUnif.texnumero)
         tp3::prepareTexture(app.renderer, r.state.varsUnif.texnumero);
     s = r.state;
+    log.input(token);
     say(r.message);
-    if (r.reloadShaders) reloadShaders(app, o.shaderDir);
+    if (r.reloadShaders) {
+        if (background) startShaderReload(app, o.shaderDir);  // the frames go on meanwhile
+        else reloadShaders(app, o.shaderDir);                 // --keys: before the first frame
+    }
     return !r.quit;
 }
 
 // Interactive input: a key that fails (unknown, not available yet, a drag out of range) says
 // why and leaves the state as it was.
-bool drainInput(App& app, const Options& o, tp3::State& s) {
+bool drainInput(App& app, const Options& o, tp3::State& s, FrameLog& log) {
     std::vector<InputEvent> events;
     events.swap(app.input.events);  // leaves the queue empty for the next events
     for (const InputEvent& event : events) {
@@ -46,11 +52,12 @@ bool drainInput(App& app, const Options& o, tp3::State& s) {
         if (event.dragButton >= 0) {  // a drag changes no texture, shader or quit
             const DragResult r = applyDrag(s, event);
             s = r.state;
+            for (const std::string& token : r.applied) log.input(token);
             for (const std::string& line : r.lines) say(line);
             continue;
         }
         try {
-            if (!apply(app, o, s, event.text)) return false;
+            if (!apply(app, o, s, event.text, log, true)) return false;
         } catch (const tp3::InputError& e) {
             say(e.what());
         } catch (const tp3::TextureError& e) {
@@ -85,9 +92,23 @@ void saveScreenshot(const Options& o, const Capture& c) {
 
 void runWindow(App& app, const Options& o, tp3::State s,
                const std::function<void(int presented)>& afterFrame) {
+    FrameLog log(o.frameLog, app.opened);
     tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
+    {
+        const double start = glfwGetTime();
+        tp3::State like = s;  // at the framebuffer's size: the transparency lists are made for it
+        if (app.input.framebufferWidth > 0 && app.input.framebufferHeight > 0) {
+            like.width = app.input.framebufferWidth;
+            like.height = app.input.framebufferHeight;
+        }
+        const tp3::WarmUpReport w = tp3::warmUp(app.renderer, like);
+        char line[160];
+        std::snprintf(line, sizeof line, "warm-up: %d pipelines made, %d off-screen first draws, in %.0f ms",
+                      w.pipelines, w.frames, (glfwGetTime() - start) * 1000.0);
+        say(line);
+    }
     for (const std::string& token : tp3::splitInputs(o.keys))
-        if (!apply(app, o, s, token)) return;
+        if (!apply(app, o, s, token, log, false)) return;
     int presented = 0, titleFrames = 0;
     double titleStart = glfwGetTime();
     setTitle(app, windowTitle(s, 0.0));
@@ -102,11 +123,20 @@ void runWindow(App& app, const Options& o, tp3::State s,
     const int lensDelay = int(kFramesInFlight) + 1;
     int lensLineIn = s.lens != tp3::LensFrame ? lensDelay : -1;
     while (!glfwWindowShouldClose(app.window) && (o.frames == 0 || presented < o.frames)) {
+        // Idle time before the frame is due: the off-screen first draws of the variants the
+        // workers have made and of a reload's pipelines (key v), so no frame pays one (llvmpipe
+        // compiles at the first draw); a built reload is swapped in here too. One step between
+        // any two frames (frames slower than the pacing leave no idle time, and the variants
+        // must still come), more while time is left before the next is due.
+        auto idleStep = [&] { return stepShaderReload(app, s) || tp3::warmNextVariant(app.renderer); };
+        if (idleStep())
+            while (interval > 0.0 && glfwGetTime() < due && idleStep()) {}
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
+        const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
         soak.beforeFrame(app, s, presented);
         const bool hadInput = !app.input.events.empty();
         const int lensBefore = s.lens;
-        if (!drainInput(app, o, s)) return;
+        if (!drainInput(app, o, s, log)) return;
         if (s.lens == tp3::LensFrame) lensLineIn = -1;
         else if (hadInput || lensBefore == tp3::LensFrame) lensLineIn = lensDelay;
         if (o.resizeAt && !resized && presented == o.resizeAt->frame) {
@@ -143,6 +173,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
         }
         s = next;
         ++presented;
+        log.presented(presented, drawStart);
         ++titleFrames;
         soak.afterFrame(presented, s);
         if (afterFrame) afterFrame(presented);

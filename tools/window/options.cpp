@@ -36,6 +36,10 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
     cli->count("--frames", o.frames, 1, 1000000, "render N frames, then exit (default: until the window closes)");
     cli->text("--screenshot", o.screenshot, "FILE.png",
               "save the last frame as presented (implies --frames 1 if not given)");
+    cli->text("--frame-log", o.frameLog, "FILE",
+              "write one line per presented frame to FILE, tab-separated: frame,\n"
+              "present_ms (since the window opened), frame_ms (drawing it),\n"
+              "inputs (the tokens it applied, as --keys takes them)");
     cli->text("--shaders", o.shaderDir, "DIR",
               "GLSL sources that key v recompiles (default: the source tree's\nshaders/)");
     cli->flag("--validate", o.validate,
@@ -44,11 +48,12 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                 "uber: one shader reads every switch from uniforms (statement 3.2);\n"
                 "specialized: one pipeline per effect set, built when first needed;\n"
                 "hybrid (default): specialized, drawing with the uber pipeline\n"
-                "while a variant is built on a worker thread");
+                "while a variant is built on a worker thread and, on a CPU device,\n"
+                "first drawn off-screen in the idle time between frames");
     cli->choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
     cli->flag("--no-pipeline-cache", o.pipelineCache,
-              "do not load or save the pipeline cache, nor the record of the\n"
-              "variants already warmed ($XDG_CACHE_HOME/tp3 or ~/.cache/tp3)", false);
+              "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
+              "~/.cache/tp3)", false);
     cli->choice("--present", o.present,
                 {{"auto", PresentPath::Auto}, {"swapchain", PresentPath::Swapchain}, {"shm", PresentPath::Shm}},
                 "how frames reach the window: swapchain (Vulkan's), shm (drawn\n"
@@ -65,6 +70,7 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
     declareSoakOptions(*cli, o.soak);
     cli->hidden();
     cli->value("--resize-at", "FRAME:WxH", "", [&o](const std::string& v) { o.resizeAt = parseResizeAt(v); });
+    cli->value("--max-variants", "N", "", [&o](const std::string& v) { o.maxVariants = parseCount(v, "--max-variants", 0, 100000); });
     return cli;
 }
 
