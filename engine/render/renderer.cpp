@@ -511,11 +511,17 @@ void warmFrame(Renderer& r, const State& s) {
     // Small: llvmpipe's code does not depend on the target's size, only on its formats.
     if (!r.warmTarget.colour.image) r.warmTarget = createOffscreenTarget(ctx, {16, 16}, r.colourFormat);
     if (!r.warmCommands.cmd) createFrameCommands(ctx, r.warmCommands);
-    // The plan of the frame itself (its size: the same passes, culls and layers).
-    const FramePlan plan = prepareFrame(r, s);
+    // The plan of the frame itself (its size: the same passes, culls and layers), without the
+    // lens: the lens draws the frame into an image of the same formats, so the model's code is
+    // the same, and the lens's own images, numbers and per-slot records stay the window's.
+    State w = s;
+    w.lens = LensFrame;
+    const std::optional<LensStats> lensNumbers = r.lastLensStats;
+    const FramePlan plan = prepareFrame(r, w);
     VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
-    recordFrame(r, cmd, s, plan, renderTargetOf(r.warmTarget), r.warmSlot);
+    recordFrame(r, cmd, w, plan, renderTargetOf(r.warmTarget), r.warmSlot);
     submitAndWait(ctx, r.warmCommands);
+    r.lastLensStats = lensNumbers;
     ++r.warmFrames;
 }
 

@@ -107,12 +107,19 @@ void say(const std::string& line) {
 }
 
 // The keys a soak presses at random: every token (aliases too) of the keys that neither quit nor
-// reload the shaders (v has its own frames: kReloads, kReloadEvery).
+// reload the shaders (v has its own frames: kReloads, kReloadEvery), nor belong to the accuracy
+// lens (l, 1, 2): each new (model, tessellation) is a mesh made on the key's frame and kept (the
+// teapot at 256 segments is 4 million triangles, about a second to make and 120 MB), and the
+// lens keeps its three frame-sized images once turned on, which neither the stall rule nor the
+// memory bound is about.
 const std::vector<std::string>& soakKeys() {
     static const std::vector<std::string> keys = [] {
         std::vector<std::string> k;
-        for (const tp3::KeyEntry& e : tp3::controlsTable())
-            if (e.action == tp3::KeyAction::None) k.insert(k.end(), e.tokens.begin(), e.tokens.end());
+        for (const tp3::KeyEntry& e : tp3::controlsTable()) {
+            if (e.action != tp3::KeyAction::None) continue;
+            for (const std::string& t : e.tokens)
+                if (t != "l" && t != "1" && t != "2") k.push_back(t);
+        }
         return k;
     }();
     return keys;
