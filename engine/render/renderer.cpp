@@ -517,7 +517,11 @@ void warmFrame(Renderer& r, const State& s) {
     State w = s;
     w.lens = LensFrame;
     const std::optional<LensStats> lensNumbers = r.lastLensStats;
-    const FramePlan plan = prepareFrame(r, w);
+    FramePlan plan = prepareFrame(r, w);
+    // The resolve over the whole small target: the frame's own rectangle (the model's, at the
+    // frame's size) mostly falls outside 16x16, and a resolve cut to nothing is never first
+    // drawn, so the key that first shows transparent texels compiled it on its frame.
+    if (plan.layered) plan.layersArea = {{0, 0}, r.warmTarget.colour.extent};
     VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
     recordFrame(r, cmd, w, plan, renderTargetOf(r.warmTarget), r.warmSlot);
     submitAndWait(ctx, r.warmCommands);
