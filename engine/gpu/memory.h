@@ -37,6 +37,10 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
                      VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
                      uint32_t mipLevels = 1);
 
+// A synchronization2 global memory barrier (buffers written by one pass and read by the next).
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 // Makes a transfer's writes to the buffer visible to the host (before mapping it to read).
 void hostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);
 

@@ -32,19 +32,6 @@ void writeSet(Context& ctx, const Layers& l) {
     vkUpdateDescriptorSets(ctx.device, 2, w, 0, nullptr);
 }
 
-void bufferBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
-    VkDependencyInfo d{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    d.memoryBarrierCount = 1;
-    d.pMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &d);
-}
-
 }  // namespace
 
 void createLayers(Context& ctx, Layers& l, uint32_t slots) {
@@ -206,14 +193,14 @@ VkRect2D layersBandRect(const Layers& l, uint32_t band) {
 
 void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
     // The previous frame's resolve and count copy read these buffers.
-    bufferBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
                       VK_ACCESS_2_TRANSFER_READ_BIT,
                   VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdFillBuffer(cmd, l.heads.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
     const std::array<uint32_t, 4> header{0, l.capacity, l.width, 0};
     vkCmdUpdateBuffer(cmd, l.nodes.buffer, 0, sizeof header, header.data());
-    bufferBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
@@ -222,7 +209,7 @@ void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
     // The previous band's resolve and count copy read the nodes; its colour and the first
     // rendering's depth are loaded by the next band's rendering. Only frames cut into bands
     // come here, so one broad barrier.
-    bufferBarrier(cmd,
+    memoryBarrier(cmd,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
@@ -235,7 +222,7 @@ void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
     // The heads need no clearing: a band's fragments (its scissor) touch its own pixels only.
     vkCmdFillBuffer(cmd, l.nodes.buffer, 0, sizeof(uint32_t), 0);  // count
-    bufferBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
@@ -244,7 +231,7 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
                          VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot,
                          uint32_t band) {
     // The lists are complete; the colour target's writes come before the blend reads them.
-    bufferBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
                       VK_PIPELINE_STAGE_2_COPY_BIT,
