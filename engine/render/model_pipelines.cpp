@@ -1,6 +1,8 @@
 #include "render/model_pipelines.h"
 #include <chrono>
 #include <cstdio>
+#include <pthread.h>
+#include <sched.h>
 #include "gpu/pipelines.h"
 #include "gpu/targets.h"
 
@@ -46,18 +48,30 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
 
 bool isVariant(const PipelineKey& k) { return k.constants != kUberSpecialization; }
 
+// The least recently drawn variant, passing over the pinned ones unless all are.
+std::map<PipelineKey, uint64_t>::iterator leastRecentlyDrawn(ModelPipelines& m) {
+    auto oldest = m.lastDrawn.end();
+    for (bool anyPinned : {false, true}) {
+        for (auto it = m.lastDrawn.begin(); it != m.lastDrawn.end(); ++it)
+            if ((anyPinned || !m.pinned.count(it->first)) &&
+                (oldest == m.lastDrawn.end() || it->second < oldest->second))
+                oldest = it;
+        if (oldest != m.lastDrawn.end()) break;
+    }
+    return oldest;
+}
+
 void evictBeyondBound(ModelPipelines& m) {
     if (m.maxVariants == 0) return;
     size_t variants = m.lastDrawn.size();
     while (variants > m.maxVariants) {
-        auto oldest = m.lastDrawn.begin();
-        for (auto it = m.lastDrawn.begin(); it != m.lastDrawn.end(); ++it)
-            if (it->second < oldest->second) oldest = it;
+        const auto oldest = leastRecentlyDrawn(m);
         auto ready = m.ready.find(oldest->first);
         // A frame prepared as late as frame F may be in flight until framesInFlight more have
         // been prepared (each waits for its slot's previous frame after its preparation).
         m.retired.push_back({ready->second, oldest->second + m.framesInFlight + 1});
         m.ready.erase(ready);
+        m.speculative.erase(oldest->first);
         m.lastDrawn.erase(oldest);
         ++m.evictions;
         --variants;
@@ -86,6 +100,7 @@ void collect(ModelPipelines& m, bool wait) {
             m.built.push_back(key);
         } catch (const std::exception& e) {
             m.failed.insert(key);
+            m.speculative.erase(key);
             std::fprintf(stderr, "tp3: warning: building %s failed (%s); the uber pipeline draws it\n",
                          describe(key).c_str(), e.what());
         }
@@ -116,20 +131,33 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
     collect(m, false);
     if (auto it = m.ready.find(variant); it != m.ready.end()) {
         m.lastDrawn[variant] = m.frame;
+        m.speculative.erase(variant);
         return it->second;
     }
-    if (!m.building.count(variant) && !m.failed.count(variant) && !m.created.count(variant)) {
-        if (state) m.askedBy[variant] = *state;
-        // By value: the worker owns its copies (the renderer may replace its own meanwhile).
-        m.building[variant] = std::async(std::launch::async,
-                                         [&ctx, sources = m.sources, variant, before = m.beforeBuild] {
-                                             if (before) before(variant);
-                                             return build(ctx, sources, variant);
-                                         });
-    }
+    m.speculative.erase(variant);  // asked for now: its first draw is due whatever it costs
+    startVariantBuild(ctx, m, variant, state, false);
     ++m.fallbackDraws;
     if (fallback) *fallback = true;
     return pipelineForKey(ctx, m, pass);
+}
+
+bool startVariantBuild(Context& ctx, ModelPipelines& m, const PipelineKey& variant, const State* askedBy,
+                       bool speculative) {
+    if (m.ready.count(variant) || m.building.count(variant) || m.failed.count(variant) || m.created.count(variant))
+        return false;
+    if (askedBy) m.askedBy[variant] = *askedBy;
+    if (speculative) m.speculative.insert(variant);
+    // By value: the worker owns its copies (the renderer may replace its own meanwhile).
+    m.building[variant] = std::async(std::launch::async, [&ctx, sources = m.sources, variant,
+                                                          before = m.beforeBuild, speculative] {
+        if (speculative) {  // a thread of its own (launch::async): the priority goes with it
+            sched_param none{};
+            pthread_setschedparam(pthread_self(), SCHED_IDLE, &none);
+        }
+        if (before) before(variant);
+        return build(ctx, sources, variant);
+    });
+    return true;
 }
 
 void finishBuilding(Context&, ModelPipelines& m) { collect(m, true); }
@@ -160,6 +188,8 @@ void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     for (const ModelPipelines::Retired& r : m.retired) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
     m.retired.clear();
     m.lastDrawn.clear();
+    m.speculative.clear();
+    m.pinned.clear();
     for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment, m.sources.partialFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();

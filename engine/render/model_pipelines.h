@@ -92,6 +92,14 @@ struct ModelPipelines {
     };
     std::vector<Retired> retired;
     int evictions = 0;
+    // Variants built ahead of any frame asking for them (render/anticipation.h): their workers
+    // run at idle priority, and their off-screen first draws wait for idle time that can hold
+    // them. A frame that asks for one takes it off this set: it is then needed like any other.
+    std::set<PipelineKey> speculative;
+    // Passed over by the eviction while another variant can go: the current frame's variants
+    // and those anticipated for the states one key away, so that anticipating never evicts
+    // what it has just made (or the frame's own) to make room for the next.
+    std::set<PipelineKey> pinned;
     // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
     std::function<void(const PipelineKey&)> beforeBuild;
 };
@@ -101,6 +109,12 @@ struct ModelPipelines {
 // in place of a variant that is not ready.
 VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, PipelineKey pass,
                        const State* state = nullptr, bool* fallback = nullptr);
+// Hybrid: starts building variant on a worker unless it is ready, being built, waiting for its
+// first draw or failed; askedBy (optional): the state its off-screen first draw shows.
+// speculative: no frame has asked for it yet; the worker runs at idle priority (SCHED_IDLE:
+// on a core nothing else wants, so never slowing a frame). Returns whether it started one.
+bool startVariantBuild(Context& ctx, ModelPipelines& m, const PipelineKey& variant, const State* askedBy,
+                       bool speculative);
 // Exactly this pipeline, built now if it is not ready.
 VkPipeline pipelineForKey(Context& ctx, ModelPipelines& m, const PipelineKey& key);
 // Waits for every worker (hybrid) and moves what they made into ready (created with

@@ -1,4 +1,5 @@
 #include "render/renderer.h"
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -508,6 +509,7 @@ bool warmDrawsOn(const Renderer& r) {
 
 void warmFrame(Renderer& r, const State& s) {
     Context& ctx = *r.ctx;
+    const auto start = std::chrono::steady_clock::now();
     // Small: llvmpipe's code does not depend on the target's size, only on its formats.
     if (!r.warmTarget.colour.image) r.warmTarget = createOffscreenTarget(ctx, {16, 16}, r.colourFormat);
     if (!r.warmCommands.cmd) createFrameCommands(ctx, r.warmCommands);
@@ -517,7 +519,15 @@ void warmFrame(Renderer& r, const State& s) {
     State w = s;
     w.lens = LensFrame;
     const std::optional<LensStats> lensNumbers = r.lastLensStats;
-    FramePlan plan = prepareFrame(r, w);
+    r.warming = true;
+    FramePlan plan;
+    try {
+        plan = prepareFrame(r, w);
+    } catch (...) {
+        r.warming = false;
+        throw;
+    }
+    r.warming = false;
     // The resolve over the whole small target: the frame's own rectangle (the model's, at the
     // frame's size) mostly falls outside 16x16, and a resolve cut to nothing is never first
     // drawn, so the key that first shows transparent texels compiled it on its frame.
@@ -527,13 +537,18 @@ void warmFrame(Renderer& r, const State& s) {
     submitAndWait(ctx, r.warmCommands);
     r.lastLensStats = lensNumbers;
     ++r.warmFrames;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.warmDrawSeconds = r.warmFrames == 1 ? seconds : (r.warmDrawSeconds + seconds) / 2;
 }
 
 bool warmNextVariant(Renderer& r) {
     ModelPipelines& m = r.modelPipelines;
     collectBuilt(m);
-    if (m.created.empty()) return false;
+    // The variants frames have asked for; the anticipated ones wait for idle time that can
+    // hold their first draw (render/anticipation.h).
     auto it = m.created.begin();
+    while (it != m.created.end() && m.speculative.count(it->first)) ++it;
+    if (it == m.created.end()) return false;
     const PipelineKey key = it->first;
     ModelPipelines::Created c = std::move(it->second);
     m.created.erase(it);
@@ -604,10 +619,61 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
     return report;
 }
 
-FramePlan prepareFrame(Renderer& r, const State& asked) {
+namespace {
+
+// How prepareFrame draws the model: which passes, with which pipelines.
+struct PassShape {
+    enum Kind { Layered, Blended, Single, FrontThenBack } kind = FrontThenBack;
+    bool lambert = false;  // the geometry stage
+};
+
+State asDrawnHere(const Renderer& r, const State& asked) {
     State s = asked;
     if (!r.ctx->features.geometryShader) s.lambertByDerivatives = true;  // no other way here
-    beginFramePipelines(*r.ctx, r.modelPipelines);
+    return s;
+}
+
+PassShape passShapeOf(const Renderer& r, const State& s, const Effects& effects) {
+    PassShape shape;
+    shape.lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
+    // From the effect set, not the raw state: normals as colours fetch no texel and have alpha
+    // 1, so their frame is opaque and takes no list pass.
+    const bool transparent = effects.textured && effects.blackTexel == BlackTexelTransparent;
+    if (transparent && r.options.transparencyLists &&
+        layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height)))
+        shape.kind = PassShape::Layered;
+    else if (transparent)
+        shape.kind = PassShape::Blended;
+    else if (s.wireframe || !r.options.cullHiddenBackFaces)
+        shape.kind = PassShape::Single;  // every edge of a wireframe shows, whatever its side
+    return shape;
+}
+
+}  // namespace
+
+std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
+    const ModelPipelines& m = r.modelPipelines;
+    if (m.shading == Shading::Uber) return {};
+    const State s = asDrawnHere(r, asked);
+    const Effects effects = effectsOf(s);
+    const PassShape shape = passShapeOf(r, s, effects);
+    PipelineKey key{specializationOf(effects, m.guards), shape.lambert, s.wireframe, ModelLayer::All};
+    std::vector<ModelLayer> layers{ModelLayer::All};
+    if (shape.kind == PassShape::Layered) layers = {ModelLayer::Opaque, ModelLayer::Partial};
+    if (shape.kind == PassShape::Blended) layers = {ModelLayer::Blended};
+    std::vector<PipelineKey> keys;
+    for (ModelLayer layer : layers) {
+        key.layer = layer;
+        keys.push_back(key);
+    }
+    return keys;
+}
+
+FramePlan prepareFrame(Renderer& r, const State& asked) {
+    const State s = asDrawnHere(r, asked);
+    // An off-screen first draw is not a frame: the clock that destroys evicted pipelines once
+    // no frame in flight can use them counts the frames only.
+    if (!r.warming) beginFramePipelines(*r.ctx, r.modelPipelines);
     FramePlan plan;
     // First what can fail on bad input (a texture file), so that nothing changes then.
     const Image& texture = textureFor(r, s.varsUnif.texnumero);
@@ -630,15 +696,11 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     // front faces first, then the back faces where one may show (llvmpipe's early depth test
     // then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
-    const bool lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
-    // From the effect set, not the raw state: normals as colours fetch no texel and have alpha
-    // 1, so their frame is opaque and takes no list pass.
-    const bool transparent = effects.textured && effects.blackTexel == BlackTexelTransparent;
+    const PassShape passes = passShapeOf(r, s, effects);
     auto pipeline = [&](ModelLayer layer) {
-        return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, lambert, s.wireframe, layer}, &s);
+        return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, passes.lambert, s.wireframe, layer}, &s);
     };
-    if (transparent && r.options.transparencyLists &&
-        layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height))) {
+    if (passes.kind == PassShape::Layered) {
         prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height), r.options.maxLayerNodes);
         // The opaque layer's front faces before its back faces: where the two meet at a fold
         // of the surface their float depths can be equal, and then the front face wins
@@ -654,12 +716,12 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.layered = true;
         plan.layersArea = screenRectOf(mesh.bounds, modelView, plan.matrices.projection, s.nearPlane,
                                        {uint32_t(s.width), uint32_t(s.height)});
-    } else if (transparent) {
+    } else if (passes.kind == PassShape::Blended) {
         const VkPipeline blended = pipeline(ModelLayer::Blended);
         plan.passes = {blended, blended, VK_NULL_HANDLE};
         plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_NONE};
         plan.passCount = 2;
-    } else if (s.wireframe || !r.options.cullHiddenBackFaces) {
+    } else if (passes.kind == PassShape::Single) {
         plan.passes[0] = pipeline(ModelLayer::All);  // every edge of a wireframe shows, whatever its side
         plan.culls[0] = VK_CULL_MODE_NONE;
         plan.passCount = 1;

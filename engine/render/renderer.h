@@ -110,6 +110,10 @@ struct Renderer {
     FrameCommands warmCommands;
     uint32_t warmSlot = 0;
     int warmFrames = 0;  // off-screen first draws so far
+    // What one costs (the queue thread is busy meanwhile: a frame submitted then waits), a
+    // running mean of the last few: anticipation starts one only where it fits.
+    double warmDrawSeconds = 0.0;
+    bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
 };
 
 // Everything one frame draws with, resolved by prepareFrame.
@@ -148,12 +152,16 @@ struct WarmUpReport {
 WarmUpReport warmUp(Renderer& r, const State& like);
 // The off-screen frames warmUp draws: each über pass and stage with each texture and sampler.
 std::vector<State> warmUpStates(const Renderer& r, const State& like);
-// Hybrid with warm draws: takes one variant a worker has finished, draws the frame that asked
-// for it once off-screen with it, then lets the frames use it. Returns whether it drew (false:
-// nothing was waiting). For the window's idle time, or between two unpaced frames.
+// Hybrid with warm draws: takes one variant a worker has finished for a frame that asked (not
+// an anticipated one), draws that frame once off-screen with it, then lets the frames use it.
+// Returns whether it drew (false: nothing was waiting). For the window's idle time, or between
+// two unpaced frames.
 bool warmNextVariant(Renderer& r);
 // Draws s once into the small off-screen target with the pipelines prepareFrame picks.
 void warmFrame(Renderer& r, const State& s);
+// The variants (specialized keys) of the pipelines prepareFrame draws s with, one per distinct
+// pass (two for the transparency layers); none for über shading.
+std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& s);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",

@@ -11,6 +11,7 @@
 #include "gpu/check.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/shaders.h"
+#include "render/anticipation.h"
 #include "render/effects.h"
 #include "scene/controls.h"
 #include "compare.h"
@@ -343,6 +344,101 @@ TEST_F(SpecializedVsUber, HybridEvictsTheLeastRecentlyDrawnAndBuildsItAgain) {
     EXPECT_EQ(int(m.warmed.size()), warmed + 1) << "the variant came back without its off-screen first draw";
     EXPECT_EQ(describe(m.warmed.back()), describe(PipelineKey{specializationOf(effectsOf(b))}));
     EXPECT_EQ(m.fallbackDraws, fallbacks + 1) << "the variant is not used again after its first draw";
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// Anticipation, step by step until it has nothing left to do (each worker waited for), with
+// secondsLeft before the next frame and the scene still or not. Returns the steps taken.
+int anticipateAll(Headless& h, const State& s, double secondsLeft, bool still) {
+    ModelPipelines& m = h.renderer.modelPipelines;
+    int steps = 0;
+    for (; steps < 200; ++steps) {
+        finishBuilding(h.ctx, m);
+        if (!anticipateStep(h.renderer, s, secondsLeft, still) && m.building.empty()) break;
+    }
+    return steps;
+}
+
+// In the window's idle time the variants one key away are built and first drawn off-screen
+// before the key: its frame then draws with them at once (no über frame, no worker after it),
+// each first drawn once, before it is used.
+TEST_F(SpecializedVsUber, AnticipationReadiesTheVariantsOneKeyAway) {
+    Headless h;
+    createBoundedHybrid(h, kDefaultMaxVariants);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State s = smallGouraud();
+    drawUntilSwitched(h, s);
+    const std::vector<State> neighbours = neighbourStates(h.renderer, s, kDefaultMaxVariants - 1);
+    EXPECT_GE(neighbours.size(), 5u) << "i, r, s, t, n and g each draw another variant";
+    ASSERT_LT(anticipateAll(h, s, 1.0, false), 200) << "anticipation never settled";
+    EXPECT_TRUE(m.created.empty()) << "an anticipated variant was never first drawn";
+    const int builds = m.mainThreadBuilds;
+    for (const char* key : {"i", "r", "s", "t", "n", "g", "o"}) {
+        const State next = withKeys(s, key);
+        for (const PipelineKey& k : variantKeysOf(h.renderer, next))
+            EXPECT_NE(std::find(m.warmed.begin(), m.warmed.end(), k), m.warmed.end())
+                << "key " << key << ": " << describe(k) << " was not first drawn off-screen";
+        const int fallbacks = m.fallbackDraws, warmed = int(m.warmed.size());
+        renderFrame(h, next);
+        EXPECT_EQ(m.fallbackDraws, fallbacks) << "key " << key << "'s frame was drawn by über";
+        EXPECT_TRUE(m.building.empty()) << "key " << key << "'s frame started a worker";
+        EXPECT_EQ(int(m.warmed.size()), warmed) << "key " << key << ": a variant first drawn twice";
+        EXPECT_FALSE(warmNextVariant(h.renderer));
+    }
+    EXPECT_EQ(m.mainThreadBuilds, builds);
+    EXPECT_EQ(m.evictions, 0);
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
+// An off-screen first draw holds the queue thread (llvmpipe compiles there), so anticipation
+// starts one only where the time left before the next frame holds what one costs, or where
+// the scene is still; its workers may run meanwhile.
+TEST_F(SpecializedVsUber, AnticipationDrawsOnlyWhereTheIdleTimeHoldsIt) {
+    Headless h;
+    createBoundedHybrid(h, kDefaultMaxVariants);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State s = smallGouraud();
+    drawUntilSwitched(h, s);
+    const int warmFrames = h.renderer.warmFrames;
+    anticipateAll(h, s, 0.0, false);
+    EXPECT_EQ(h.renderer.warmFrames, warmFrames) << "a first draw with no idle time left";
+    EXPECT_FALSE(m.created.empty()) << "the workers did not build ahead";
+    EXPECT_FALSE(warmNextVariant(h.renderer)) << "an anticipated variant was drawn as if a frame asked";
+    anticipateAll(h, s, 0.0, true);
+    EXPECT_GT(h.renderer.warmFrames, warmFrames) << "nothing first drawn while the scene is still";
+    EXPECT_TRUE(m.created.empty());
+    // A frame that asks for a variant made ahead but not yet first drawn makes it due at once.
+    Headless g;
+    createBoundedHybrid(g, kDefaultMaxVariants);
+    drawUntilSwitched(g, s);
+    anticipateAll(g, s, 0.0, false);
+    const State next = withKeys(s, "r");
+    ASSERT_TRUE(g.renderer.modelPipelines.created.count(variantKeysOf(g.renderer, next).at(0)));
+    renderFrame(g, next);  // über draws it meanwhile
+    EXPECT_TRUE(warmNextVariant(g.renderer)) << "the variant the frame asked for is not first drawn";
+    destroyHeadless(g);
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+    EXPECT_EQ(g.ctx.log->errors.load() + g.ctx.log->warnings.load(), 0);
+}
+
+// With a small bound, anticipation fills what the cache holds beside the frame's own variant
+// and stops: it never evicts what it made (or the frame's) to make the next, so it settles.
+TEST_F(SpecializedVsUber, AnticipationKeepsTheBoundAndSettles) {
+    Headless h;
+    createBoundedHybrid(h, 3);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State s = smallGouraud();
+    drawUntilSwitched(h, s);
+    ASSERT_LT(anticipateAll(h, s, 1.0, false), 200);
+    const size_t built = m.built.size();
+    EXPECT_EQ(m.lastDrawn.size(), 3u) << "the cache is not full of the frame's and its neighbours'";
+    anticipateAll(h, s, 1.0, false);
+    EXPECT_EQ(m.built.size(), built) << "anticipation built again what it evicted";
+    EXPECT_EQ(m.evictions, 0);
+    EXPECT_TRUE(m.ready.count(variantKeysOf(h.renderer, s).at(0))) << "the frame's own variant went";
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 #include <GLFW/glfw3.h>
+#include "render/anticipation.h"
 #include "scene/controls.h"
 #include "scene/image_io.h"
 #include "scene/texture_io.h"
@@ -118,6 +119,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
     const double interval = frameInterval(o.maxFps, o.frames, refreshRate);
     say(describePacing(o.maxFps, o.frames, refreshRate));
     double due = glfwGetTime();
+    double lastInput = due;
     // The lens's console line, once its numbers are those of a frame drawn after the last input
     // (a slot's numbers are read when the slot is recorded again, kFramesInFlight frames on).
     const int lensDelay = int(kFramesInFlight) + 1;
@@ -127,14 +129,22 @@ void runWindow(App& app, const Options& o, tp3::State s,
         // workers have made and of a reload's pipelines (key v), so no frame pays one (llvmpipe
         // compiles at the first draw); a built reload is swapped in here too. One step between
         // any two frames (frames slower than the pacing leave no idle time, and the variants
-        // must still come), more while time is left before the next is due.
-        auto idleStep = [&] { return stepShaderReload(app, s) || tp3::warmNextVariant(app.renderer); };
+        // must still come), more while time is left before the next is due. Paced, the
+        // variants one key away are made too (render/anticipation.h), where they fit.
+        auto idleStep = [&] {
+            if (stepShaderReload(app, s) || tp3::warmNextVariant(app.renderer)) return true;
+            if (interval <= 0.0 || presented == 0) return false;
+            const double now = glfwGetTime();
+            const bool still = !s.animate && now - lastInput >= tp3::kStillSeconds;
+            return tp3::anticipateStep(app.renderer, s, due - now, still);
+        };
         if (idleStep())
             while (interval > 0.0 && glfwGetTime() < due && idleStep()) {}
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
         const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
         soak.beforeFrame(app, s, presented);
         const bool hadInput = !app.input.events.empty();
+        if (hadInput) lastInput = glfwGetTime();
         const int lensBefore = s.lens;
         if (!drainInput(app, o, s, log)) return;
         if (s.lens == tp3::LensFrame) lensLineIn = -1;
