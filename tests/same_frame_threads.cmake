@@ -2,6 +2,7 @@
 # checks with COMPARE (png_compare) that the two frames are identical byte for byte: llvmpipe's
 # threads shade in another order, and the result must not depend on it. PATTERN, when given,
 # must match each run's output, ABSENT must not.
+include(${CMAKE_CURRENT_LIST_DIR}/run_check.cmake)
 foreach(threads 1 2)
   set(png ${OUT}_${threads}threads.png)
   file(REMOVE ${png})
@@ -9,15 +10,7 @@ foreach(threads 1 2)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env LP_NUM_THREADS=${threads} ${cmd}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message("LP_NUM_THREADS=${threads}:\n${out}${err}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "exit code ${rc} with LP_NUM_THREADS=${threads}")
-  endif()
-  if(PATTERN AND NOT "${out}${err}" MATCHES "${PATTERN}")
-    message(FATAL_ERROR "output does not match '${PATTERN}'")
-  endif()
-  if(ABSENT AND "${out}${err}" MATCHES "${ABSENT}")
-    message(FATAL_ERROR "output matches '${ABSENT}', which it must not")
-  endif()
+  check_run("${rc}" 0 "${out}${err}" " with LP_NUM_THREADS=${threads}")
 endforeach()
 execute_process(COMMAND ${COMPARE} ${OUT}_2threads.png ${OUT}_1threads.png 0 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

@@ -308,15 +308,26 @@ std::vector<std::vector<uint32_t>> builtShaderSpirv() {
     return spirv;
 }
 
+namespace {
+
+// The model pipelines' settings, from the renderer's into a recipe and from the recipe into
+// the new set's: the same fields both ways.
+template <class From, class To>
+void copyPipelineSettings(const From& from, To& to) {
+    to.shading = from.shading;
+    to.guards = from.guards;
+    to.warmFirst = from.warmFirst;
+    to.maxVariants = from.maxVariants;
+    to.framesInFlight = from.framesInFlight;
+    to.beforeBuild = from.beforeBuild;
+}
+
+}  // namespace
+
 ShaderSetRecipe shaderSetRecipe(const Renderer& r) {
     const ModelPipelines& m = r.modelPipelines;
     ShaderSetRecipe recipe;
-    recipe.shading = m.shading;
-    recipe.guards = m.guards;
-    recipe.warmFirst = m.warmFirst;
-    recipe.maxVariants = m.maxVariants;
-    recipe.framesInFlight = m.framesInFlight;
-    recipe.beforeBuild = m.beforeBuild;
+    copyPipelineSettings(m, recipe);
     // Every über stage layout, plus what was in use, except in hybrid mode: there the über
     // pipelines draw while the workers build the variants again as frames ask for them.
     // Rebuilding a long session's variants here froze the window (the hybrid soak: 7 s for 152
@@ -340,12 +351,7 @@ std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetReci
         set->lens = buildLensShaders(ctx, r.lens, r.layout, r.colourFormat, r.pipelineCache.cache, spirv.at(6),
                                      spirv.at(8), spirv.at(9), true);
         ModelPipelines like;
-        like.shading = recipe.shading;
-        like.guards = recipe.guards;
-        like.warmFirst = recipe.warmFirst;
-        like.maxVariants = recipe.maxVariants;
-        like.framesInFlight = recipe.framesInFlight;
-        like.beforeBuild = recipe.beforeBuild;
+        copyPipelineSettings(recipe, like);
         initModelPipelines(r, spirv, like, set->model);
         for (const PipelineKey& key : recipe.keep) pipelineForKey(ctx, set->model, key);
         buildUberPipelines(r, set->model);
