@@ -9,16 +9,13 @@
 // eviction passes over them). Their workers run at idle priority; an off-screen first draw
 // (llvmpipe compiles there, on the queue thread, and a frame submitted meanwhile waits) starts
 // only where the time left before the next frame is due holds what the last ones cost, or
-// where nothing on screen moves (no input for kStillSeconds, no animation: a later frame of
-// the same picture is not seen).
+// where nothing on screen moves (the window's judgement: tools/window/pacing.h sceneStill).
 #pragma once
 #include <vector>
 #include "render/renderer.h"
 #include "scene/state.h"
 
 namespace tp3 {
-
-constexpr double kStillSeconds = 0.35;
 
 // The states one key away from current whose variants are not all current's, at most room
 // variants in all, in the controls table's order (keys that quit, reload or are not available

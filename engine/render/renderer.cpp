@@ -1,4 +1,5 @@
 #include "render/renderer.h"
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -544,7 +545,9 @@ void warmFrame(Renderer& r, const State& s) {
     r.lastLensStats = lensNumbers;
     ++r.warmFrames;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.warmDrawSeconds = r.warmFrames == 1 ? seconds : (r.warmDrawSeconds + seconds) / 2;
+    // A slow one is remembered for a while (Mesa's cache cold, the next is likely slow too),
+    // then forgotten as quick ones follow: the expected cost errs on the long side.
+    r.warmDrawSeconds = std::max(seconds, r.warmDrawSeconds * 0.75);
 }
 
 bool warmNextVariant(Renderer& r) {

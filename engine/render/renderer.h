@@ -110,8 +110,9 @@ struct Renderer {
     FrameCommands warmCommands;
     uint32_t warmSlot = 0;
     int warmFrames = 0;  // off-screen first draws so far
-    // What one costs (the queue thread is busy meanwhile: a frame submitted then waits), a
-    // running mean of the last few: anticipation starts one only where it fits.
+    // What the next one may cost (the queue thread is busy meanwhile: a frame submitted then
+    // waits): the last one's, or a decaying memory of a slower one before it. The window takes
+    // one only where it fits (tools/window/pacing.h firstDrawNow, render/anticipation.h).
     double warmDrawSeconds = 0.0;
     bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
 };

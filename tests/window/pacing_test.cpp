@@ -32,4 +32,19 @@ TEST(WindowPacing, DueTimesKeepTheRateAndNeverCatchUp) {
     EXPECT_DOUBLE_EQ(tp3w::nextDue(1.0, 1.35, 0.0), 1.35);       // unpaced: always now
 }
 
+// The idle time's first draws: taken at once where the next frame waits a refresh at most, else
+// only once nothing on screen moves or the input is a second old; unpaced, always.
+TEST(WindowPacing, SlowFirstDrawsWaitForAStillScene) {
+    const double refresh = 1.0 / 60;
+    EXPECT_TRUE(tp3w::firstDrawNow(0.005, 0.010, refresh, false, 0.1)) << "fits in the idle time";
+    EXPECT_TRUE(tp3w::firstDrawNow(0.012, 0.001, refresh, false, 0.1)) << "delays the next frame less than a refresh";
+    EXPECT_FALSE(tp3w::firstDrawNow(0.060, 0.010, refresh, false, 0.1)) << "a cold first draw right after a key";
+    EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.010, refresh, true, 0.4)) << "nothing moves";
+    EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.010, refresh, false, 1.0)) << "waited a second";
+    EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.0, 0.0, false, 0.0)) << "unpaced: between two frames, always";
+    EXPECT_FALSE(tp3w::sceneStill(false, 0.1)) << "input just came";
+    EXPECT_TRUE(tp3w::sceneStill(false, tp3w::kStillSeconds));
+    EXPECT_FALSE(tp3w::sceneStill(true, 10.0)) << "the animation moves it";
+}
+
 }  // namespace

@@ -129,14 +129,17 @@ void runWindow(App& app, const Options& o, tp3::State s,
         // workers have made and of a reload's pipelines (key v), so no frame pays one (llvmpipe
         // compiles at the first draw); a built reload is swapped in here too. One step between
         // any two frames (frames slower than the pacing leave no idle time, and the variants
-        // must still come), more while time is left before the next is due. Paced, the
-        // variants one key away are made too (render/anticipation.h), where they fit.
+        // must still come, window/pacing.h firstDrawNow), more while time is left before the
+        // next is due. Paced, the variants one key away are made too (render/anticipation.h).
         auto idleStep = [&] {
-            if (stepShaderReload(app, s) || tp3::warmNextVariant(app.renderer)) return true;
+            if (stepShaderReload(app, s)) return true;
+            const double now = glfwGetTime(), left = due - now;
+            const bool still = sceneStill(s.animate, now - lastInput);
+            if (firstDrawNow(app.renderer.warmDrawSeconds, left, interval, still, now - lastInput) &&
+                tp3::warmNextVariant(app.renderer))
+                return true;
             if (interval <= 0.0 || presented == 0) return false;
-            const double now = glfwGetTime();
-            const bool still = !s.animate && now - lastInput >= tp3::kStillSeconds;
-            return tp3::anticipateStep(app.renderer, s, due - now, still);
+            return tp3::anticipateStep(app.renderer, s, left, still);
         };
         if (idleStep())
             while (interval > 0.0 && glfwGetTime() < due && idleStep()) {}

@@ -41,4 +41,10 @@ void waitUntil(double due) {
     }
 }
 
+bool sceneStill(bool animating, double sinceInput) { return !animating && sinceInput >= kStillSeconds; }
+
+bool firstDrawNow(double cost, double secondsLeft, double interval, bool still, double sinceInput) {
+    return interval <= 0.0 || cost < std::max(secondsLeft, interval) || still || sinceInput >= kLongestFirstDrawWait;
+}
+
 }  // namespace tp3w
