@@ -19,8 +19,8 @@ set(TP3_WINDOW_SOURCES
   tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
-  tools/window/bench/bench.cpp tools/window/bench/frame_times.cpp tools/window/bench/soak.cpp
-  tools/window/bench/x_server.cpp)
+  tools/window/bench/bench.cpp tools/window/bench/frame_times.cpp tools/window/bench/key_freezes.cpp
+  tools/window/bench/soak.cpp tools/window/bench/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_cli glfw PkgConfig::X11SHM)
@@ -33,9 +33,11 @@ if(TP3_BUILD_TESTS)
   include(GoogleTest)
   set(TP3_WINDOW_TEST_ENV ${TP3_TEST_ENV})
 
-  # The window's event-to-token mapping and its pacing rule, without a display.
+  # The window's event-to-token mapping, its pacing rule and the key table's freeze rule,
+  # without a display.
   add_executable(tp3_window_input_tests tests/window/input_test.cpp tests/window/pacing_test.cpp
-                 tools/window/input.cpp tools/window/pacing.cpp)
+                 tests/window/key_freezes_test.cpp tools/window/input.cpp tools/window/pacing.cpp
+                 tools/window/bench/key_freezes.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_window_input_tests PRIVATE tp3_engine glfw GTest::gtest_main)

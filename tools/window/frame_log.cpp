@@ -1,6 +1,8 @@
 #include "window/frame_log.h"
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace tp3w {
@@ -31,6 +33,25 @@ void FrameLog::presented(int frame, Clock::time_point drawStart) {
     std::fprintf(file_, "%d\t%.3f\t%.3f\t%s\n", frame, presentMs, frameMs, pending_.c_str());
     std::fflush(file_);
     pending_.clear();
+}
+
+std::vector<LoggedFrame> readFrameLog(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+    std::vector<LoggedFrame> frames;
+    std::string line;
+    std::getline(in, line);  // the header
+    for (int number = 2; std::getline(in, line); ++number) {
+        LoggedFrame f;
+        const size_t a = line.find('\t'), b = line.find('\t', a + 1), c = line.find('\t', b + 1);
+        if (c == std::string::npos) throw std::runtime_error(path + ":" + std::to_string(number) + ": malformed line");
+        f.frame = std::atoi(line.c_str());
+        f.presentMs = std::strtod(line.c_str() + a + 1, nullptr);
+        f.frameMs = std::strtod(line.c_str() + b + 1, nullptr);
+        f.inputs = line.substr(c + 1);
+        frames.push_back(f);
+    }
+    return frames;
 }
 
 }  // namespace tp3w

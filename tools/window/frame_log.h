@@ -9,8 +9,19 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace tp3w {
+
+// One line of the log, read back (the bench's key table).
+struct LoggedFrame {
+    int frame = 0;
+    double presentMs = 0, frameMs = 0;
+    std::string inputs;
+};
+// Reads a log written by FrameLog; throws std::runtime_error naming the file and line when it
+// cannot be read or a line is malformed.
+std::vector<LoggedFrame> readFrameLog(const std::string& path);
 
 class FrameLog {
 public:
