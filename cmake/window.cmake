@@ -19,7 +19,8 @@ set(TP3_WINDOW_SOURCES
   tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
-  tools/window/bench/bench.cpp tools/window/bench/frame_times.cpp tools/window/bench/key_freezes.cpp
+  tools/window/bench/bench.cpp tools/window/bench/child_process.cpp tools/window/bench/frame_times.cpp
+  tools/window/bench/key_freezes.cpp tools/window/bench/key_script.cpp tools/window/bench/key_table.cpp
   tools/window/bench/soak.cpp tools/window/bench/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
@@ -294,6 +295,32 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     WINDOW ${CMAKE_COMMAND} -E env --unset=DISPLAY
            ${tp3} --validate --bench --bench-frames 2,5 --bench-repeat 1 --bench-size 160x120)
   set_tests_properties(window_bench PROPERTIES TIMEOUT 300)
+
+  # tp3 --bench's key table, briefly (one model, size and shading, keys 0.4 s apart), with the
+  # validation layer on in every run: each key of the sequence (the one of
+  # tools/window/bench/key_script.cpp) has its row in the cold and the warm table, the summary
+  # has both, and the cold run started with empty caches and left files in them. No time is
+  # checked: a benchmark.
+  set(sequence i i r s a z d e j u x p LEFT UP RIGHT DOWN t c k o o i r g n n t o SPACE 0 v m)
+  list(LENGTH sequence count)
+  set(pattern "key sequence \\(${count} keys\\): ${sequence}")
+  string(REPLACE ";" " " pattern "${pattern}")
+  set(row "[0-9.]+ \\| [0-9.]+ \\| [noyes*]+ \\| [0-9.]+ \\|")
+  foreach(cache cold warm)
+    string(APPEND pattern ".*cube, 320x240, ${cache} caches.*\\| # \\| key \\| uber worst \\| steady \\| froze \\| before \\|[^\n]*\n[^\n]*\n")
+    set(n 0)
+    foreach(key ${sequence})
+      math(EXPR n "${n} + 1")
+      string(APPEND pattern "\\| ${n} \\| ${key} \\| ${row}\n")
+    endforeach()
+  endforeach()
+  string(APPEND pattern ".*Keys that froze the window, of ${count}.*"
+    "\\| cube \\| 320x240 \\| cold \\| [0-9]+ \\|\n\\| cube \\| 320x240 \\| warm \\| [0-9]+ \\|.*"
+    "\\| cube \\| 320x240 \\| uber \\| cold \\| 0 -> [1-9][0-9]* \\| 0 -> [1-9][0-9]* \\|")
+  tp3_window_test(window_bench_keys PATTERN "${pattern}" REJECT "failed|[Vv]alidation"
+    WINDOW ${x} ${tp3} --validate --bench --bench-table keys --bench-size 320x240 --bench-model cube
+           --bench-shading uber --bench-cache cold --bench-cache warm --bench-key-gap 400)
+  set_tests_properties(window_bench_keys PROPERTIES TIMEOUT 120)
 
   # Real X events through GLFW's callbacks (xdotool types, drags and scrolls into the window).
   # tools/install-deps.sh installs xdotool: a missing one is a broken set-up, not a skip.

@@ -1,6 +1,7 @@
 // tp3: the TP3 scene in a window. Same State, same controls table, same renderer as tp3-dump;
 // only the target differs (a swapchain, or an offscreen image shown through X shared memory).
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "scene/texture_io.h"
 #include "window/app.h"
 #include "window/bench/bench.h"
+#include "window/bench/key_script.h"
 #include "window/main_loop.h"
 #include "window/options.h"
 #include "window/bench/soak.h"
@@ -69,7 +71,11 @@ int run(const Options& o) {
         tp3w::openApp(app, windowWidth, windowHeight, co, ro, o.present);
         log = app.ctx.log;
         say(std::string("device: ") + app.ctx.properties.deviceName);
-        tp3w::runWindow(app, o, s);
+        // A run of --bench's key table: the keys pressed into the window's own input queue.
+        tp3w::KeyScript script(tp3::splitInputs(o.bench.inject), o.bench.keyGapMs / 1000.0);
+        std::function<void(int)> afterFrame;
+        if (!o.bench.inject.empty()) afterFrame = [&](int) { script.afterFrame(app.input); };
+        tp3w::runWindow(app, o, s, afterFrame);
     }  // everything destroyed here: the layer reports leaks now, before the count is read
     return tp3::validationExitCode(*log, co.validate, "tp3");
 }

@@ -69,6 +69,7 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
     cli->section("Test aids", false);
     declareSoakOptions(*cli, o.soak);
     cli->hidden();
+    declareHiddenBenchOptions(*cli, o.bench);
     cli->value("--resize-at", "FRAME:WxH", "", [&o](const std::string& v) { o.resizeAt = parseResizeAt(v); });
     cli->value("--max-variants", "N", "", [&o](const std::string& v) { o.maxVariants = parseCount(v, "--max-variants", 0, 100000); });
     return cli;

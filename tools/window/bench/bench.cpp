@@ -13,16 +13,13 @@
 #include "window/app.h"
 #include "window/main_loop.h"
 #include "window/options.h"
+#include "window/bench/key_table.h"
+#include "window/bench/models.h"
 #include "window/bench/x_server.h"
 
 namespace tp3w {
 namespace {
 
-struct Model {
-    const char* name;
-    const char* keys;  // from the default state
-};
-constexpr Model kModels[] = {{"cube", ""}, {"torus", "m"}, {"sphere", "m m"}, {"teapot", "m m m"}};
 constexpr PresentPath kPaths[] = {PresentPath::Swapchain, PresentPath::Shm};
 
 struct Steady {
@@ -123,6 +120,82 @@ std::string ratio(double window, double headless) {
     return buf;
 }
 
+// The steady table; returns the validation exit status.
+int steadyTable(const Options& o, const BenchOptions& b, pid_t server, const std::string& xName) {
+    tp3::ContextOptions co;
+    co.validate = o.validate;
+    co.device = o.device;
+    co = tp3::contextOptionsFromEnvironment(co);
+    tp3::RendererOptions ro;
+    ro.shading = tp3::Shading::Specialized;  // the same pipelines in the window and headless
+    if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
+    auto log = std::make_shared<tp3::ValidationLog>();
+
+    std::string device, rows;
+    {
+        tp3::Headless h;
+        h.ctx.log = log;
+        tp3::createHeadless(h, co, VK_FORMAT_R8G8B8A8_UNORM, ro);
+        device = h.ctx.properties.deviceName;
+        for (const auto& [w, hgt] : b.sizes)
+            for (const Model& m : kModels) {
+                if (!b.models.empty() && std::find(b.models.begin(), b.models.end(), m.name) == b.models.end())
+                    continue;
+                const tp3::State s = sceneOf(m, w, hgt);
+                // Interleaved, each repeat in a rotated order (headless, swapchain, shm; then
+                // swapchain, shm, headless; ...), so that a slow spell of the shared machine, or
+                // what one run leaves behind for the next, falls on every column alike.
+                constexpr size_t kColumns = 1 + std::size(kPaths);
+                std::vector<Steady> runs[kColumns];
+                for (int r = 0; r < b.repeats; ++r)
+                    for (size_t i = 0; i < kColumns; ++i) {
+                        const size_t c = (i + size_t(r)) % kColumns;
+                        runs[c].push_back(c == 0 ? headlessFrame(h, s, b)
+                                                 : windowFrame(o, co, ro, kPaths[c - 1], s, server, log));
+                    }
+                const std::vector<Steady>& headlessRuns = runs[0];
+                const Steady headless = median(headlessRuns);
+                std::string row = std::string("| ") + m.name + " | " + std::to_string(w) + "x" +
+                                  std::to_string(hgt) + " | " + ms(headless.frameMs);
+                for (size_t p = 0; p < std::size(kPaths); ++p) {
+                    const Steady win = median(runs[1 + p]);
+                    if (!win.unavailable.empty()) std::printf("bench: %s\n", win.unavailable.c_str());
+                    row += " | " + ms(win.frameMs) + " | " + ratio(win.frameMs, headless.frameMs) +
+                           " | " + ms(win.serverCpuMs);
+                }
+                rows += row + " |\n";
+                std::fflush(stdout);
+            }
+        tp3::destroyHeadless(h);
+    }
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("\n%s; X server %s; LP_NUM_THREADS=%s; shading specialized; steady frame = (time "
+                "after %d frames - time after %d) / %d, median of %d runs\n\n",
+                device.c_str(), xName.c_str(),
+                threads ? threads : "unset", b.last, b.first, b.last - b.first, b.repeats);
+    std::printf("| model | size | headless | swapchain window | ratio | X server CPU | shm window | "
+                "ratio | X server CPU |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n%s",
+                rows.c_str());
+    std::fflush(stdout);
+    return tp3::validationExitCode(*log, co.validate, "tp3");
+}
+
+// A choice that may be given more than once, each occurrence adding one (the names in the
+// message as OptionReader::choice words them).
+void repeatedChoice(tp3cli::OptionReader& cli, const std::string& name, const std::vector<std::string>& names,
+                    const std::string& help, std::function<void(size_t)> add) {
+    std::string metavar, list;
+    for (size_t i = 0; i < names.size(); ++i) {
+        metavar += (i ? "|" : "") + names[i];
+        list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+    }
+    cli.value(name, metavar, help, [names, name, list, add = std::move(add)](const std::string& v) {
+        for (size_t i = 0; i < names.size(); ++i)
+            if (v == names[i]) return add(i);
+        throw tp3cli::UsageError(name + ": expected " + list + ", got '" + v + "'");
+    });
+}
+
 }  // namespace
 
 void declareBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
@@ -147,11 +220,53 @@ void declareBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
     cli.count("--bench-repeat", b.repeats, 1, 100, "with --bench: medians of N runs, default 3");
     cli.value("--bench-size", "WxH", "with --bench, repeatable: default 900x600 and 1800x1200",
               [&b](const std::string& v) { b.sizes.push_back(tp3cli::parseSize(v, "--bench-size")); });
+    repeatedChoice(cli, "--bench-table", {"steady", "keys", "all"},
+                   "with --bench: the steady table, the key table (does a key freeze the\n"
+                   "paced window?), or both (default all)",
+                   [&b](size_t i) {
+                       b.steadyTable = i != 1;
+                       b.keyTable = i != 0;
+                   });
+    std::vector<std::string> models;
+    for (const Model& m : kModels) models.push_back(m.name);
+    repeatedChoice(cli, "--bench-model", models,
+                   "with --bench, repeatable: only these models (default: the four in\n"
+                   "the steady table, cube and teapot in the key table)",
+                   [&b, models](size_t i) { b.models.push_back(models[i]); });
+    const auto shadings = tp3cli::shadingChoices();
+    std::vector<std::string> shadingNames;
+    for (const auto& c : shadings) shadingNames.push_back(c.first);
+    repeatedChoice(cli, "--bench-shading", shadingNames,
+                   "with --bench, repeatable: the key table's shadings (default all three;\n"
+                   "the steady table's is specialized)",
+                   [&b, shadings](size_t i) { b.shadings.push_back(shadings[i].second); });
+    repeatedChoice(cli, "--bench-cache", {"cold", "warm"},
+                   "with --bench, repeatable: the key table's runs with Mesa's shader\n"
+                   "cache and tp3's pipeline cache empty (cold) or filled by the cold\n"
+                   "run (warm; one is made first if needed); default both",
+                   [&b](size_t i) { (i == 0 ? b.cold : b.warm) = true; });
+}
+
+void declareHiddenBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
+    cli.text("--bench-inject", b.inject, "KEYS", "");
+    cli.count("--bench-key-gap", b.keyGapMs, 50, 10000, "");
 }
 
 int runBench(const Options& o) {
     BenchOptions b = o.bench;
     if (b.sizes.empty()) b.sizes = {{900, 600}, {1800, 1200}};
+    // Each once, in a fixed order (the tables' columns and rows do not follow the command line).
+    auto given = [](const auto& list, const auto& item) {
+        return std::find(list.begin(), list.end(), item) != list.end();
+    };
+    std::vector<std::string> models;
+    for (const Model& m : kModels)
+        if (given(b.models, std::string(m.name))) models.push_back(m.name);
+    b.models = models;
+    std::vector<tp3::Shading> shadings;
+    for (tp3::Shading sh : {tp3::Shading::Hybrid, tp3::Shading::Uber, tp3::Shading::Specialized})
+        if (given(b.shadings, sh)) shadings.push_back(sh);
+    b.shadings = shadings;
     XServer own;
     const char* display = std::getenv("DISPLAY");
     if (!display || !*display) {
@@ -168,62 +283,11 @@ int runBench(const Options& o) {
         ~XServerGuard() { stopXServer(x); }
     } guard{own};
 
-    tp3::ContextOptions co;
-    co.validate = o.validate;
-    co.device = o.device;
-    co = tp3::contextOptionsFromEnvironment(co);
-    tp3::RendererOptions ro;
-    ro.shading = tp3::Shading::Specialized;  // the same pipelines in the window and headless
-    if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
-    auto log = std::make_shared<tp3::ValidationLog>();
-
-    std::string device, rows;
-    {
-        tp3::Headless h;
-        h.ctx.log = log;
-        tp3::createHeadless(h, co, VK_FORMAT_R8G8B8A8_UNORM, ro);
-        device = h.ctx.properties.deviceName;
-        for (const auto& [w, hgt] : b.sizes)
-            for (const Model& m : kModels) {
-                const tp3::State s = sceneOf(m, w, hgt);
-                // Interleaved, each repeat in a rotated order (headless, swapchain, shm; then
-                // swapchain, shm, headless; ...), so that a slow spell of the shared machine, or
-                // what one run leaves behind for the next, falls on every column alike.
-                constexpr size_t kColumns = 1 + std::size(kPaths);
-                std::vector<Steady> runs[kColumns];
-                for (int r = 0; r < b.repeats; ++r)
-                    for (size_t i = 0; i < kColumns; ++i) {
-                        const size_t c = (i + size_t(r)) % kColumns;
-                        runs[c].push_back(c == 0 ? headlessFrame(h, s, b)
-                                                 : windowFrame(o, co, ro, kPaths[c - 1], s, own.pid, log));
-                    }
-                const std::vector<Steady>& headlessRuns = runs[0];
-                const Steady headless = median(headlessRuns);
-                std::string row = std::string("| ") + m.name + " | " + std::to_string(w) + "x" +
-                                  std::to_string(hgt) + " | " + ms(headless.frameMs);
-                for (size_t p = 0; p < std::size(kPaths); ++p) {
-                    const Steady win = median(runs[1 + p]);
-                    if (!win.unavailable.empty()) std::printf("bench: %s\n", win.unavailable.c_str());
-                    row += " | " + ms(win.frameMs) + " | " + ratio(win.frameMs, headless.frameMs) +
-                           " | " + ms(win.serverCpuMs);
-                }
-                rows += row + " |\n";
-                std::fflush(stdout);
-            }
-        tp3::destroyHeadless(h);
-    }
-    const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("\n%s; X server %s; LP_NUM_THREADS=%s; shading specialized; steady frame = (time "
-                "after %d frames - time after %d) / %d, median of %d runs\n\n",
-                device.c_str(),
-                own.pid > 0 ? (own.display + " (Xvfb, started by the bench)").c_str()
-                            : (std::string(display) + " (not ours: its CPU is not measured)").c_str(),
-                threads ? threads : "unset", b.last, b.first, b.last - b.first, b.repeats);
-    std::printf("| model | size | headless | swapchain window | ratio | X server CPU | shm window | "
-                "ratio | X server CPU |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n%s",
-                rows.c_str());
-    std::fflush(stdout);
-    return tp3::validationExitCode(*log, co.validate, "tp3");
+    const std::string xName = own.pid > 0 ? own.display + " (Xvfb, started by the bench)"
+                                          : std::string(display) + " (not ours: its CPU is not measured)";
+    const int steady = b.steadyTable ? steadyTable(o, b, own.pid, xName) : 0;
+    const int keys = b.keyTable ? runKeyTable(o, b, xName) : 0;
+    return steady == 1 || keys == 1 ? 1 : std::max(steady, keys);
 }
 
 }  // namespace tp3w

@@ -1,0 +1,20 @@
+// The models the bench draws, each with the keys that reach it from the default state.
+#pragma once
+#include <string>
+
+namespace tp3w {
+
+struct Model {
+    const char* name;
+    const char* keys;  // from the default state
+};
+inline constexpr Model kModels[] = {{"cube", ""}, {"torus", "m"}, {"sphere", "m m"}, {"teapot", "m m m"}};
+
+// The entry named `name` (one of kModels'; the options have checked it).
+inline const Model& benchModel(const std::string& name) {
+    for (const Model& m : kModels)
+        if (name == m.name) return m;
+    return kModels[0];
+}
+
+}  // namespace tp3w
