@@ -110,6 +110,9 @@ if(TP3_BUILD_TESTS)
   tp3_window_test(window_bad_bench_frames EXPECT 2
     PATTERN "--bench-frames: expected A,B with 1 <= A < B, got '9,3'.*usage: tp3"
     WINDOW ${tp3} --bench --bench-frames 9,3)
+  tp3_window_test(window_bad_bench_cache EXPECT 2
+    PATTERN "--bench-cache: expected cold or warm, got 'hot'.*usage: tp3"
+    WINDOW ${tp3} --bench --bench-cache cold --bench-cache hot)
 
   find_program(TP3_XVFB_RUN xvfb-run)
   if(NOT TP3_XVFB_RUN)
@@ -284,8 +287,8 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   set_tests_properties(window_present_foreign_ipc PROPERTIES LABELS window
     ENVIRONMENT "${TP3_WINDOW_TEST_ENV}" SKIP_RETURN_CODE 77 TIMEOUT 60)
 
-  # tp3 --bench, briefly (tiny frame counts, one small size): it starts its own Xvfb without a
-  # display and prints the table for every model. Its figures are not checked: a benchmark.
+  # tp3 --bench's steady table, briefly (tiny frame counts, one small size): it starts its own
+  # Xvfb without a display and prints the table for every model. Its figures are not checked: a benchmark.
   string(CONCAT pattern
     "X server :[0-9]+ \\(Xvfb, started by the bench\\).*"
     "\\| model \\| size \\| headless \\| swapchain window \\| ratio \\| X server CPU \\| shm window.*"
@@ -293,7 +296,8 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     "\\| torus \\| 160x120 .*\\| sphere \\| 160x120 .*\\| teapot \\| 160x120 ")
   tp3_window_test(window_bench PATTERN "${pattern}"
     WINDOW ${CMAKE_COMMAND} -E env --unset=DISPLAY
-           ${tp3} --validate --bench --bench-frames 2,5 --bench-repeat 1 --bench-size 160x120)
+           ${tp3} --validate --bench --bench-table steady --bench-frames 2,5 --bench-repeat 1
+           --bench-size 160x120)
   set_tests_properties(window_bench PROPERTIES TIMEOUT 300)
 
   # tp3 --bench's key table, briefly (one model, size and shading, keys 0.4 s apart), with the

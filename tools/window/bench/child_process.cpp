@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <stdexcept>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -45,6 +46,7 @@ ChildResult runChild(const std::vector<std::string>& argv,
         throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
     }
     if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);  // a bench that is killed takes its run with it
         dup2(out, STDOUT_FILENO);
         dup2(out, STDERR_FILENO);
         execve(args[0], args.data(), envp.data());
