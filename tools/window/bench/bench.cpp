@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iterator>
 #include <memory>
 #include <vector>
@@ -201,8 +202,8 @@ void repeatedChoice(tp3cli::OptionReader& cli, const std::string& name, const st
 void declareBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
     cli.flag("--bench", b.on,
              "time the window against the headless renderer on both present\n"
-             "paths, four models, two sizes (an Xvfb of its own if there is no\n"
-             "display)");
+             "paths, four models, two sizes; then whether each key freezes the\n"
+             "paced window (an Xvfb of its own if there is no display)");
     cli.value("--bench-frames", "A,B",
               "with --bench: steady frame = (time of B frames - time of A) / (B - A),\n"
               "default 21,321",
