@@ -1,5 +1,6 @@
 // The key table's freeze rule (tools/window/bench/key_freezes.h) on synthetic frame logs.
 #include <gtest/gtest.h>
+#include <cstdio>
 #include <string>
 #include <vector>
 #include "window/bench/key_freezes.h"
@@ -108,6 +109,24 @@ TEST(KeyFreezes, BeforeIsTheMedianOfTheFramesJustBeforeTheKeysFrame) {
     ASSERT_EQ(k.size(), 1u);
     EXPECT_DOUBLE_EQ(k[0].beforeMs, 11);  // the mean of the middle two, as Python's median
     EXPECT_DOUBLE_EQ(k[0].steadyMs, 3);
+}
+
+// A real run's log (the teapot, hybrid, cold caches, the key table's sequence on a loaded
+// machine): each key's worst interval and freeze as tools/measure/freezes.py prints them for
+// the same file ("key worst" with a * for a freeze), so the two stay the same rule.
+TEST(KeyFreezes, AgreesWithFreezesPyOnARealLog) {
+    const auto k = keyFreezes(tp3w::readFrameLog(std::string(TP3_SOURCE_DIR) + "/tests/window/key_run_frames.tsv"));
+    std::string printed;
+    for (const auto& f : k) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s%s %.0f%s", printed.empty() ? "" : "  ", f.key.c_str(), f.worstMs,
+                      f.froze ? "*" : "");
+        printed += buf;
+    }
+    EXPECT_EQ(printed,
+              "i 94*  i 145*  r 51*  s 82*  a 24  z 24  d 33*  e 30  j 27  u 31  x 48*  p 40*  LEFT 36*  "
+              "UP 60*  RIGHT 33*  DOWN 40*  t 182*  c 59*  k 36  o 43  o 146*  i 151*  r 94  g 217  n 112  "
+              "n 201  t 206  o 156*  SPACE 128*  0 59  v 122  m 31");
 }
 
 }  // namespace
