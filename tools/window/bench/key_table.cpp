@@ -197,6 +197,10 @@ int runKeyTable(const Options& o, const BenchOptions& b, const std::string& xSer
                                  r.ok ? (std::to_string(frozen) + " of " + std::to_string(r.keys.size()) + " keys froze").c_str()
                                       : "FAILED",
                                  r.firstFrameMs, r.mesaBefore, r.mesaAfter, r.tp3Before, r.tp3After, r.seconds);
+                    if (isCold && r.ok && (r.mesaAfter == 0 || (r.tp3After == 0 && o.pipelineCache)))
+                        std::fprintf(stderr, "bench: keys: %s: the cold run left a cache folder empty (is Mesa's "
+                                             "disk cache off, MESA_SHADER_CACHE_DISABLE?): the warm run is not warmer\n",
+                                     label.c_str());
                     if (!r.ok) {
                         failures += "bench: keys: " + label + " failed: " + r.failure + "\n";
                         std::fprintf(stderr, "bench: keys: %s failed: %s\n", label.c_str(), r.failure.c_str());
