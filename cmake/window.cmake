@@ -19,8 +19,9 @@ set(TP3_WINDOW_SOURCES
   tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
-  tools/window/bench/bench.cpp tools/window/bench/frame_times.cpp tools/window/bench/soak.cpp
-  tools/window/bench/x_server.cpp)
+  tools/window/bench/bench.cpp tools/window/bench/child_process.cpp tools/window/bench/frame_times.cpp
+  tools/window/bench/key_freezes.cpp tools/window/bench/key_script.cpp tools/window/bench/key_table.cpp
+  tools/window/bench/soak.cpp tools/window/bench/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_cli glfw PkgConfig::X11SHM)
@@ -33,9 +34,11 @@ if(TP3_BUILD_TESTS)
   include(GoogleTest)
   set(TP3_WINDOW_TEST_ENV ${TP3_TEST_ENV})
 
-  # The window's event-to-token mapping and its pacing rule, without a display.
+  # The window's event-to-token mapping, its pacing rule and the key table's freeze rule,
+  # without a display.
   add_executable(tp3_window_input_tests tests/window/input_test.cpp tests/window/pacing_test.cpp
-                 tools/window/input.cpp tools/window/pacing.cpp)
+                 tests/window/key_freezes_test.cpp tools/window/input.cpp tools/window/pacing.cpp
+                 tools/window/bench/key_freezes.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_window_input_tests PRIVATE tp3_engine glfw GTest::gtest_main)
@@ -107,6 +110,9 @@ if(TP3_BUILD_TESTS)
   tp3_window_test(window_bad_bench_frames EXPECT 2
     PATTERN "--bench-frames: expected A,B with 1 <= A < B, got '9,3'.*usage: tp3"
     WINDOW ${tp3} --bench --bench-frames 9,3)
+  tp3_window_test(window_bad_bench_cache EXPECT 2
+    PATTERN "--bench-cache: expected cold or warm, got 'hot'.*usage: tp3"
+    WINDOW ${tp3} --bench --bench-cache cold --bench-cache hot)
 
   find_program(TP3_XVFB_RUN xvfb-run)
   if(NOT TP3_XVFB_RUN)
@@ -281,8 +287,8 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   set_tests_properties(window_present_foreign_ipc PROPERTIES LABELS window
     ENVIRONMENT "${TP3_WINDOW_TEST_ENV}" SKIP_RETURN_CODE 77 TIMEOUT 60)
 
-  # tp3 --bench, briefly (tiny frame counts, one small size): it starts its own Xvfb without a
-  # display and prints the table for every model. Its figures are not checked: a benchmark.
+  # tp3 --bench's steady table, briefly (tiny frame counts, one small size): it starts its own
+  # Xvfb without a display and prints the table for every model. Its figures are not checked: a benchmark.
   string(CONCAT pattern
     "X server :[0-9]+ \\(Xvfb, started by the bench\\).*"
     "\\| model \\| size \\| headless \\| swapchain window \\| ratio \\| X server CPU \\| shm window.*"
@@ -290,8 +296,35 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     "\\| torus \\| 160x120 .*\\| sphere \\| 160x120 .*\\| teapot \\| 160x120 ")
   tp3_window_test(window_bench PATTERN "${pattern}"
     WINDOW ${CMAKE_COMMAND} -E env --unset=DISPLAY
-           ${tp3} --validate --bench --bench-frames 2,5 --bench-repeat 1 --bench-size 160x120)
+           ${tp3} --validate --bench --bench-table steady --bench-frames 2,5 --bench-repeat 1
+           --bench-size 160x120)
   set_tests_properties(window_bench PROPERTIES TIMEOUT 300)
+
+  # tp3 --bench's key table, briefly (one model, size and shading, keys 0.4 s apart), with the
+  # validation layer on in every run: each key of the sequence (the one of
+  # tools/window/bench/key_script.cpp) has its row in the cold and the warm table, the summary
+  # has both, and the cold run started with empty caches and left files in them. No time is
+  # checked: a benchmark.
+  set(sequence i i r s a z d e j u x p LEFT UP RIGHT DOWN t c k o o i r g n n t o SPACE 0 v m)
+  list(LENGTH sequence count)
+  set(pattern "key sequence \\(${count} keys\\): ${sequence}")
+  string(REPLACE ";" " " pattern "${pattern}")
+  set(row "[0-9.]+ \\| [0-9.]+ \\| [noyes*]+ \\| [0-9.]+ \\|")
+  foreach(cache cold warm)
+    string(APPEND pattern ".*cube, 320x240, ${cache} caches.*\\| # \\| key \\| uber worst \\| steady \\| froze \\| before \\|[^\n]*\n[^\n]*\n")
+    set(n 0)
+    foreach(key ${sequence})
+      math(EXPR n "${n} + 1")
+      string(APPEND pattern "\\| ${n} \\| ${key} \\| ${row}\n")
+    endforeach()
+  endforeach()
+  string(APPEND pattern ".*Keys that froze the window, of ${count}.*"
+    "\\| cube \\| 320x240 \\| cold \\| [0-9]+ \\|\n\\| cube \\| 320x240 \\| warm \\| [0-9]+ \\|.*"
+    "\\| cube \\| 320x240 \\| uber \\| cold \\| 0 -> [1-9][0-9]* \\| 0 -> [1-9][0-9]* \\|")
+  tp3_window_test(window_bench_keys PATTERN "${pattern}" REJECT "failed|[Vv]alidation"
+    WINDOW ${x} ${tp3} --validate --bench --bench-table keys --bench-size 320x240 --bench-model cube
+           --bench-shading uber --bench-cache cold --bench-cache warm --bench-key-gap 400)
+  set_tests_properties(window_bench_keys PROPERTIES TIMEOUT 120)
 
   # Real X events through GLFW's callbacks (xdotool types, drags and scrolls into the window).
   # tools/install-deps.sh installs xdotool: a missing one is a broken set-up, not a skip.
