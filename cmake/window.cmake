@@ -326,6 +326,19 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
            --bench-shading uber --bench-cache cold --bench-cache warm --bench-key-gap 400)
   set_tests_properties(window_bench_keys PROPERTIES TIMEOUT 120)
 
+  # The paced window (no --frames) in hybrid shading, keys pressed into its queue with time
+  # between them: the variants one key away are built ahead of their key and first drawn
+  # off-screen (engine/render/anticipation.h), evicted past the bound while frames are in
+  # flight, under the validation layer, on both present paths.
+  foreach(path shm swapchain)
+    tp3_window_test(window_anticipates_${path}
+      PATTERN "hybrid: [0-9]+ variants built \\([1-9][0-9]* ahead of their key\\), [1-9][0-9]* first drawn off-screen"
+      REJECT "[Vv]alidation|warning|error"
+      WINDOW ${x} ${tp3} --validate --present ${path} --size 320x240 --bench-inject "i r t o o g n i"
+             --bench-key-gap 400)
+    set_tests_properties(window_anticipates_${path} PROPERTIES TIMEOUT 120)
+  endforeach()
+
   # Real X events through GLFW's callbacks (xdotool types, drags and scrolls into the window).
   # tools/install-deps.sh installs xdotool: a missing one is a broken set-up, not a skip.
   find_program(TP3_XDOTOOL xdotool REQUIRED)

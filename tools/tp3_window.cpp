@@ -76,6 +76,7 @@ int run(const Options& o) {
         std::function<void(int)> afterFrame;
         if (!o.bench.inject.empty()) afterFrame = [&](int) { script.afterFrame(app.input); };
         tp3w::runWindow(app, o, s, afterFrame);
+        if (o.shading == tp3::Shading::Hybrid) say(tp3::hybridSummary(app.renderer.modelPipelines));
     }  // everything destroyed here: the layer reports leaks now, before the count is read
     return tp3::validationExitCode(*log, co.validate, "tp3");
 }

@@ -146,7 +146,10 @@ bool startVariantBuild(Context& ctx, ModelPipelines& m, const PipelineKey& varia
     if (m.ready.count(variant) || m.building.count(variant) || m.failed.count(variant) || m.created.count(variant))
         return false;
     if (askedBy) m.askedBy[variant] = *askedBy;
-    if (speculative) m.speculative.insert(variant);
+    if (speculative) {
+        m.speculative.insert(variant);
+        ++m.anticipatedBuilds;
+    }
     // By value: the worker owns its copies (the renderer may replace its own meanwhile).
     m.building[variant] = std::async(std::launch::async, [&ctx, sources = m.sources, variant,
                                                           before = m.beforeBuild, speculative] {
@@ -178,6 +181,15 @@ void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p) {
     if (!isVariant(key)) return;
     m.lastDrawn[key] = m.frame;  // new: not the first to go
     evictBeyondBound(m);
+}
+
+std::string hybridSummary(const ModelPipelines& m) {
+    size_t variants = 0;
+    for (const PipelineKey& k : m.built) variants += isVariant(k);
+    return "hybrid: " + std::to_string(variants) + " variants built (" + std::to_string(m.anticipatedBuilds) +
+           " ahead of their key), " + std::to_string(m.warmed.size()) + " first drawn off-screen, " +
+           std::to_string(m.fallbackDraws) + " frame passes drawn by uber meanwhile, " +
+           std::to_string(m.evictions) + " evicted";
 }
 
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {

@@ -96,6 +96,7 @@ struct ModelPipelines {
     // run at idle priority, and their off-screen first draws wait for idle time that can hold
     // them. A frame that asks for one takes it off this set: it is then needed like any other.
     std::set<PipelineKey> speculative;
+    int anticipatedBuilds = 0;  // variants built ahead of their key, so far
     // Passed over by the eviction while another variant can go: the current frame's variants
     // and those anticipated for the states one key away, so that anticipating never evicts
     // what it has just made (or the frame's own) to make room for the next.
@@ -129,6 +130,9 @@ void beginFramePipelines(Context& ctx, ModelPipelines& m);
 // A variant joins ready (drawn from now on); past maxVariants the least recently drawn other
 // variant is retired.
 void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p);
+// One line on what hybrid did: "hybrid: 40 variants built (31 ahead of their key), 40 first
+// drawn off-screen, 3 frames drawn by über meanwhile, 28 evicted".
+std::string hybridSummary(const ModelPipelines& m);
 // Waits for every worker, then destroys the pipelines and the shader modules.
 void destroyModelPipelines(Context& ctx, ModelPipelines& m);
 

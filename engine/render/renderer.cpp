@@ -325,16 +325,20 @@ void copyPipelineSettings(const From& from, To& to) {
 
 }  // namespace
 
-ShaderSetRecipe shaderSetRecipe(const Renderer& r) {
+ShaderSetRecipe shaderSetRecipe(const Renderer& r, const State* current) {
     const ModelPipelines& m = r.modelPipelines;
     ShaderSetRecipe recipe;
     copyPipelineSettings(m, recipe);
-    // Every über stage layout, plus what was in use, except in hybrid mode: there the über
-    // pipelines draw while the workers build the variants again as frames ask for them.
+    // Every über stage layout, plus what was in use, except in hybrid mode: there the current
+    // frame's variants only, the others made again by the workers as frames ask for them.
     // Rebuilding a long session's variants here froze the window (the hybrid soak: 7 s for 152
     // variants).
-    if (m.shading != Shading::Hybrid)
+    if (m.shading != Shading::Hybrid) {
         for (const auto& [key, p] : m.ready) recipe.keep.push_back(key);
+    } else if (current) {
+        recipe.keep = variantKeysOf(r, *current);
+        recipe.current = *current;
+    }
     return recipe;
 }
 
@@ -356,6 +360,7 @@ std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetReci
         initModelPipelines(r, spirv, like, set->model);
         for (const PipelineKey& key : recipe.keep) pipelineForKey(ctx, set->model, key);
         buildUberPipelines(r, set->model);
+        set->current = recipe.current;
     } catch (...) {
         destroyShaderSet(ctx, *set);
         throw;
@@ -385,11 +390,12 @@ void swapShaderSet(Renderer& r, ShaderSet& set) {
 bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like) {
     if (!warmDrawsOn(r) || set.model.shading == Shading::Specialized) return false;
     const std::vector<State> states = warmUpStates(r, like);
-    if (set.warmed >= states.size()) return false;
+    const bool current = set.warmed == states.size() && set.current;  // last, with its variants
+    if (set.warmed >= states.size() && !current) return false;
     swapShaderSet(r, set);
-    r.modelPipelines.uberOnly = true;
+    r.modelPipelines.uberOnly = !current;
     try {
-        warmFrame(r, states[set.warmed]);
+        warmFrame(r, current ? *set.current : states[set.warmed]);
     } catch (...) {
         r.modelPipelines.uberOnly = false;
         swapShaderSet(r, set);

@@ -187,16 +187,21 @@ struct ShaderSetRecipe {
     size_t maxVariants = 0;
     uint32_t framesInFlight = 1;
     std::function<void(const PipelineKey&)> beforeBuild;
-    std::vector<PipelineKey> keep;  // rebuilt too (not in hybrid mode: the workers do that)
+    std::vector<PipelineKey> keep;  // rebuilt too (hybrid: the current frame's variants only)
+    std::optional<State> current;    // hybrid: the frame whose variants are kept, drawn last
 };
 struct ShaderSet {
     OverlayPipelines overlays;
     LayersResolve resolve;
     LensShaders lens;
     ModelPipelines model;
-    size_t warmed = 0;  // warmUpStates drawn so far
+    size_t warmed = 0;  // warmUpStates drawn so far (then the current frame, if kept)
+    std::optional<State> current;
 };
-ShaderSetRecipe shaderSetRecipe(const Renderer& r);
+// current (hybrid): the frame on screen, whose variants the set builds and first draws too, so
+// that the frames after the swap draw with variants at once rather than with über while the
+// workers make them again (the rest of the session's variants come back as frames ask).
+ShaderSetRecipe shaderSetRecipe(const Renderer& r, const State* current = nullptr);
 // Throws with the reason, having made nothing, if a pipeline cannot be built.
 std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetRecipe& recipe,
                                           const std::vector<std::vector<uint32_t>>& spirv);

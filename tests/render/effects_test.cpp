@@ -520,6 +520,34 @@ TEST_F(SpecializedVsUber, HybridReloadLeavesTheVariantsToTheWorkers) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
+// Key v in the window, hybrid: the set keeps the variants of the frame on screen, made and
+// first drawn off-screen with it, so that the frames after the swap draw with them at once.
+TEST_F(SpecializedVsUber, HybridReloadKeepsTheCurrentFramesVariants) {
+    Headless h;
+    createBoundedHybrid(h, kDefaultMaxVariants);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    State s = withKeys(smallGouraud(), "t o o");  // transparent texels: two variants
+    drawUntilSwitched(h, s);
+    drawUntilSwitched(h, withKeys(s, "r"));
+    const ShaderSetRecipe recipe = shaderSetRecipe(h.renderer, &s);
+    ASSERT_EQ(recipe.keep.size(), 2u);
+    std::unique_ptr<ShaderSet> set = buildShaderSet(h.renderer, recipe, builtShaderSpirv());
+    const int warmFrames = h.renderer.warmFrames;
+    int steps = 0;
+    while (warmShaderSetStep(h.renderer, *set, s)) ++steps;
+    EXPECT_EQ(steps, int(warmUpStates(h.renderer, s).size()) + 1) << "the current frame was not drawn last";
+    EXPECT_EQ(h.renderer.warmFrames, warmFrames + steps);
+    installShaderSet(h.renderer, *set);
+    for (const PipelineKey& k : recipe.keep) EXPECT_TRUE(m.ready.count(k)) << describe(k) << " went with the reload";
+    EXPECT_FALSE(m.ready.count(variantKeysOf(h.renderer, withKeys(s, "r")).at(0))) << "another frame's variant was kept";
+    const int fallbacks = m.fallbackDraws;
+    renderFrame(h, s);
+    EXPECT_EQ(m.fallbackDraws, fallbacks) << "über drew the frame after the reload";
+    EXPECT_TRUE(m.building.empty());
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
 // Key v in the window: the new pipelines are built on another thread while frames go on with
 // the old ones, first drawn off-screen one per step, and swapped in all at once; a set that
 // cannot be built changes nothing.

@@ -124,7 +124,7 @@ bool reloadShaders(App& app, const std::string& dir) {
     return true;
 }
 
-void startShaderReload(App& app, const std::string& dir) {
+void startShaderReload(App& app, const std::string& dir, const tp3::State& s) {
     if (app.reload) {
         std::printf("a shader reload is under way: this v is ignored\n");
         std::fflush(stdout);
@@ -133,7 +133,7 @@ void startShaderReload(App& app, const std::string& dir) {
     auto reload = std::make_unique<App::Reload>();
     reload->dir = dir;
     // By value: the worker reads the renderer's immutable parts only (render/renderer.h).
-    reload->building = std::async(std::launch::async, [&r = app.renderer, recipe = tp3::shaderSetRecipe(app.renderer), dir] {
+    reload->building = std::async(std::launch::async, [&r = app.renderer, recipe = tp3::shaderSetRecipe(app.renderer, &s), dir] {
         const auto spirv = tp3::compileShaderSet(dir, tp3::shaderStageNames());
         return tp3::buildShaderSet(r, recipe, spirv);
     });

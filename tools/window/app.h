@@ -53,8 +53,9 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
 // broken shader. Returns whether the new shaders are in use.
 bool reloadShaders(App& app, const std::string& dir);
 // Key v while the window runs: starts the same in the background (the previous pipelines keep
-// drawing); a second v while one is under way is refused with a line.
-void startShaderReload(App& app, const std::string& dir);
+// drawing); a second v while one is under way is refused with a line. s: the frame on screen
+// (hybrid: its variants are made again with the set, render/renderer.h shaderSetRecipe).
+void startShaderReload(App& app, const std::string& dir, const tp3::State& s);
 // In the idle time between frames: takes the built set (or prints the compile error and drops
 // it), first-draws one of its pipelines off-screen, or swaps it in when all are drawn and prints
 // "shaders reloaded from DIR". Returns whether it did anything.

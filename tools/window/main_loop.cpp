@@ -34,7 +34,7 @@ bool apply(App& app, const Options& o, tp3::State& s, const std::string& token, 
     log.input(token);
     say(r.message);
     if (r.reloadShaders) {
-        if (background) startShaderReload(app, o.shaderDir);  // the frames go on meanwhile
+        if (background) startShaderReload(app, o.shaderDir, s);  // the frames go on meanwhile
         else reloadShaders(app, o.shaderDir);                 // --keys: before the first frame
     }
     return !r.quit;
