@@ -1,10 +1,9 @@
 #include "render/model_pipelines.h"
 #include <chrono>
 #include <cstdio>
-#include <pthread.h>
-#include <sched.h>
 #include "gpu/pipelines.h"
 #include "gpu/targets.h"
+#include "render/idle_priority.h"
 
 namespace tp3 {
 
@@ -153,10 +152,7 @@ bool startVariantBuild(Context& ctx, ModelPipelines& m, const PipelineKey& varia
     // By value: the worker owns its copies (the renderer may replace its own meanwhile).
     m.building[variant] = std::async(std::launch::async, [&ctx, sources = m.sources, variant,
                                                           before = m.beforeBuild, speculative] {
-        if (speculative) {  // a thread of its own (launch::async): the priority goes with it
-            sched_param none{};
-            pthread_setschedparam(pthread_self(), SCHED_IDLE, &none);
-        }
+        if (speculative) lowerThisThreadToIdle();  // a thread of its own (launch::async)
         if (before) before(variant);
         return build(ctx, sources, variant);
     });

@@ -1,0 +1,12 @@
+// Background work that must never slow a frame (hybrid's anticipated variants, key v's
+// compile and build): its thread runs at idle priority, on a core nothing else wants. On
+// lavapipe the frames' own threads (the queue's, the rasterizer's) then keep both cores.
+#pragma once
+
+namespace tp3 {
+
+// The calling thread only, from now on (Linux: SCHED_IDLE). Best effort: where the system
+// refuses, the thread keeps its priority.
+void lowerThisThreadToIdle();
+
+}  // namespace tp3
