@@ -246,18 +246,25 @@ OverlayPipelines buildOverlays(const Renderer& r, const std::vector<uint32_t>& v
     return o;
 }
 
+// The model pipelines' settings, from one ModelPipelines or recipe to another (the renderer's
+// into a reload's recipe, the recipe into the new set's): the same fields every way.
+template <class From, class To>
+void copyPipelineSettings(const From& from, To& to) {
+    to.shading = from.shading;
+    to.guards = from.guards;
+    to.warmFirst = from.warmFirst;
+    to.maxVariants = from.maxVariants;
+    to.framesInFlight = from.framesInFlight;
+    to.beforeBuild = from.beforeBuild;
+}
+
 // An empty set of model pipelines over new modules, into m (so that the caller can destroy
 // what was made when a later module fails).
 void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_t>>& spirv,
                         const ModelPipelines& like, ModelPipelines& m) {
     Context& ctx = *r.ctx;
     m = ModelPipelines{};
-    m.shading = like.shading;
-    m.guards = like.guards;
-    m.warmFirst = like.warmFirst;
-    m.maxVariants = like.maxVariants;
-    m.framesInFlight = like.framesInFlight;
-    m.beforeBuild = like.beforeBuild;
+    copyPipelineSettings(like, m);
     m.sources.layout = r.layout;
     m.sources.colourFormat = r.colourFormat;
     m.sources.depthFormat = kDepthFormat;
@@ -308,22 +315,6 @@ std::vector<std::vector<uint32_t>> builtShaderSpirv() {
         spirv.push_back(readSpirv(spirvDirectory() + "/" + name + ".spv"));
     return spirv;
 }
-
-namespace {
-
-// The model pipelines' settings, from the renderer's into a recipe and from the recipe into
-// the new set's: the same fields both ways.
-template <class From, class To>
-void copyPipelineSettings(const From& from, To& to) {
-    to.shading = from.shading;
-    to.guards = from.guards;
-    to.warmFirst = from.warmFirst;
-    to.maxVariants = from.maxVariants;
-    to.framesInFlight = from.framesInFlight;
-    to.beforeBuild = from.beforeBuild;
-}
-
-}  // namespace
 
 ShaderSetRecipe shaderSetRecipe(const Renderer& r, const State* current) {
     const ModelPipelines& m = r.modelPipelines;

@@ -29,15 +29,9 @@ endif()
 
 execute_process(COMMAND ${WINDOW} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
-if(NOT rc EQUAL EXPECT)
-  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT}")
-endif()
-if(PATTERN AND NOT "${out}${err}" MATCHES "${PATTERN}")
-  message(FATAL_ERROR "output does not match '${PATTERN}'")
-endif()
-if(REJECT AND "${out}${err}" MATCHES "${REJECT}")
-  message(FATAL_ERROR "output matches '${REJECT}'")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../run_check.cmake)
+set(ABSENT "${REJECT}")  # run_check's name for it
+check_run("${rc}" "${EXPECT}" "${out}${err}" "")
 
 if(DUMP)
   execute_process(COMMAND ${DUMP} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
