@@ -7,7 +7,6 @@
 #include "gpu/check.h"
 #include "gpu/shader_compiler.h"
 #include "gpu/swapchain.h"
-#include "render/idle_priority.h"
 #include "window/faults.h"
 #include "window/shm_presenter.h"
 #include "window/swapchain_presenter.h"
@@ -111,7 +110,9 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
 
 bool reloadShaders(App& app, const std::string& dir) {
     try {
-        tp3::lowerThisThreadToIdle();  // glslang and the pipelines: never at a frame's expense
+        // At the normal priority, not the anticipation's idle one: asked for, it must finish on
+        // a machine busy with other work too (at SCHED_IDLE the hybrid soak's reload, beside a
+        // build, waited 30 s for a free core).
         const auto spirv = tp3::compileShaderSet(dir, tp3::shaderStageNames());
         VK_CHECK(vkDeviceWaitIdle(app.ctx.device));  // no frame in flight uses the old pipelines
         tp3::replaceShaders(app.renderer, spirv);
@@ -136,7 +137,9 @@ void startShaderReload(App& app, const std::string& dir, const tp3::State& s) {
     reload->dir = dir;
     // By value: the worker reads the renderer's immutable parts only (render/renderer.h).
     reload->building = std::async(std::launch::async, [&r = app.renderer, recipe = tp3::shaderSetRecipe(app.renderer, &s), dir] {
-        tp3::lowerThisThreadToIdle();  // glslang and the pipelines: never at a frame's expense
+        // At the normal priority, not the anticipation's idle one: asked for, it must finish on
+        // a machine busy with other work too (at SCHED_IDLE the hybrid soak's reload, beside a
+        // build, waited 30 s for a free core).
         const auto spirv = tp3::compileShaderSet(dir, tp3::shaderStageNames());
         return tp3::buildShaderSet(r, recipe, spirv);
     });
