@@ -11,9 +11,9 @@ bool contains(const std::vector<PipelineKey>& keys, const PipelineKey& k) {
 
 }  // namespace
 
-std::vector<State> neighbourStates(const Renderer& r, const State& current, size_t room) {
+std::vector<Neighbour> neighbourStates(const Renderer& r, const State& current, size_t room) {
     std::vector<PipelineKey> seen = variantKeysOf(r, current);
-    std::vector<State> states;
+    std::vector<Neighbour> states;
     size_t taken = 0;
     for (const KeyEntry& e : controlsTable()) {
         if (!e.available || e.action != KeyAction::None) continue;
@@ -23,14 +23,14 @@ std::vector<State> neighbourStates(const Renderer& r, const State& current, size
         } catch (const InputError&) {
             continue;  // a key refused in this state
         }
-        std::vector<PipelineKey> fresh;
-        for (const PipelineKey& k : variantKeysOf(r, next))
+        std::vector<PipelineKey> keys = variantKeysOf(r, next), fresh;
+        for (const PipelineKey& k : keys)
             if (!contains(seen, k)) fresh.push_back(k);
         if (fresh.empty()) continue;
         if (taken + fresh.size() > room) break;
         taken += fresh.size();
         seen.insert(seen.end(), fresh.begin(), fresh.end());
-        states.push_back(next);
+        states.push_back({next, std::move(keys)});
     }
     return states;
 }
@@ -41,35 +41,26 @@ bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool 
     collectBuilt(m);
     const std::vector<PipelineKey> own = variantKeysOf(r, current);
     const size_t room = m.maxVariants == 0 ? SIZE_MAX : m.maxVariants - std::min(m.maxVariants, own.size());
-    const std::vector<State> neighbours = neighbourStates(r, current, room);
+    const std::vector<Neighbour> neighbours = neighbourStates(r, current, room);
     m.pinned = {own.begin(), own.end()};
-    for (const State& n : neighbours)
-        for (const PipelineKey& k : variantKeysOf(r, n)) m.pinned.insert(k);
+    for (const Neighbour& n : neighbours) m.pinned.insert(n.keys.begin(), n.keys.end());
     if (!m.building.empty()) return false;  // one at a time, and none beside a frame's own
-    const State* toDraw = nullptr;  // the first neighbour whose variants are all made
-    for (const State& n : neighbours) {
-        const std::vector<PipelineKey> keys = variantKeysOf(r, n);
-        if (std::any_of(keys.begin(), keys.end(), [&](const PipelineKey& k) { return m.failed.count(k) > 0; }))
-            continue;  // über draws it: nothing to anticipate
+    const Neighbour* toDraw = nullptr;  // the first neighbour whose variants are all made
+    for (const Neighbour& n : neighbours) {
+        auto anyIn = [&n](const auto& set) {
+            return std::any_of(n.keys.begin(), n.keys.end(), [&](const PipelineKey& k) { return set.count(k) > 0; });
+        };
+        if (anyIn(m.failed)) continue;  // über draws it: nothing to anticipate
         bool started = false;
-        for (const PipelineKey& k : keys) started = startVariantBuild(*r.ctx, m, k, &n, true) || started;
+        for (const PipelineKey& k : n.keys) started = startVariantBuild(*r.ctx, m, k, &n.state, true) || started;
         if (started) return true;
-        if (!toDraw && std::any_of(keys.begin(), keys.end(), [&](const PipelineKey& k) { return m.created.count(k) > 0; }))
-            toDraw = &n;
+        if (!toDraw && anyIn(m.created)) toDraw = &n;
     }
     if (!toDraw || (!still && r.warmDrawSeconds >= secondsLeft)) return false;  // the next frame would wait
-    for (const PipelineKey& k : variantKeysOf(r, *toDraw)) {
-        auto c = m.created.find(k);
-        if (c == m.created.end()) continue;
-        const VkPipeline p = c->second.pipeline;
-        m.created.erase(c);
-        m.speculative.erase(k);
-        addReadyVariant(m, k, p);
-        m.warmed.push_back(k);
-    }
-    warmFrame(r, *toDraw);
+    for (const PipelineKey& k : toDraw->keys)
+        if (m.created.count(k)) takeCreated(m, k);
+    warmFrame(r, toDraw->state);
     return true;
-    return false;
 }
 
 }  // namespace tp3

@@ -17,10 +17,15 @@
 
 namespace tp3 {
 
-// The states one key away from current whose variants are not all current's, at most room
+// A state one key away, and the variants it draws with (variantKeysOf).
+struct Neighbour {
+    State state;
+    std::vector<PipelineKey> keys;
+};
+// The states one key away from current whose variants are not all current's, at most room new
 // variants in all, in the controls table's order (keys that quit, reload or are not available
-// are left out; so are the variants a neighbour shares with an earlier one).
-std::vector<State> neighbourStates(const Renderer& r, const State& current, size_t room);
+// are left out; so are the states whose variants an earlier neighbour already has).
+std::vector<Neighbour> neighbourStates(const Renderer& r, const State& current, size_t room);
 
 // One step: starts the workers of the first neighbour whose variants are missing (one
 // neighbour at a time, none while another worker runs), or first-draws off-screen the first

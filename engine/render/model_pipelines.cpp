@@ -179,6 +179,16 @@ void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p) {
     evictBeyondBound(m);
 }
 
+State takeCreated(ModelPipelines& m, const PipelineKey& key) {
+    auto it = m.created.find(key);
+    ModelPipelines::Created c = std::move(it->second);
+    m.created.erase(it);
+    m.speculative.erase(key);
+    addReadyVariant(m, key, c.pipeline);
+    m.warmed.push_back(key);
+    return std::move(c.askedBy);
+}
+
 std::string hybridSummary(const ModelPipelines& m) {
     size_t variants = 0;
     for (const PipelineKey& k : m.built) variants += isVariant(k);

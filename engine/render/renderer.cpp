@@ -555,12 +555,8 @@ bool warmNextVariant(Renderer& r) {
     auto it = m.created.begin();
     while (it != m.created.end() && m.speculative.count(it->first)) ++it;
     if (it == m.created.end()) return false;
-    const PipelineKey key = it->first;
-    ModelPipelines::Created c = std::move(it->second);
-    m.created.erase(it);
-    addReadyVariant(m, key, c.pipeline);  // from here prepareFrame picks it for the state that asked
-    m.warmed.push_back(key);
-    warmFrame(r, c.askedBy);
+    // From here prepareFrame picks it for the state that asked.
+    warmFrame(r, takeCreated(m, it->first));
     return true;
 }
 

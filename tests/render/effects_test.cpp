@@ -369,7 +369,7 @@ TEST_F(SpecializedVsUber, AnticipationReadiesTheVariantsOneKeyAway) {
     ModelPipelines& m = h.renderer.modelPipelines;
     const State s = smallGouraud();
     drawUntilSwitched(h, s);
-    const std::vector<State> neighbours = neighbourStates(h.renderer, s, kDefaultMaxVariants - 1);
+    const std::vector<Neighbour> neighbours = neighbourStates(h.renderer, s, kDefaultMaxVariants - 1);
     EXPECT_GE(neighbours.size(), 5u) << "i, r, s, t, n and g each draw another variant";
     ASSERT_LT(anticipateAll(h, s, 1.0, false), 200) << "anticipation never settled";
     EXPECT_TRUE(m.created.empty()) << "an anticipated variant was never first drawn";

@@ -102,6 +102,12 @@ Run runScenario(const Options& o, const BenchOptions& b, const Model& model, con
     return r;
 }
 
+int frozenKeys(const Run& r) {
+    int n = 0;
+    for (const KeyFreeze& k : r.keys) n += k.froze;
+    return n;
+}
+
 std::string num(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.1f", v);
@@ -190,8 +196,7 @@ int runKeyTable(const Options& o, const BenchOptions& b, const std::string& xSer
                     }
                     if (device.empty()) device = r.device;
                     if (pacing.empty()) pacing = r.pacing;
-                    int frozen = 0;
-                    for (const KeyFreeze& k : r.keys) frozen += k.froze;
+                    const int frozen = frozenKeys(r);
                     std::fprintf(stderr, "bench: keys: %s: %s, first frame at %.0f ms, %zu -> %zu Mesa cache files, %zu -> %zu tp3 cache files, %.1f s\n",
                                  label.c_str(),
                                  r.ok ? (std::to_string(frozen) + " of " + std::to_string(r.keys.size()) + " keys froze").c_str()
@@ -234,9 +239,7 @@ int runKeyTable(const Options& o, const BenchOptions& b, const std::string& xSer
     for (const Scenario& s : scenarios) {
         std::printf("| %s | %s | %s |", s.model->name, sizeName(s.size).c_str(), cacheName(s.cold).c_str());
         for (const Run& r : s.runs) {
-            int frozen = 0;
-            for (const KeyFreeze& k : r.keys) frozen += k.froze;
-            if (r.ok) std::printf(" %d |", frozen);
+            if (r.ok) std::printf(" %d |", frozenKeys(r));
             else std::printf(" failed |");
         }
         std::printf("\n");
