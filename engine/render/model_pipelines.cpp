@@ -179,7 +179,8 @@ void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p) {
     evictBeyondBound(m);
 }
 
-State takeCreated(ModelPipelines& m, const PipelineKey& key) {
+// The key by value: callers pass the created entry's own key, which erase destroys.
+State takeCreated(ModelPipelines& m, PipelineKey key) {
     auto it = m.created.find(key);
     ModelPipelines::Created c = std::move(it->second);
     m.created.erase(it);

@@ -132,7 +132,7 @@ void beginFramePipelines(Context& ctx, ModelPipelines& m);
 void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p);
 // A variant waiting in created joins ready (drawn from now on; its off-screen first draw is
 // the caller's next step) and is counted in warmed. Returns the state that asked for it.
-State takeCreated(ModelPipelines& m, const PipelineKey& key);
+State takeCreated(ModelPipelines& m, PipelineKey key);
 // One line on what hybrid did: "hybrid: 40 variants built (31 ahead of their key), 40 first
 // drawn off-screen, 3 frames drawn by über meanwhile, 28 evicted".
 std::string hybridSummary(const ModelPipelines& m);
