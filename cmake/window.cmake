@@ -153,7 +153,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
       set(uses "present: ${path}.*")
     endif()
     tp3_window_test(window_default_frame${sfx}
-      PATTERN "${uses}device: llvmpipe[^\n]*\n[0-9]+ rasterizer threads?[,:] .*pacing: none \\(--frames\\).*wrote [^ ]*default${sfx}.png \\(900x600"
+      PATTERN "${uses}device: llvmpipe[^\n]*\n[0-9]+ rasterizer threads?[ ,:].*pacing: none \\(--frames\\).*wrote [^ ]*default${sfx}.png \\(900x600"
       WINDOW ${x} ${tp3} ${p} --validate --frames 3 --screenshot ${w}/default${sfx}.png
       DUMP ${dump} --validate --out ${w}/default_dump${sfx}.png
       COMPARE ${w}/default${sfx}.png ${w}/default_dump${sfx}.png)
