@@ -8,6 +8,7 @@
 #include <set>
 #include "compare.h"
 #include "gpu_fixture.h"
+#include "hybrid_fixture.h"
 #include "gpu/check.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/shaders.h"
@@ -118,15 +119,6 @@ TEST(Effects, SceneConstantsSelectTheirSwitches) {
 class SpecializedVsUber : public GpuTest {};
 
 // A headless renderer in hybrid mode with validation on; returns its context options.
-ContextOptions createHybrid(Headless& h) {
-    ContextOptions o = contextOptionsFromEnvironment({});
-    o.validate = true;
-    RendererOptions ro;
-    ro.shading = Shading::Hybrid;
-    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
-    return o;
-}
-
 // Exact equality: llvmpipe folds the constants without reordering the remaining float
 // operations (if a driver did reorder, 1/255 would be the bound to allow). One test per
 // illumination model, so that ctest runs them side by side.
@@ -191,14 +183,6 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     };
     EXPECT_EQ(built, expected);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
-}
-
-State smallGouraud() {
-    State s;
-    s.width = 96;
-    s.height = 64;
-    s.varsUnif.typeIllumination = Gouraud;
-    return s;
 }
 
 // Hybrid: the first frame of a new effect set draws with the über pipeline while the worker
@@ -292,25 +276,6 @@ TEST_F(SpecializedVsUber, AfterWarmUpNoKeyBuildsOnTheMainThread) {
     }
 }
 
-// A hybrid renderer that first-draws its variants off-screen and keeps at most maxVariants.
-void createBoundedHybrid(Headless& h, size_t maxVariants) {
-    RendererOptions ro;
-    ro.shading = Shading::Hybrid;
-    ro.warmDraws = true;
-    ro.maxVariants = maxVariants;
-    ContextOptions o = contextOptionsFromEnvironment({});
-    o.validate = true;
-    createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
-}
-
-// Draws s until its variant is in use: the über frame, the worker, the off-screen first draw.
-void drawUntilSwitched(Headless& h, const State& s) {
-    renderFrame(h, s);
-    finishBuilding(h.ctx, h.renderer.modelPipelines);
-    while (warmNextVariant(h.renderer)) {}
-    renderFrame(h, s);
-}
-
 // The variant cache is bounded: past maxVariants the least recently drawn variant goes (über
 // stays), it is destroyed only frames later, and drawn again it comes back the way it came
 // first: über meanwhile, a worker, an off-screen first draw.
@@ -346,18 +311,6 @@ TEST_F(SpecializedVsUber, HybridEvictsTheLeastRecentlyDrawnAndBuildsItAgain) {
     EXPECT_EQ(m.fallbackDraws, fallbacks + 1) << "the variant is not used again after its first draw";
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
-}
-
-// Anticipation, step by step until it has nothing left to do (each worker waited for), with
-// secondsLeft before the next frame and the scene still or not. Returns the steps taken.
-int anticipateAll(Headless& h, const State& s, double secondsLeft, bool still) {
-    ModelPipelines& m = h.renderer.modelPipelines;
-    int steps = 0;
-    for (; steps < 200; ++steps) {
-        finishBuilding(h.ctx, m);
-        if (!anticipateStep(h.renderer, s, secondsLeft, still) && m.building.empty()) break;
-    }
-    return steps;
 }
 
 // In the window's idle time the variants one key away are built and first drawn off-screen
