@@ -114,6 +114,11 @@ add_test(NAME dump_layers_bands_threads COMMAND ${CMAKE_COMMAND}
          -DOUT=${out}/layers_bands -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
 set_tests_properties(dump_layers_bands_threads PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+# Review F4: hybrid's off-screen first draws of a banded frame draw one band of the small
+# target; before, they set the frame's bands as render areas outside it (VUID-06079/06080).
+tp3_cli_test(dump_hybrid_banded_first_draws 0 "wrote .*600x400"
+             $<TARGET_FILE:tp3-dump> --validate --shading hybrid --state ${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json
+             --size 600x400 --max-layer-nodes 40000 --frames 5 --out ${out}/hybrid_banded.png)
 # Where a single row needs more nodes than the limit, no band can help: the frame is shown with
 # a warning that says which fragments are kept (and the run ends: no endless redraw).
 tp3_cli_test(dump_layers_row_beyond_limit 0 "warning: [0-9]+ partly transparent fragments in rows [0-9]+-[0-9]+, room for 16: only the first 16 shaded are kept"

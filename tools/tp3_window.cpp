@@ -1,6 +1,7 @@
 // tp3: the TP3 scene in a window. Same State, same controls table, same renderer as tp3-dump;
 // only the target differs (a swapchain, or an offscreen image shown through X shared memory).
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <string>
@@ -33,6 +34,20 @@ void say(const std::string& line) {
 void probeTexture(const tp3::State& before, const tp3::State& after) {
     const int t = after.varsUnif.texnumero;
     if (t != tp3::TextureNone && t != before.varsUnif.texnumero) (void)tp3::loadTexture(tp3::texturePath(t));
+}
+
+// The exit never waits for idle-priority work (an anticipated variant's build, which a busy
+// machine may give no core for seconds): it is raised back to normal priority, and where the
+// system refuses (Linux, unprivileged: RLIMIT_NICE), tp3 ends at once without tearing the
+// device down (a driver call still runs on that thread; the process's end frees it all).
+void endWithoutIdleWork(App& app, tp3::ValidationLog& log, bool validate) {
+    tp3::ModelPipelines& m = app.renderer.modelPipelines;
+    if (!tp3::idleWorkRunning(m) || tp3::raiseIdleWork(m)) return;  // then the teardown waits boundedly
+    say("exit: a pipeline build still runs at idle priority and the system will not raise it; "
+        "ending without waiting for it (the pipeline cache is not saved this time)");
+    const int code = tp3::validationExitCode(log, validate, "tp3");
+    std::fflush(nullptr);
+    std::_Exit(code);
 }
 
 int run(const Options& o) {
@@ -79,6 +94,7 @@ int run(const Options& o) {
         if (!o.bench.inject.empty()) afterFrame = [&](int) { script.afterFrame(app.input); };
         tp3w::runWindow(app, o, s, afterFrame);
         if (o.shading == tp3::Shading::Hybrid) say(tp3::hybridSummary(app.renderer.modelPipelines));
+        endWithoutIdleWork(app, *log, co.validate);
     }  // everything destroyed here: the layer reports leaks now, before the count is read
     return tp3::validationExitCode(*log, co.validate, "tp3");
 }

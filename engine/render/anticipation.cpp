@@ -1,12 +1,28 @@
 #include "render/anticipation.h"
 #include <algorithm>
 #include "scene/controls.h"
+#include "scene/texture_io.h"
 
 namespace tp3 {
 namespace {
 
 bool contains(const std::vector<PipelineKey>& keys, const PipelineKey& k) {
     return std::find(keys.begin(), keys.end(), k) != keys.end();
+}
+
+// Whether the texture s shows can be drawn: loaded now if it was never tried. A file that
+// cannot be used is remembered (Renderer::refusedTextures), so it is not read again each idle
+// step; the key that asks for it says why, as before.
+bool textureUsable(Renderer& r, const State& s) {
+    const int t = s.varsUnif.texnumero;
+    if (t == TextureNone || r.textures.count(t)) return true;
+    if (r.refusedTextures.count(t)) return false;
+    try {
+        prepareTexture(r, t);
+        return true;
+    } catch (const TextureError&) {
+        return false;
+    }
 }
 
 }  // namespace
@@ -23,6 +39,8 @@ std::vector<Neighbour> neighbourStates(const Renderer& r, const State& current, 
         } catch (const InputError&) {
             continue;  // a key refused in this state
         }
+        // A texture that cannot be used: the key refuses, nothing to anticipate (as at start-up).
+        if (r.refusedTextures.count(next.varsUnif.texnumero)) continue;
         std::vector<PipelineKey> keys = variantKeysOf(r, next), fresh;
         for (const PipelineKey& k : keys)
             if (!contains(seen, k)) fresh.push_back(k);
@@ -44,6 +62,8 @@ bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool 
     const std::vector<Neighbour> neighbours = neighbourStates(r, current, room);
     m.pinned = {own.begin(), own.end()};
     for (const Neighbour& n : neighbours) m.pinned.insert(n.keys.begin(), n.keys.end());
+    // What was made for the states one key away from an earlier state and never drawn.
+    dropStaleAnticipated(*r.ctx, m);
     if (!m.building.empty()) return false;  // one at a time, and none beside a frame's own
     const Neighbour* toDraw = nullptr;  // the first neighbour whose variants are all made
     for (const Neighbour& n : neighbours) {
@@ -51,6 +71,7 @@ bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool 
             return std::any_of(n.keys.begin(), n.keys.end(), [&](const PipelineKey& k) { return set.count(k) > 0; });
         };
         if (anyIn(m.failed)) continue;  // über draws it: nothing to anticipate
+        if (!textureUsable(r, n.state)) return true;  // tried now: the next step passes over it
         bool started = false;
         for (const PipelineKey& k : n.keys) started = startVariantBuild(*r.ctx, m, k, &n.state, true) || started;
         if (started) return true;

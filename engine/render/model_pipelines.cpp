@@ -1,4 +1,5 @@
 #include "render/model_pipelines.h"
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include "gpu/pipelines.h"
@@ -47,12 +48,13 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
 
 bool isVariant(const PipelineKey& k) { return k.constants != kUberSpecialization; }
 
-// The least recently drawn variant, passing over the pinned ones unless all are.
+// The least recently drawn variant, passing over the pinned ones unless all are, and never one
+// the latest frame asked for (end() when only those are left).
 std::map<PipelineKey, uint64_t>::iterator leastRecentlyDrawn(ModelPipelines& m) {
     auto oldest = m.lastDrawn.end();
     for (bool anyPinned : {false, true}) {
         for (auto it = m.lastDrawn.begin(); it != m.lastDrawn.end(); ++it)
-            if ((anyPinned || !m.pinned.count(it->first)) &&
+            if ((anyPinned || !m.pinned.count(it->first)) && !m.frameOwn.count(it->first) &&
                 (oldest == m.lastDrawn.end() || it->second < oldest->second))
                 oldest = it;
         if (oldest != m.lastDrawn.end()) break;
@@ -60,11 +62,14 @@ std::map<PipelineKey, uint64_t>::iterator leastRecentlyDrawn(ModelPipelines& m) 
     return oldest;
 }
 
+// Made-ahead variants waiting for their first draw count against the bound as the ready ones
+// do: they hold as much of the driver's memory.
 void evictBeyondBound(ModelPipelines& m) {
     if (m.maxVariants == 0) return;
-    size_t variants = m.lastDrawn.size();
+    size_t variants = m.lastDrawn.size() + m.created.size();
     while (variants > m.maxVariants) {
         const auto oldest = leastRecentlyDrawn(m);
+        if (oldest == m.lastDrawn.end()) return;  // only the frame's own are left: they stay
         auto ready = m.ready.find(oldest->first);
         // A frame prepared as late as frame F may be in flight until framesInFlight more have
         // been prepared (each waits for its slot's previous frame after its preparation).
@@ -94,12 +99,17 @@ void collect(ModelPipelines& m, bool wait) {
         if (asked != m.askedBy.end()) m.askedBy.erase(asked);
         try {
             VkPipeline p = result.get();
-            if (toWarm) m.created[key] = {p, std::move(askedBy)};
-            else addReadyVariant(m, key, p);
             m.built.push_back(key);
+            if (toWarm) {
+                m.created[key] = {p, std::move(askedBy)};
+                evictBeyondBound(m);
+            } else {
+                addReadyVariant(m, key, p);
+            }
         } catch (const std::exception& e) {
             m.failed.insert(key);
             m.speculative.erase(key);
+            m.waitingSince.erase(key);
             std::fprintf(stderr, "tp3: warning: building %s failed (%s); the uber pipeline draws it\n",
                          describe(key).c_str(), e.what());
         }
@@ -133,7 +143,17 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
         m.speculative.erase(variant);
         return it->second;
     }
-    m.speculative.erase(variant);  // asked for now: its first draw is due whatever it costs
+    // Asked for now: its first draw is due whatever it costs, and its build must not wait for
+    // idle time. A speculative build still running at idle priority may get no core while the
+    // machine is busy: the same variant is built again at normal priority, the first left to
+    // finish unwaited (its pipeline destroyed then).
+    if (auto it = m.building.find(variant); it != m.building.end() && m.speculative.count(variant)) {
+        ModelPipelines::Leftover superseded;
+        superseded.workers.push_back(std::move(it->second));
+        m.building.erase(it);
+        m.leftovers.push_back(std::move(superseded));
+    }
+    m.speculative.erase(variant);
     startVariantBuild(ctx, m, variant, state, false);
     ++m.fallbackDraws;
     if (fallback) *fallback = true;
@@ -149,12 +169,25 @@ bool startVariantBuild(Context& ctx, ModelPipelines& m, const PipelineKey& varia
         m.speculative.insert(variant);
         ++m.anticipatedBuilds;
     }
+    std::shared_ptr<IdleThread> idle = speculative ? std::make_shared<IdleThread>() : nullptr;
+    if (idle) m.idleThreads.push_back(idle);
     // By value: the worker owns its copies (the renderer may replace its own meanwhile).
     m.building[variant] = std::async(std::launch::async, [&ctx, sources = m.sources, variant,
-                                                          before = m.beforeBuild, speculative] {
-        if (speculative) lowerThisThreadToIdle();  // a thread of its own (launch::async)
-        if (before) before(variant);
-        return build(ctx, sources, variant);
+                                                          before = m.beforeBuild, idle] {
+        if (!idle) {
+            if (before) before(variant);
+            return build(ctx, sources, variant);
+        }
+        idle->enter();  // a thread of its own (launch::async)
+        try {
+            if (before) before(variant);
+            VkPipeline p = build(ctx, sources, variant);
+            idle->leave();
+            return p;
+        } catch (...) {
+            idle->leave();
+            throw;
+        }
     });
     return true;
 }
@@ -163,6 +196,39 @@ void finishBuilding(Context&, ModelPipelines& m) { collect(m, true); }
 
 void collectBuilt(ModelPipelines& m) { collect(m, false); }
 
+namespace {
+
+// A leftover worker's pipeline, once made: nobody draws with it.
+void discard(Context& ctx, std::future<VkPipeline>& worker) {
+    try {
+        vkDestroyPipeline(ctx.device, worker.get(), nullptr);
+    } catch (const std::exception&) {
+        // Its failure concerns a build nobody waits for any more.
+    }
+}
+
+void destroyModules(Context& ctx, const std::vector<VkShaderModule>& modules) {
+    for (VkShaderModule s : modules)
+        if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
+}
+
+// The leftovers that have finished (all of them with wait).
+void reapLeftovers(Context& ctx, ModelPipelines& m, bool wait) {
+    std::erase_if(m.leftovers, [&](ModelPipelines::Leftover& l) {
+        std::erase_if(l.workers, [&](std::future<VkPipeline>& w) {
+            if (!wait && w.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+            discard(ctx, w);
+            return true;
+        });
+        if (!l.workers.empty()) return false;
+        destroyModules(ctx, l.modules);
+        return true;
+    });
+    std::erase_if(m.idleThreads, [](const std::shared_ptr<IdleThread>& t) { return !t->running(); });
+}
+
+}  // namespace
+
 void beginFramePipelines(Context& ctx, ModelPipelines& m) {
     ++m.frame;
     std::erase_if(m.retired, [&](const ModelPipelines::Retired& r) {
@@ -170,10 +236,70 @@ void beginFramePipelines(Context& ctx, ModelPipelines& m) {
         vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
         return true;
     });
+    reapLeftovers(ctx, m, false);
+}
+
+void noteFrameVariants(ModelPipelines& m, const std::vector<PipelineKey>& keys) {
+    m.frameOwn = {keys.begin(), keys.end()};
+    const auto now = std::chrono::steady_clock::now();
+    for (const PipelineKey& k : keys)
+        if (!m.ready.count(k) && !m.failed.count(k)) m.waitingSince.emplace(k, now);
+}
+
+int dropStaleAnticipated(Context& ctx, ModelPipelines& m) {
+    int n = 0;
+    for (auto it = m.created.begin(); it != m.created.end();) {
+        if (!m.speculative.count(it->first) || m.pinned.count(it->first)) {
+            ++it;
+            continue;
+        }
+        vkDestroyPipeline(ctx.device, it->second.pipeline, nullptr);  // never drawn: in no frame
+        m.speculative.erase(it->first);
+        it = m.created.erase(it);
+        ++n;
+    }
+    m.dropped += n;
+    return n;
+}
+
+double longestWaitSeconds(const ModelPipelines& m) {
+    if (m.waitingSince.empty()) return 0.0;
+    auto oldest = m.waitingSince.begin()->second;
+    for (const auto& [key, since] : m.waitingSince) oldest = std::min(oldest, since);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - oldest).count();
+}
+
+bool idleWorkRunning(const ModelPipelines& m) {
+    return std::any_of(m.idleThreads.begin(), m.idleThreads.end(),
+                       [](const std::shared_ptr<IdleThread>& t) { return t->running(); });
+}
+
+bool raiseIdleWork(ModelPipelines& m) {
+    bool all = true;
+    for (const std::shared_ptr<IdleThread>& t : m.idleThreads) all = t->raise() && all;
+    return all;
+}
+
+void handOverWorkers(ModelPipelines& from, ModelPipelines& to) {
+    ModelPipelines::Leftover l;
+    for (auto& [key, worker] : from.building) l.workers.push_back(std::move(worker));
+    from.building.clear();
+    from.askedBy.clear();
+    if (!l.workers.empty()) {  // they read from's modules: those go with them
+        PipelineSources& s = from.sources;
+        l.modules = {s.vertex, s.geometry, s.fragment, s.partialFragment};
+        s.vertex = s.geometry = s.fragment = s.partialFragment = VK_NULL_HANDLE;
+        to.leftovers.push_back(std::move(l));
+    }
+    for (ModelPipelines::Leftover& old : from.leftovers) to.leftovers.push_back(std::move(old));
+    from.leftovers.clear();
+    to.idleThreads.insert(to.idleThreads.end(), from.idleThreads.begin(), from.idleThreads.end());
+    from.idleThreads.clear();
 }
 
 void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p) {
     m.ready[key] = p;
+    m.waitingSince.erase(key);
     if (!isVariant(key)) return;
     m.lastDrawn[key] = m.frame;  // new: not the first to go
     evictBeyondBound(m);
@@ -194,13 +320,14 @@ std::string hybridSummary(const ModelPipelines& m) {
     size_t variants = 0;
     for (const PipelineKey& k : m.built) variants += isVariant(k);
     return "hybrid: " + std::to_string(variants) + " variants built (" + std::to_string(m.anticipatedBuilds) +
-           " ahead of their key), " + std::to_string(m.warmed.size()) + " first drawn off-screen, " +
-           std::to_string(m.fallbackDraws) + " frame passes drawn by uber meanwhile, " +
-           std::to_string(m.evictions) + " evicted";
+           " ahead of their key, " + std::to_string(m.dropped) + " of those dropped unused), " +
+           std::to_string(m.warmed.size()) + " first drawn off-screen, " + std::to_string(m.fallbackDraws) +
+           " frame passes drawn by uber meanwhile, " + std::to_string(m.evictions) + " evicted";
 }
 
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     collect(m, true);  // no worker may still use the modules or the cache below
+    reapLeftovers(ctx, m, true);
     for (auto& [key, p] : m.ready) vkDestroyPipeline(ctx.device, p, nullptr);
     for (auto& [key, c] : m.created) vkDestroyPipeline(ctx.device, c.pipeline, nullptr);
     m.created.clear();
@@ -209,6 +336,8 @@ void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     m.lastDrawn.clear();
     m.speculative.clear();
     m.pinned.clear();
+    m.frameOwn.clear();
+    m.waitingSince.clear();
     for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment, m.sources.partialFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();

@@ -8,6 +8,7 @@
 // `created` until the renderer has drawn one frame with it off-screen (renderer.h
 // warmNextVariant, in the window's idle time), and only then joins `ready`.
 #pragma once
+#include <chrono>
 #include <functional>
 #include <future>
 #include <map>
@@ -18,6 +19,7 @@
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 #include "render/effects.h"
+#include "render/idle_priority.h"
 #include "scene/state.h"
 
 namespace tp3 {
@@ -101,6 +103,28 @@ struct ModelPipelines {
     // and those anticipated for the states one key away, so that anticipating never evicts
     // what it has just made (or the frame's own) to make room for the next.
     std::set<PipelineKey> pinned;
+    // The variants the latest frame asked for (prepareFrame, not the off-screen first draws):
+    // never evicted, whatever pinned says (it may still be the previous state's) and whatever
+    // the bound (a bound below one frame's need would evict one of its two layers to make the
+    // other, for ever).
+    std::set<PipelineKey> frameOwn;
+    // Since when a frame has waited for each variant it asked for and that is not ready yet:
+    // the window first-draws a variant that has waited long enough whatever it costs
+    // (longestWaitSeconds), so that a moving heavy state does not stay on über.
+    std::map<PipelineKey, std::chrono::steady_clock::time_point> waitingSince;
+    // Made-ahead variants dropped unused, no longer one key away (dropStaleAnticipated).
+    int dropped = 0;
+    // Work nobody waits for any more: a speculative build that a frame's own build at normal
+    // priority replaced, and the workers of a set that a reload replaced, with the shader modules
+    // they read. Their pipelines are destroyed as they finish (beginFramePipelines), the modules
+    // once none of their workers runs; only the teardown waits for them.
+    struct Leftover {
+        std::vector<std::future<VkPipeline>> workers;
+        std::vector<VkShaderModule> modules;
+    };
+    std::vector<Leftover> leftovers;
+    // The idle-priority workers started so far that may still run (pruned as they end).
+    std::vector<std::shared_ptr<IdleThread>> idleThreads;
     // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
     std::function<void(const PipelineKey&)> beforeBuild;
 };
@@ -130,6 +154,22 @@ void beginFramePipelines(Context& ctx, ModelPipelines& m);
 // A variant joins ready (drawn from now on); past maxVariants the least recently drawn other
 // variant is retired.
 void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p);
+// Hybrid, at each frame's preparation: keys are the variants it draws with (frameOwn); those
+// not ready start waiting (waitingSince) unless they already do.
+void noteFrameVariants(ModelPipelines& m, const std::vector<PipelineKey>& keys);
+// Anticipation: the made-ahead variants that are not pinned (no longer one key away, nor the
+// frame's) and were never drawn are destroyed (no frame can use them); returns how many.
+int dropStaleAnticipated(Context& ctx, ModelPipelines& m);
+// The longest a frame has waited so far for a variant it asked for (0 when none waits).
+double longestWaitSeconds(const ModelPipelines& m);
+// Whether a worker at idle priority still runs (speculative, or left over).
+bool idleWorkRunning(const ModelPipelines& m);
+// Every idle-priority worker that still runs back to normal priority, so that waiting for it
+// is bounded; false where the system refuses (they stay idle: waiting may take indefinitely).
+bool raiseIdleWork(ModelPipelines& m);
+// Key v: from's workers and the shader modules they read go to to's leftovers, so that from
+// can be destroyed at once without waiting for them.
+void handOverWorkers(ModelPipelines& from, ModelPipelines& to);
 // A variant waiting in created joins ready (drawn from now on; its off-screen first draw is
 // the caller's next step) and is counted in warmed. Returns the state that asked for it.
 State takeCreated(ModelPipelines& m, PipelineKey key);

@@ -52,7 +52,14 @@ const Image& textureFor(Renderer& r, int texnumero) {
     if (texnumero == TextureNone) return r.whiteTexture;
     auto it = r.textures.find(texnumero);
     if (it != r.textures.end()) return it->second;
-    const ImageRGBA8 image = flipRows(loadTexture(texturePath(texnumero)));
+    ImageRGBA8 image;
+    try {
+        image = flipRows(loadTexture(texturePath(texnumero)));
+    } catch (const TextureError&) {
+        r.refusedTextures.insert(texnumero);
+        throw;
+    }
+    r.refusedTextures.erase(texnumero);
     return r.textures[texnumero] = createTexture(*r.ctx, buildMipChain(image));
 }
 
@@ -401,7 +408,10 @@ bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like) {
 void installShaderSet(Renderer& r, ShaderSet& set) {
     Context& ctx = *r.ctx;
     swapShaderSet(r, set);
-    destroyShaderSet(ctx, set);  // the previous pipelines: waits for their workers first
+    // The previous set's workers (idle-priority ones may get no core for seconds on a busy
+    // machine) finish unwaited, with the modules they read, their pipelines destroyed then.
+    handOverWorkers(set.model, r.modelPipelines);
+    destroyShaderSet(ctx, set);  // the previous pipelines
 }
 
 void replaceShaders(Renderer& r, const std::vector<std::vector<uint32_t>>& spirv) {
@@ -535,7 +545,12 @@ void warmFrame(Renderer& r, const State& s) {
     // The resolve over the whole small target: the frame's own rectangle (the model's, at the
     // frame's size) mostly falls outside 16x16, and a resolve cut to nothing is never first
     // drawn, so the key that first shows transparent texels compiled it on its frame.
-    if (plan.layered) plan.layersArea = {{0, 0}, r.warmTarget.colour.extent};
+    // One band: the frame's own are rows of the frame's size, outside the small target (the
+    // code compiled is the same for any band).
+    if (plan.layered) {
+        plan.layersArea = {{0, 0}, r.warmTarget.colour.extent};
+        plan.bands = 1;
+    }
     VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
     recordFrame(r, cmd, w, plan, renderTargetOf(r.warmTarget), r.warmSlot);
     submitAndWait(ctx, r.warmCommands);
@@ -699,6 +714,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     // then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
     const PassShape passes = passShapeOf(r, s, effects);
+    if (!r.warming && r.modelPipelines.shading == Shading::Hybrid)
+        noteFrameVariants(r.modelPipelines, variantKeysOf(r, s));
     auto pipeline = [&](ModelLayer layer) {
         return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, passes.lambert, s.wireframe, layer}, &s);
     };
@@ -716,6 +733,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
         plan.passCount = 3;
         plan.layered = true;
+        plan.bands = uint32_t(r.layers.bands.size() - 1);
         plan.layersArea = screenRectOf(mesh.bounds, modelView, plan.matrices.projection, s.nearPlane,
                                        {uint32_t(s.width), uint32_t(s.height)});
     } else if (passes.kind == PassShape::Blended) {
@@ -754,7 +772,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     const FrameMatrices& m = plan.matrices;
     if (plan.layered) recordLayersClear(cmd, r.layers);
     // Lists too long for one buffer: the partial layer and the resolve run band by band.
-    const uint32_t bands = plan.layered ? uint32_t(r.layers.bands.size() - 1) : 1;
+    const uint32_t bands = plan.layered ? plan.bands : 1;
 
     beginRendering(cmd, s, target, bands > 1);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
@@ -780,7 +798,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
         vkCmdSetCullMode(cmd, plan.culls[i]);
-        if (plan.layered && i == kPartialPass) {
+        if (plan.layered && i == kPartialPass && bands > 1) {
             const VkRect2D band = layersBandRect(r.layers, 0);
             vkCmdSetScissor(cmd, 0, 1, &band);
         }

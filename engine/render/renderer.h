@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -98,6 +99,7 @@ struct Renderer {
     VkDeviceSize blockOffsets[4]{}, blockSizes[4]{};
     Image whiteTexture;  // binding 4 while no texture is chosen
     std::map<int, Image> textures;  // by texnumero, loaded on first use
+    std::set<int> refusedTextures;  // whose file could not be used when last tried
     VkSampler whiteSampler = VK_NULL_HANDLE;        // nearest, for whiteTexture
     VkSampler sampler = VK_NULL_HANDLE;             // trilinear
     VkSampler anisotropicSampler = VK_NULL_HANDLE;  // trilinear and anisotropic
@@ -129,6 +131,7 @@ struct FramePlan {
     uint32_t passCount = 0;
     bool layered = false;  // the passes are the opaque and partial layers: clear and resolve them
     VkRect2D layersArea{};  // layered: the pixels the model can cover (the resolve's only work)
+    uint32_t bands = 1;     // layered: the bands the partial layer and the resolve run in
     // The lens: none (its passes are not recorded), or what the lens pass shows.
     std::optional<LensOutput> lens;
     VkPipeline exactPipeline = VK_NULL_HANDLE;

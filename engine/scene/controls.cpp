@@ -512,6 +512,8 @@ State advanceAnimation(const State& s) {
     return r;
 }
 
+bool pictureMoves(const State& s) { return s.animate || s.textureSliding; }
+
 State resetView(const State& s) {
     const State defaults;
     State r = s;

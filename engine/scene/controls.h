@@ -63,6 +63,8 @@ State withKeys(State s, std::string_view keys);
 // bouncing at +-90, spotCutoff += animSpotStep bouncing between 5 and 60; frame += 1 always,
 // the rest only while animate is set.
 State advanceAnimation(const State& s);
+// Whether the frames change by themselves, input or not (the animation, a sliding texture).
+bool pictureMoves(const State& s);
 // Key 0: theta = phi = 0 and the light's position, spotDirection and spotCutoff back to their
 // defaults. Nothing else (the other light and material parameters, the model, the projection,
 // cameraDistance) changes.

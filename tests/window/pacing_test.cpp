@@ -1,5 +1,6 @@
 // How often the window draws (tools/window/pacing.h): the rule, not the clock.
 #include <gtest/gtest.h>
+#include "scene/controls.h"
 #include "window/pacing.h"
 
 namespace {
@@ -33,18 +34,24 @@ TEST(WindowPacing, DueTimesKeepTheRateAndNeverCatchUp) {
 }
 
 // The idle time's first draws: taken at once where the next frame waits a refresh at most, else
-// only once nothing on screen moves or the input is a second old; unpaced, always.
+// only once nothing on screen moves or a frame has waited kLongestFirstDrawWait for the
+// variant; unpaced, always.
 TEST(WindowPacing, SlowFirstDrawsWaitForAStillScene) {
     const double refresh = 1.0 / 60;
     EXPECT_TRUE(tp3w::firstDrawNow(0.005, 0.010, refresh, false, 0.1)) << "fits in the idle time";
     EXPECT_TRUE(tp3w::firstDrawNow(0.012, 0.001, refresh, false, 0.1)) << "delays the next frame less than a refresh";
     EXPECT_FALSE(tp3w::firstDrawNow(0.060, 0.010, refresh, false, 0.1)) << "a cold first draw right after a key";
     EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.010, refresh, true, 0.4)) << "nothing moves";
-    EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.010, refresh, false, 1.0)) << "waited a second";
+    EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.010, refresh, false, tp3w::kLongestFirstDrawWait))
+        << "the frame waited long enough for it";
+    EXPECT_LE(tp3w::kLongestFirstDrawWait, 0.5) << "a moving heavy state stays on über too long after each key";
     EXPECT_TRUE(tp3w::firstDrawNow(0.060, 0.0, 0.0, false, 0.0)) << "unpaced: between two frames, always";
-    EXPECT_FALSE(tp3w::sceneStill(false, 0.1)) << "input just came";
-    EXPECT_TRUE(tp3w::sceneStill(false, tp3w::kStillSeconds));
-    EXPECT_FALSE(tp3w::sceneStill(true, 10.0)) << "the animation moves it";
+    const tp3::State still;
+    EXPECT_FALSE(tp3w::sceneStill(still, 0.1)) << "input just came";
+    EXPECT_TRUE(tp3w::sceneStill(still, tp3w::kStillSeconds));
+    EXPECT_FALSE(tp3w::sceneStill(tp3::withKeys(still, "SPACE"), 10.0)) << "the animation moves it";
+    // Review F5: key k slides the texture every frame; the picture moves without the animation.
+    EXPECT_FALSE(tp3w::sceneStill(tp3::withKeys(still, "t k"), 10.0)) << "the sliding texture moves it";
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ void App::close() {
         reload.reset();
     }
     presenter.reset();  // waits for the device, then the swapchain or the segments go
+    (void)tp3::raiseIdleWork(renderer.modelPipelines);  // the teardown waits for them
     tp3::destroyRenderer(renderer);
     if (surface) vkDestroySurfaceKHR(ctx.instance, surface, nullptr);  // before the instance
     surface = VK_NULL_HANDLE;

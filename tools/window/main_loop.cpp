@@ -134,8 +134,9 @@ void runWindow(App& app, const Options& o, tp3::State s,
         auto idleStep = [&] {
             if (stepShaderReload(app, s)) return true;
             const double now = glfwGetTime(), left = due - now;
-            const bool still = sceneStill(s.animate, now - lastInput);
-            if (firstDrawNow(app.renderer.warmDrawSeconds, left, interval, still, now - lastInput) &&
+            const bool still = sceneStill(s, now - lastInput);
+            if (firstDrawNow(app.renderer.warmDrawSeconds, left, interval, still,
+                             tp3::longestWaitSeconds(app.renderer.modelPipelines)) &&
                 tp3::warmNextVariant(app.renderer))
                 return true;
             if (interval <= 0.0 || presented == 0) return false;

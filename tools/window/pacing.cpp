@@ -1,6 +1,7 @@
 #include "window/pacing.h"
 #include <algorithm>
 #include <GLFW/glfw3.h>
+#include "scene/controls.h"
 
 namespace tp3w {
 
@@ -41,10 +42,10 @@ void waitUntil(double due) {
     }
 }
 
-bool sceneStill(bool animating, double sinceInput) { return !animating && sinceInput >= kStillSeconds; }
+bool sceneStill(const tp3::State& s, double sinceInput) { return !tp3::pictureMoves(s) && sinceInput >= kStillSeconds; }
 
-bool firstDrawNow(double cost, double secondsLeft, double interval, bool still, double sinceInput) {
-    return interval <= 0.0 || cost < std::max(secondsLeft, interval) || still || sinceInput >= kLongestFirstDrawWait;
+bool firstDrawNow(double cost, double secondsLeft, double interval, bool still, double waited) {
+    return interval <= 0.0 || cost < std::max(secondsLeft, interval) || still || waited >= kLongestFirstDrawWait;
 }
 
 }  // namespace tp3w

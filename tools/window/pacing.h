@@ -4,6 +4,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include "scene/state.h"
 
 namespace tp3w {
 
@@ -20,15 +21,18 @@ std::string describePacing(std::optional<int> maxFps, int frames, int refreshRat
 double nextDue(double previousDue, double now, double interval);
 
 // The idle time's off-screen first draws (llvmpipe compiles there, on the queue thread: a frame
-// submitted meanwhile waits). Nothing on screen moves when there is no animation and no input
-// came for kStillSeconds: a late frame of the same picture is not seen. A first draw a frame
-// has asked for is taken now when the next frame would wait for it one refresh at most (its cost, the mean of the last ones, under max(secondsLeft, interval)),
-// when nothing moves, or when the input came kLongestFirstDrawWait ago or more; until then über
-// draws (Mesa's cache cold: 40-100 ms a first draw). Unpaced (interval 0): always.
+// submitted meanwhile waits). Nothing on screen moves when the picture does not change by itself
+// (no animation, no sliding texture: tp3::pictureMoves) and no input came for kStillSeconds: a
+// late frame of the same picture is not seen. A first draw a frame has asked for is taken now
+// when the next frame would wait for it one refresh at most (its cost, the mean of the last
+// ones, under max(secondsLeft, interval)), when nothing moves, or when a frame has waited
+// kLongestFirstDrawWait or more for a variant (tp3::longestWaitSeconds: since the frame asked,
+// not since the last input, so keys pressed faster than that still get their variants); until
+// then über draws (Mesa's cache cold: 40-100 ms a first draw). Unpaced (interval 0): always.
 constexpr double kStillSeconds = 0.35;
-constexpr double kLongestFirstDrawWait = 1.0;  // seconds
-bool sceneStill(bool animating, double sinceInput);
-bool firstDrawNow(double cost, double secondsLeft, double interval, bool still, double sinceInput);
+constexpr double kLongestFirstDrawWait = 0.5;  // seconds
+bool sceneStill(const tp3::State& s, double sinceInput);
+bool firstDrawNow(double cost, double secondsLeft, double interval, bool still, double waited);
 
 // The primary monitor's refresh rate from GLFW's video mode, 0 when unknown. Needs glfwInit.
 int monitorRefreshRate();
