@@ -316,13 +316,16 @@ State takeCreated(ModelPipelines& m, PipelineKey key) {
     return std::move(c.askedBy);
 }
 
+size_t pipelinesAlive(const ModelPipelines& m) { return m.ready.size() + m.created.size() + m.retired.size(); }
+
 std::string hybridSummary(const ModelPipelines& m) {
     size_t variants = 0;
     for (const PipelineKey& k : m.built) variants += isVariant(k);
     return "hybrid: " + std::to_string(variants) + " variants built (" + std::to_string(m.anticipatedBuilds) +
            " ahead of their key, " + std::to_string(m.dropped) + " of those dropped unused), " +
            std::to_string(m.warmed.size()) + " first drawn off-screen, " + std::to_string(m.fallbackDraws) +
-           " frame passes drawn by uber meanwhile, " + std::to_string(m.evictions) + " evicted";
+           " of " + std::to_string(m.framePasses) + " frame passes drawn by uber meanwhile, " +
+           std::to_string(m.evictions) + " evicted";
 }
 
 void destroyModelPipelines(Context& ctx, ModelPipelines& m) {

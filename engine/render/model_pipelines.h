@@ -77,6 +77,7 @@ struct ModelPipelines {
     std::vector<PipelineKey> built;  // every pipeline made, in order (for reports and tests)
     std::vector<PipelineKey> warmed; // every variant first drawn off-screen, in order
     int fallbackDraws = 0;           // hybrid: draws that used the über pipeline meanwhile
+    int framePasses = 0;             // hybrid: the frames' pipeline look-ups (not the off-screen draws')
     int mainThreadBuilds = 0;        // pipelines created on the calling (main) thread
     // Start-up warm draws: every pass draws with its über pipeline, whatever the shading.
     bool uberOnly = false;
@@ -173,6 +174,9 @@ void handOverWorkers(ModelPipelines& from, ModelPipelines& to);
 // A variant waiting in created joins ready (drawn from now on; its off-screen first draw is
 // the caller's next step) and is counted in warmed. Returns the state that asked for it.
 State takeCreated(ModelPipelines& m, PipelineKey key);
+// Every model pipeline alive: ready (über and variants), made ahead and waiting for a first
+// draw, and retired (destroyed once no frame in flight can use them).
+size_t pipelinesAlive(const ModelPipelines& m);
 // One line on what hybrid did: "hybrid: 40 variants built (31 ahead of their key), 40 first
 // drawn off-screen, 3 frames drawn by über meanwhile, 28 evicted".
 std::string hybridSummary(const ModelPipelines& m);

@@ -717,6 +717,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     if (!r.warming && r.modelPipelines.shading == Shading::Hybrid)
         noteFrameVariants(r.modelPipelines, variantKeysOf(r, s));
     auto pipeline = [&](ModelLayer layer) {
+        if (!r.warming) ++r.modelPipelines.framePasses;
         return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, passes.lambert, s.wireframe, layer}, &s);
     };
     if (passes.kind == PassShape::Layered) {

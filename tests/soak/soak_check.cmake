@@ -7,9 +7,14 @@
 #   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
 #     percent of its resident memory at the reference (frame 1000, both printed); in hybrid
 #     (CHECK_PIPELINES) at most TOLERANCE percent above it;
-#   - when CHECK_PIPELINES is on (hybrid), the model pipelines at the end are as many as at the
-#     reference, and at most MAX_PIPELINES (the über pipelines and the bounded variant cache:
-#     the least recently drawn variants are destroyed past the bound).
+#   - when CHECK_PIPELINES is on (hybrid), the model pipelines alive at the end (ready, made
+#     ahead, retired) are as many as at the reference (unless SAME_PIPELINES is OFF: paced, what
+#     anticipation has made ahead at a reading depends on the idle time), and at most
+#     MAX_PIPELINES (the über pipelines and the bounded variant cache: the least recently drawn
+#     variants are destroyed past the bound);
+#   - when FRAMES_DIR is set (tp3 --soak-frames), every frame written there as presented is the
+#     frame tp3-dump (DUMP) draws from its state, byte for byte (COMPARE, png_compare);
+#   - when REFUSED is set, that pattern (a key refused for an unusable texture) is in the output.
 # Under AddressSanitizer CHECK_MEMORY is off: the allocator's quarantine (freed memory held back
 # to catch use-after-free) grows the RSS by design.
 list(REMOVE_ITEM CMD "")
@@ -62,7 +67,10 @@ if(NOT all MATCHES "memory: VmRSS after ${FRAMES} frames = ([0-9]+) kB[^\n]*; ([
   message(FATAL_ERROR "no memory reading at frame ${FRAMES}")
 endif()
 set(atEnd ${CMAKE_MATCH_1})
-if(CHECK_PIPELINES AND NOT CMAKE_MATCH_2 EQUAL pipelines)
+if(NOT DEFINED SAME_PIPELINES)
+  set(SAME_PIPELINES ON)
+endif()
+if(CHECK_PIPELINES AND SAME_PIPELINES AND NOT CMAKE_MATCH_2 EQUAL pipelines)
   message(FATAL_ERROR "${pipelines} model pipelines at frame ${reference}, ${CMAKE_MATCH_2} at the end: "
                       "the variant cache was not full at the reference")
 endif()
@@ -83,4 +91,27 @@ if(CHECK_MEMORY)
     message(FATAL_ERROR "the resident memory moved by more than ${TOLERANCE}% between frame "
                         "${reference} and frame ${FRAMES}")
   endif()
+endif()
+
+if(REFUSED AND NOT all MATCHES "${REFUSED}")
+  message(FATAL_ERROR "no key was refused for an unusable texture (${REFUSED}): the run did not test it")
+endif()
+if(FRAMES_DIR)
+  file(GLOB states ${FRAMES_DIR}/*.json)
+  list(LENGTH states count)
+  if(count LESS 2)
+    message(FATAL_ERROR "tp3 --soak-frames wrote ${count} frames to ${FRAMES_DIR}")
+  endif()
+  foreach(state ${states})
+    string(REGEX REPLACE "\\.json$" "" base "${state}")
+    execute_process(COMMAND ${DUMP} --state ${state} --out ${base}.dump.png RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "tp3-dump --state ${state} exited ${rc}: ${o}${e}")
+    endif()
+    execute_process(COMMAND ${COMPARE} ${base}.png ${base}.dump.png 0 RESULT_VARIABLE rc OUTPUT_VARIABLE o)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "the frame presented at ${base}.png is not tp3-dump's for its state: ${o}")
+    endif()
+  endforeach()
+  message("soak: ${count} frames as presented, each tp3-dump's for its state, byte for byte")
 endif()

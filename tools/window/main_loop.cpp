@@ -114,9 +114,9 @@ void runWindow(App& app, const Options& o, tp3::State s,
     double titleStart = glfwGetTime();
     setTitle(app, windowTitle(s, 0.0));
     bool resized = false, minimised = false;
-    Soak soak(o.soak, o.frames);
     const int refreshRate = monitorRefreshRate();
     const double interval = frameInterval(o.maxFps, o.frames, refreshRate);
+    Soak soak(o.soak, o.frames, interval > 0.0);
     say(describePacing(o.maxFps, o.frames, refreshRate));
     double due = glfwGetTime();
     double lastInput = due;
@@ -176,7 +176,8 @@ void runWindow(App& app, const Options& o, tp3::State s,
         tp3::State next = presented > 0 ? tp3::advanceAnimation(s) : s;
         next.width = fw;  // the frame's size is the framebuffer's, in pixels
         next.height = fh;
-        const bool capture = !o.screenshot.empty() && presented + 1 == o.frames;
+        const bool screenshot = !o.screenshot.empty() && presented + 1 == o.frames;
+        const bool capture = screenshot || soak.wantsCapture(presented + 1);
         Capture shot;
         const FrameResult result =
             app.presenter->drawFrame(app.renderer, next, {uint32_t(fw), uint32_t(fh)}, capture ? &shot : nullptr);
@@ -191,7 +192,8 @@ void runWindow(App& app, const Options& o, tp3::State s,
         ++titleFrames;
         soak.afterFrame(presented, s);
         if (afterFrame) afterFrame(presented);
-        if (capture) saveScreenshot(o, shot);
+        if (screenshot) saveScreenshot(o, shot);
+        if (capture && soak.wantsCapture(presented)) soak.captured(presented, s, shot);
         if (lensLineIn > 0 && --lensLineIn == 0 && app.renderer.lastLensStats)
             say(lensLine(s, *app.renderer.lastLensStats));
         const double now = glfwGetTime();

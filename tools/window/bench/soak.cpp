@@ -1,5 +1,7 @@
 #include "window/bench/soak.h"
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -8,6 +10,7 @@
 #include <GLFW/glfw3.h>
 #include "cli_args.h"
 #include "scene/controls.h"
+#include "scene/image_io.h"
 #include "scene/state_json.h"
 #include "render/model_pipelines.h"
 #include "window/app.h"
@@ -29,6 +32,11 @@ void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& o) {
         o.seed = tp3cli::parseInteger(v, "--seed", 0ULL, std::numeric_limits<unsigned long long>::max());
     });
     cli.flag("--report-memory", o.reportMemory, "print the resident memory after 500 and 1000 frames and after the last");
+    cli.text("--soak-frames", o.framesDir, "DIR",
+             "the soak writes frames 1000, 1250, ... and the last, as presented, to DIR/N.png\n"
+             "and their states to DIR/N.json");
+    cli.text("--soak-fix-textures", o.fixTextures, "DIR",
+             "the soak points TP3_TEXTURE_DIR at DIR from frame 600 (usable files swapped in)");
 }
 
 namespace {
@@ -43,6 +51,13 @@ constexpr int kMinWidth = 240, kMaxWidth = 400, kMinHeight = 180, kMaxHeight = 3
 constexpr int kMaxDrag = 30;   // pixels per drag event, each way
 constexpr int kMaxWheel = 3;   // wheel steps per event, each way
 constexpr int kMemoryEvery = 1000;  // --report-memory also prints every this many frames
+// Paced: one random event every kPacedGap frames (0.2 s at 60 Hz, a quick person's pace), so
+// that idle time comes between them; usable textures swapped in at kFixTexturesFrame, before
+// the memory reference (an upload after it would read as growth).
+constexpr int kPacedGap = 12;
+constexpr int kFixTexturesFrame = 600;
+constexpr int kCaptureEvery = 250;  // --soak-frames: from kMemoryFrame on
+constexpr int kMaxSoakTessellation = 64;  // paced: key 2 only below (the teapot at 256: ~1 s, 120 MB)
 // The frames before each of the two readings with no input: the second starts from the state
 // and window size the first had. What the driver holds depends on the scene drawn (e.g.
 // llvmpipe's geometry-shader output for the teapot in Lambert: ~10 MB, measured), so only
@@ -125,6 +140,16 @@ const std::vector<std::string>& soakKeys() {
     return keys;
 }
 
+// Paced: the unpaced soak's keys, and the lens and the tessellation.
+const std::vector<std::string>& pacedSoakKeys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k = soakKeys();
+        for (const char* t : {"l", "1", "2"}) k.push_back(t);
+        return k;
+    }();
+    return keys;
+}
+
 std::string kib(long v) { return v < 0 ? std::string("unknown") : std::to_string(v) + " kB"; }
 
 }  // namespace
@@ -143,11 +168,24 @@ long residentKiB() {
     return -1;
 }
 
-Soak::Soak(const SoakOptions& options, int frames)
-    : options_(options), frames_(frames), rng_(options.seed) {
+Soak::Soak(const SoakOptions& options, int frames, bool paced)
+    : options_(options), frames_(frames), paced_(paced), rng_(options.seed) {
     if (options_.frames == 0) return;
     times_ = std::make_unique<FrameTimes>(options_.log);
-    say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed));
+    say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed) +
+        (paced_ ? ", paced (one event every " + std::to_string(kPacedGap) + " frames)" : ""));
+    if (!options_.framesDir.empty()) std::filesystem::create_directories(options_.framesDir);
+}
+
+bool Soak::wantsCapture(int frame) const {
+    if (options_.frames == 0 || options_.framesDir.empty()) return false;
+    return frame == frames_ || (frame >= kMemoryFrame && (frame - kMemoryFrame) % kCaptureEvery == 0);
+}
+
+void Soak::captured(int frame, const tp3::State& s, const Capture& c) const {
+    const std::string base = options_.framesDir + "/" + std::to_string(frame);
+    tp3::writePng(base + ".png", c.width, c.height, c.rgba);
+    tp3::saveStateFile(base + ".json", s);
 }
 
 Soak::~Soak() {
@@ -190,7 +228,8 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         finishShaderReload(app, s);  // a key v's pipelines, swapped in
         tp3::finishBuilding(app.ctx, app.renderer.modelPipelines);
         while (tp3::warmNextVariant(app.renderer)) {}  // and their first draws, done
-        pipelines_ = app.renderer.modelPipelines.ready.size();
+        // Every pipeline alive: ready, made ahead and waiting for a first draw, retired.
+        pipelines_ = tp3::pipelinesAlive(app.renderer.modelPipelines);
         times_->restartFrame();
     }
     if (finalStill && presented == frames_ - kStill) {
@@ -198,6 +237,10 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         glfwSetWindowSize(app.window, referenceWidth_, referenceHeight_);
         times_->input("state-of-frame-" + std::to_string(kMemoryFrame - kStill) + " resize " +
                       std::to_string(referenceWidth_) + "x" + std::to_string(referenceHeight_));
+    }
+    if (!options_.fixTextures.empty() && presented == kFixTexturesFrame) {
+        setenv("TP3_TEXTURE_DIR", options_.fixTextures.c_str(), 1);
+        say("soak: usable textures from " + options_.fixTextures + " (TP3_TEXTURE_DIR)");
     }
     if (finalStill || (presented >= kMemoryFrame - kStill && presented < kMemoryFrame)) return;
     if (presented == kReloads[0] || presented == kReloads[1] ||
@@ -217,10 +260,13 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         }
         return;
     }
+    if (paced_ && presented % kPacedGap != 0) return;  // idle time between a person's inputs
     const uint32_t r = draw(100);
     if (r < 35) {
-        const auto& keys = soakKeys();
-        press(app, keys[draw(uint32_t(keys.size()))]);
+        const auto& keys = paced_ ? pacedSoakKeys() : soakKeys();
+        const std::string& key = keys[draw(uint32_t(keys.size()))];
+        if (key == "2" && (s.tessellation == 0 ? 32 : s.tessellation) >= kMaxSoakTessellation) return;  // 0 counts as 32
+        press(app, key);
         ++keys_;
     } else if (r < 47) {
         static const int buttons[] = {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE,

@@ -16,6 +16,15 @@
 // reachable variant built, by frame 1000, the memory reference); after that, each frame draws
 // one event at random.
 // The sequence depends only on the seed and the frame number, so a run is reproducible.
+//
+// Paced (--max-fps N > 0: as a person's session runs, with idle time between the frames), the
+// random part presses one event every kPacedGap frames rather than every frame, so that the
+// idle-time machinery (anticipation, off-screen first draws, eviction) runs between them, and
+// also the keys an unpaced soak leaves out: the lens (l) and the tessellation (1, 2; 2 only
+// below 64 segments). --soak-fix-textures DIR swaps usable textures in at frame 600 (the run
+// starts with unusable files in TP3_TEXTURE_DIR: key t refuses until then). --soak-frames DIR
+// writes the frames presented at 1000, every 250th after it and the last (DIR/N.png, as
+// presented, and DIR/N.json, its state) for a comparison with tp3-dump's (soak_check.cmake).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -23,6 +32,7 @@
 #include <string>
 #include "scene/state.h"
 #include "window/bench/frame_times.h"
+#include "window/presenter.h"
 
 namespace tp3cli {
 class OptionReader;
@@ -37,6 +47,8 @@ struct SoakOptions {
     uint64_t seed = 1;         // --seed S
     bool reportMemory = false;  // --report-memory (implied by --soak)
     std::string log;            // --soak-log FILE: one line per frame (window/bench/frame_times.h)
+    std::string framesDir;      // --soak-frames DIR: frames presented and their states
+    std::string fixTextures;    // --soak-fix-textures DIR: TP3_TEXTURE_DIR from frame 600
 };
 
 // Declares --soak N (which implies --report-memory), --seed S, --soak-log FILE and
@@ -49,8 +61,9 @@ long residentKiB();
 
 class Soak {
 public:
-    // frames: the run's --frames (the last frame, where the final memory is read).
-    Soak(const SoakOptions& options, int frames);
+    // frames: the run's --frames (the last frame, where the final memory is read); paced: the
+    // window waits for its frames' due times.
+    Soak(const SoakOptions& options, int frames, bool paced);
     Soak(const Soak&) = delete;
     Soak& operator=(const Soak&) = delete;
     ~Soak();  // prints the summary, however the loop ended
@@ -66,6 +79,10 @@ public:
     // frames 500 and 1000 and at the last frame. Throws std::runtime_error on a stall, having printed
     // the report and, with --soak-log FILE, written the last frames' states to FILE.<frame>.json.
     void afterFrame(int presented, const tp3::State& s);
+    // Whether frame (1 for the first presented) is to be captured for --soak-frames, and the
+    // capture of it with the state it drew.
+    bool wantsCapture(int frame) const;
+    void captured(int frame, const tp3::State& s, const Capture& c) const;
 
 private:
     void press(App& app, const std::string& token);
@@ -74,6 +91,7 @@ private:
 
     SoakOptions options_;
     int frames_;
+    bool paced_;
     std::mt19937_64 rng_;
     int lastFrame_ = -1;
     int tourStart_ = -1;  // the frame of the last v, which starts a tour
