@@ -36,12 +36,6 @@ GpuMesh uploadMesh(Context& ctx, const std::vector<V>& vertices, const std::vect
     return m;
 }
 
-void destroyMesh(Context& ctx, GpuMesh& m) {
-    destroyBuffer(ctx, m.vertices);
-    destroyBuffer(ctx, m.indices);
-    m.count = 0;
-}
-
 // Binding 4 needs an image even when no texture is chosen.
 Image createWhiteTexture(Context& ctx) {
     return createTexture(ctx, {ImageRGBA8{1, 1, {255, 255, 255, 255}}});
@@ -105,18 +99,24 @@ void writeUniforms(Renderer& r, const FrameSlot& slot, const UniformBlocks& u) {
     std::memcpy(base + r.blockOffsets[3], &u.varsUnif, sizeof u.varsUnif);
 }
 
-const GpuMesh& modelMesh(Renderer& r, const State& s) {
+// keep: one of warmUp's meshes, never released. The others are (render/mesh_cache.h), once no
+// frame in flight can draw them: the plan's mesh pointer is recorded before the next prepareFrame.
+const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false) {
     // The cube's coordinates depend on the texture (die atlas or 0..3); other models ignore it.
     const int tex = (s.model == Cube || s.model == SecondCube) ? s.varsUnif.texnumero : 0;
     auto key = std::make_tuple(s.model, s.tessellation, tex);
-    auto it = r.meshes.find(key);
-    if (it != r.meshes.end()) return it->second;
+    const bool made = !r.meshes.count(key);
+    if (!made) {
+        useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, false);
+        return r.meshes.at(key);
+    }
     Mesh mesh = makeModelMesh(s.model, s.tessellation, tex);
     if (r.options.reverseTriangles)
         for (size_t i = 0, j = mesh.indices.size() - 3; i < j; i += 3, j -= 3)
             std::swap_ranges(mesh.indices.begin() + i, mesh.indices.begin() + i + 3, mesh.indices.begin() + j);
     GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
     m.bounds = boundsOf(mesh);
+    useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, made);
     return m;
 }
 
@@ -485,6 +485,7 @@ void destroyRenderer(Renderer& r) {
     destroyOffscreenTarget(ctx, r.warmTarget);
     destroyFrameCommands(ctx, r.warmCommands);
     for (auto& [key, mesh] : r.meshes) destroyMesh(ctx, mesh);
+    destroyRetiredMeshes(ctx, r.meshUse);
     destroyMesh(ctx, r.axes);
     destroyMesh(ctx, r.markerSphere);
     destroyMesh(ctx, r.markerLine);
@@ -600,7 +601,7 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
         s.model = model;
         for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)}) {
             s.varsUnif.texnumero = t;
-            (void)modelMesh(r, s);
+            (void)modelMesh(r, s, true);
         }
     }
     if (m.shading != Shading::Specialized) buildUberPipelines(r, m);

@@ -20,18 +20,12 @@
 #include "render/frame_data.h"
 #include "render/layers.h"
 #include "render/lens.h"
+#include "render/mesh_cache.h"
 #include "render/model_pipelines.h"
 #include "scene/mesh_bounds.h"
 #include "scene/state.h"
 
 namespace tp3 {
-
-struct GpuMesh {
-    Buffer vertices;
-    Buffer indices;     // empty for non-indexed overlays
-    uint32_t count = 0;  // indices, or vertices when not indexed
-    MeshBounds bounds;   // the models' (overlays: unused)
-};
 
 // Per frame in flight: its own uniform memory and descriptor set.
 struct FrameSlot {
@@ -101,7 +95,8 @@ struct Renderer {
     VkSampler whiteSampler = VK_NULL_HANDLE;        // nearest, for whiteTexture
     VkSampler sampler = VK_NULL_HANDLE;             // trilinear
     VkSampler anisotropicSampler = VK_NULL_HANDLE;  // trilinear and anisotropic
-    std::map<std::tuple<int, int, int>, GpuMesh> meshes;  // (model, tessellation, texnumero)
+    std::map<MeshKey, GpuMesh> meshes;  // (model, tessellation, texnumero); bounded (render/mesh_cache.h)
+    MeshUse meshUse;
     GpuMesh axes, markerSphere, markerLine;
     // The off-screen first draws: a small target of the frame's formats, its own command
     // buffer and a frame slot of its own (the last of slots), bound to the frame's texture and

@@ -1,0 +1,57 @@
+// The models' meshes on the GPU and how long they are kept. Keys 1 and 2 make a mesh per
+// tessellation (the teapot at 256 segments is about 120 MB), so only warmUp's meshes (every
+// model at the start tessellation) are kept for good; of the others, the few drawn last stay,
+// and one not drawn for kMeshIdleFrames goes. A released mesh is destroyed only once no frame
+// in flight can use it, as ModelPipelines does with evicted pipelines.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <set>
+#include <tuple>
+#include <vector>
+#include "gpu/context.h"
+#include "gpu/memory.h"
+#include "scene/mesh_bounds.h"
+
+namespace tp3 {
+
+struct GpuMesh {
+    Buffer vertices;
+    Buffer indices;     // empty for non-indexed overlays
+    uint32_t count = 0;  // indices, or vertices when not indexed
+    MeshBounds bounds;   // the models' (overlays: unused)
+};
+
+void destroyMesh(Context& ctx, GpuMesh& m);
+
+using MeshKey = std::tuple<int, int, int>;  // (model, tessellation, texnumero)
+
+// The meshes besides warmUp's kept at most, and the frames an unused one waits to go.
+constexpr size_t kMaxOtherMeshes = 3;
+constexpr uint64_t kMeshIdleFrames = 120;
+
+// What the renderer knows of its model meshes' use (meshes the renderer did not make, such
+// as the tests' own, are not in it and are never released).
+struct MeshUse {
+    std::set<MeshKey> kept;                 // warmUp's
+    std::map<MeshKey, uint64_t> lastDrawn;  // the others: the frame that last drew each
+    struct Retired {
+        GpuMesh mesh;
+        uint64_t destroyAt = 0;  // the first frame that cannot find it in flight
+    };
+    std::vector<Retired> retired;
+    int released = 0;  // meshes retired so far
+};
+
+// key is drawn by frame (keep: one of warmUp's; made: modelMesh has just made it, else it is
+// followed only if it made it before). Then: destroys the retired meshes no frame in
+// flight can use, and retires from meshes the others not drawn for kMeshIdleFrames, and the
+// least recently drawn ones past kMaxOtherMeshes (never key). A frame prepared at frame F may
+// be in flight until framesInFlight more have been prepared.
+void useMesh(Context& ctx, std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, const MeshKey& key, uint64_t frame,
+             uint32_t framesInFlight, bool keep, bool made);
+// Meshes holding memory: in the map, or retired and waiting for their frames to finish.
+size_t meshesAlive(const std::map<MeshKey, GpuMesh>& meshes, const MeshUse& use);
+void destroyRetiredMeshes(Context& ctx, MeshUse& use);
+
+}  // namespace tp3
