@@ -228,8 +228,9 @@ void destroyLensShaders(Context& ctx, LensShaders& s) {
 }
 
 void prepareLensPipeline(Context& ctx, const Lens& l, LensShaders& s, VkPipelineCache cache) {
-    if (!s.lensPipeline)
-        s.lensPipeline = createGraphicsPipeline(ctx, l.layout, fullScreen(s.vertex, s.lens, s.colourFormat, cache));
+    if (s.lensPipeline) return;
+    s.lensPipeline = createGraphicsPipeline(ctx, l.layout, fullScreen(s.vertex, s.lens, s.colourFormat, cache));
+    ++s.builds;
 }
 
 VkPipeline exactPipelineFor(Context& ctx, LensShaders& s, VkPipelineCache cache, int shape) {
@@ -241,7 +242,9 @@ VkPipeline exactPipelineFor(Context& ctx, LensShaders& s, VkPipelineCache cache,
     // exact.frag's shape at 16.
     d.specialization.assign(14, -1);
     d.specialization.insert(d.specialization.end(), {0, 0, shape});
-    return s.exactPipelines[shape] = createGraphicsPipeline(ctx, s.sceneLayout, d);
+    const VkPipeline p = createGraphicsPipeline(ctx, s.sceneLayout, d);
+    ++s.builds;
+    return s.exactPipelines[shape] = p;
 }
 
 void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkFormat frameFormat) {
@@ -249,7 +252,8 @@ void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkForma
     if (l.frameColour.image && l.frameColour.extent.width == extent.width &&
         l.frameColour.extent.height == extent.height && l.frameFormat == frameFormat)
         return;
-    VK_CHECK(vkDeviceWaitIdle(ctx.device));  // the frames in flight use the old images
+    // The frames in flight use the old images; none exist after releaseIdleLens.
+    if (l.frameColour.image) VK_CHECK(vkDeviceWaitIdle(ctx.device));
     destroyImage(ctx, l.frameColour);
     destroyImage(ctx, l.frameDepth);
     destroyImage(ctx, l.exactColour);
@@ -260,6 +264,53 @@ void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkForma
     l.exactColour = createImage(ctx, extent, VK_FORMAT_R8G8B8A8_UNORM, colour, VK_IMAGE_ASPECT_COLOR_BIT);
     l.frameFormat = frameFormat;
     writeSet(ctx, l);
+}
+
+bool releaseIdleLens(Context& ctx, Lens& l, uint64_t frame, uint32_t framesInFlight) {
+    // As lastDrawn + idle < frame: the counter starts again at 0 after a shader reload (the
+    // device idle then), and a larger lastDrawn must not wrap round.
+    if (!l.frameColour.image || l.lastDrawn + std::max<uint64_t>(kLensIdleFrames, framesInFlight) >= frame)
+        return false;
+    destroyImage(ctx, l.frameColour);
+    destroyImage(ctx, l.frameDepth);
+    destroyImage(ctx, l.exactColour);
+    return true;
+}
+
+Lens createWarmLens(Context& ctx, const Lens& l, uint32_t width, uint32_t height, VkFormat frameFormat) {
+    Lens w;
+    w.setLayout = l.setLayout;
+    w.layout = l.layout;
+    w.sampler = l.sampler;
+    try {
+        const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                                               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+        VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        pool.maxSets = 1;
+        pool.poolSizeCount = 2;
+        pool.pPoolSizes = sizes;
+        VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &w.pool));
+        VkDescriptorSetAllocateInfo a{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        a.descriptorPool = w.pool;
+        a.descriptorSetCount = 1;
+        a.pSetLayouts = &w.setLayout;
+        VK_CHECK(vkAllocateDescriptorSets(ctx.device, &a, &w.set));
+        w.stats = createBuffer(ctx, kCountsSize, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               true);
+        w.recorded.assign(1, false);
+        prepareLens(ctx, w, width, height, frameFormat);  // no images yet: no wait
+    } catch (...) {
+        destroyWarmLens(ctx, w);
+        throw;
+    }
+    return w;
+}
+
+void destroyWarmLens(Context& ctx, Lens& warm) {
+    warm.setLayout = VK_NULL_HANDLE;  // l's
+    warm.layout = VK_NULL_HANDLE;
+    warm.sampler = VK_NULL_HANDLE;
+    destroyLens(ctx, warm);
 }
 
 RenderTarget lensFrameTarget(const Lens& l) {

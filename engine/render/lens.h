@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -36,6 +37,8 @@ struct LensShaders {
     std::map<int, VkPipeline> exactPipelines;  // by exact.frag's SC_SHAPE, made on first use
     VkPipelineLayout sceneLayout = VK_NULL_HANDLE;  // the renderer's (not owned)
     VkFormat colourFormat = VK_FORMAT_UNDEFINED;
+    int builds = 0;              // pipelines made so far (lens and exact)
+    std::set<int> warmedShapes;  // shapes whose exact pipeline warmLens has first drawn
 };
 
 struct Lens {
@@ -52,7 +55,13 @@ struct Lens {
     VkQueryPool timestamps = VK_NULL_HANDLE;  // 3 per slot: start, frame done, exact done
     bool timed = false;                       // the queue has timestamps
     std::vector<bool> recorded;               // per slot: a lens frame was recorded into it
+    uint64_t lastDrawn = 0;  // the frame (ModelPipelines::frame) that last drew with the images
 };
+
+// The lens's images (12 bytes a pixel: 6.5 MB at 900x600) go once it has not drawn for this
+// many frames, and never while a frame in flight may read them; its pipelines stay (see
+// releaseIdleLens).
+constexpr uint64_t kLensIdleFrames = 60;
 
 // The lens's numbers for one frame, as tp3-bench's measureError counts them: the covered pixels
 // off the silhouette, errors in 1/255.
@@ -86,6 +95,14 @@ void prepareLensPipeline(Context& ctx, const Lens& l, LensShaders& s, VkPipeline
 // Outside any command buffer: the frame's and the exact image at width x height (waits for the
 // device when they change). frameFormat is the renderer's colour format.
 void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkFormat frameFormat);
+// Destroys the images (prepareLens makes them again) when frame is more than kLensIdleFrames
+// (and framesInFlight) after lastDrawn: a frame prepared at F may be in flight until
+// framesInFlight more have been prepared. Returns whether it did.
+bool releaseIdleLens(Context& ctx, Lens& l, uint64_t frame, uint32_t framesInFlight);
+// A lens of l's layouts and sampler (not owned) with images of its own at width x height, a set
+// from a pool of its own and one slot of counts: for an off-screen first draw (warmLens).
+Lens createWarmLens(Context& ctx, const Lens& l, uint32_t width, uint32_t height, VkFormat frameFormat);
+void destroyWarmLens(Context& ctx, Lens& warm);
 // The lens's own frame target (the frame is drawn there while the lens is on).
 RenderTarget lensFrameTarget(const Lens& l);
 

@@ -743,6 +743,9 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.exactPipeline = exactPipelineFor(*r.ctx, r.lensShaders, r.pipelineCache.cache, shape);
         plan.exactPush = exactPushOf(s);
         plan.exactArea = exactAreaOf(shape, s);
+        r.lens.lastDrawn = r.modelPipelines.frame;
+    } else {
+        releaseIdleLens(*r.ctx, r.lens, r.modelPipelines.frame, r.modelPipelines.framesInFlight);
     }
     return plan;
 }

@@ -155,6 +155,15 @@ std::vector<State> warmUpStates(const Renderer& r, const State& like);
 bool warmNextVariant(Renderer& r);
 // Draws s once into the small off-screen target with the pipelines prepareFrame picks.
 void warmFrame(Renderer& r, const State& s);
+// The lens's first frame without its costs, for idle time (implemented in render/lens_warm.cpp):
+// makes the lens pipeline and the exact pipeline of s's model (the ones the frame that turns
+// the lens on would make), and with warm draws (warmDrawsOn) draws them once off-screen, into
+// small images of a lens of their own (the lens's own images are neither made nor touched):
+// the model's frame of s, its exact surface and the lens pass, with s's uniforms, texture and
+// sampler and s.lens's output (LensExact if s's lens is off: key l's next), at a size as
+// power-of-two or not as s's (llvmpipe's code depends on it). Returns false, doing nothing,
+// where the model has no exact shape or this shape was already warmed with these shaders.
+bool warmLens(Renderer& r, const State& s);
 // The variants (specialized keys) of the pipelines prepareFrame draws s with, one per distinct
 // pass (two for the transparency layers); none for über shading.
 std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& s);
