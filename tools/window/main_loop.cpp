@@ -140,7 +140,10 @@ void runWindow(App& app, const Options& o, tp3::State s,
                 tp3::warmNextVariant(app.renderer))
                 return true;
             if (interval <= 0.0 || presented == 0) return false;
-            return tp3::anticipateStep(app.renderer, s, left, still);
+            if (tp3::anticipateStep(app.renderer, s, left, still)) return true;
+            // The lens's pipelines and first draw (a few hundred ms), before key l asks for
+            // them: only where nothing on screen moves.
+            return still && s.lens == tp3::LensFrame && tp3::warmLens(app.renderer, s);
         };
         if (idleStep())
             while (interval > 0.0 && glfwGetTime() < due && idleStep()) {}
