@@ -34,10 +34,11 @@ if(TP3_BUILD_TESTS)
   include(GoogleTest)
   set(TP3_WINDOW_TEST_ENV ${TP3_TEST_ENV})
 
-  # The window's event-to-token mapping, its pacing rule and the key table's freeze rule,
-  # without a display.
+  # The window's event-to-token mapping, its pacing rule, the key table's freeze rule and the
+  # frame-log reader, without a display.
   add_executable(tp3_window_input_tests tests/window/input_test.cpp tests/window/pacing_test.cpp
-                 tests/window/key_freezes_test.cpp tools/window/input.cpp tools/window/pacing.cpp
+                 tests/window/key_freezes_test.cpp tests/window/frame_log_test.cpp
+                 tools/window/input.cpp tools/window/pacing.cpp
                  tools/window/bench/key_freezes.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})

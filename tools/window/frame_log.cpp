@@ -43,7 +43,11 @@ std::vector<LoggedFrame> readFrameLog(const std::string& path) {
     std::getline(in, line);  // the header
     for (int number = 2; std::getline(in, line); ++number) {
         LoggedFrame f;
-        const size_t a = line.find('\t'), b = line.find('\t', a + 1), c = line.find('\t', b + 1);
+        // Each search starts after the previous tab only once that tab was found: from npos,
+        // npos + 1 wraps to 0 and would find the first tab again.
+        const size_t a = line.find('\t');
+        const size_t b = a == std::string::npos ? a : line.find('\t', a + 1);
+        const size_t c = b == std::string::npos ? b : line.find('\t', b + 1);
         if (c == std::string::npos) throw std::runtime_error(path + ":" + std::to_string(number) + ": malformed line");
         f.frame = std::atoi(line.c_str());
         f.presentMs = std::strtod(line.c_str() + a + 1, nullptr);
