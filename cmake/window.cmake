@@ -273,6 +273,15 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     REJECT "validation"
     WINDOW ${x} ${fault} TP3_FAULT=present@2 ${tp3} --validate --present swapchain --frames 2
            --screenshot ${w}/present_fails.png)
+  # A submit that fails in a screenshot's frame after the frame's first one (the transparent
+  # teapot's frame is waited for, then drawn again while its lists grow) ends tp3 the same way,
+  # without waiting for the fence that failed submit left reset (it waited for ever: timeout).
+  tp3_window_test(window_swapchain_submit_fails_in_screenshot EXPECT 1
+    PATTERN "present: swapchain.*vkQueueSubmit2[^\n]*VK_ERROR_OUT_OF_DEVICE_MEMORY"
+    REJECT "validation"
+    WINDOW ${x} ${fault} TP3_FAULT=submit@2 timeout 30 ${tp3} --validate --present swapchain
+           --state ${CMAKE_SOURCE_DIR}/tests/window/half_transparent_teapot.json --frames 1
+           --screenshot ${w}/submit_fails.png)
 
   # The same refusal from the kernel itself: kernel.shmmax at 4 MiB in an IPC namespace of the
   # test's own, a resize from 900x600 to 1800x1200.

@@ -100,7 +100,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
         throw;
     }
     if (shm) app.presenter = std::make_unique<ShmPresenter>(app.ctx, std::move(x));
-    else app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format, faults.present);
+    else app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format, faults);
     std::string line = "present: " + app.presenter->describe();
     // Auto on a CPU device that could not have shared memory says why, in the same line.
     if (!shm && path == PresentPath::Auto && noShm != "not a CPU device") line += "; no shm: " + noShm;

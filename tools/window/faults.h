@@ -8,6 +8,8 @@
 //   import        importing the segments as Vulkan host memory is refused
 //   put@N         the N-th ShmPutImage names a segment the server does not know: a real X error
 //   present@N     the N-th vkQueuePresentKHR's result becomes VK_ERROR_SURFACE_LOST_KHR
+//   submit@N      the swapchain path's N-th vkQueueSubmit2 is not made and fails with
+//                 VK_ERROR_OUT_OF_DEVICE_MEMORY, after the fence's reset, as a real one would
 // Unset or empty: no fault. Nothing else reads it; users have no reason to set it.
 #pragma once
 #include <cstddef>
@@ -21,6 +23,7 @@ struct Faults {
     bool import = false;
     int put = 0;      // 0: none
     int present = 0;  // 0: none
+    int submit = 0;   // 0: none
 };
 
 // Throws tp3cli::UsageError naming the bad item.

@@ -44,8 +44,31 @@ Capture readCapture(const Buffer& readback, VkExtent2D extent, VkFormat format) 
     return c;
 }
 
-void submit(tp3::Context& ctx, VkCommandBuffer cmd, VkFence done, VkSemaphore acquired,
-            VkSemaphore renderFinished) {
+// The screenshot's host buffer, destroyed on every way out of drawFrame (a present that fails
+// throws past the capture): at once when no copy into it can still be running, else after the
+// fence of the submit that copies into it.
+struct Readback {
+    tp3::Context& ctx;
+    Buffer buffer;
+    // Set only once a submit copying into the buffer was made and not waited for (a layered
+    // frame waits for each): a submit that fails leaves its fence reset with nothing to signal
+    // it, and a wait on it would never end (an error exit that hangs).
+    VkFence submittedWith = VK_NULL_HANDLE;
+    explicit Readback(tp3::Context& c) : ctx(c) {}
+    Readback(const Readback&) = delete;
+    Readback& operator=(const Readback&) = delete;
+    ~Readback() {
+        if (!buffer.buffer) return;
+        // A destructor cannot throw: a failed wait (a lost device) leaves nothing to wait for.
+        if (submittedWith) (void)vkWaitForFences(ctx.device, 1, &submittedWith, VK_TRUE, UINT64_MAX);
+        tp3::destroyBuffer(ctx, buffer);
+    }
+};
+
+}  // namespace
+
+void SwapchainPresenter::submit(VkCommandBuffer cmd, VkFence done, VkSemaphore acquired,
+                                VkSemaphore renderFinished) {
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     wait.semaphore = acquired;
     // The renderer's first use of the image is its layout change at colour-attachment output.
@@ -62,33 +85,15 @@ void submit(tp3::Context& ctx, VkCommandBuffer cmd, VkFence done, VkSemaphore ac
     s.pCommandBufferInfos = &c;
     s.signalSemaphoreInfoCount = renderFinished ? 1 : 0;
     s.pSignalSemaphoreInfos = &signal;
-    VK_CHECK(vkResetFences(ctx.device, 1, &done));
-    VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &s, done));
+    VK_CHECK(vkResetFences(ctx_.device, 1, &done));
+    const bool fault = ++submits_ == faults_.submit;  // window/faults.h
+    const VkResult r = fault ? VK_ERROR_OUT_OF_DEVICE_MEMORY : vkQueueSubmit2(ctx_.queue, 1, &s, done);
+    if (r != VK_SUCCESS) tp3::throwVulkanError("vkQueueSubmit2", r);
 }
 
-// The screenshot's host buffer, destroyed on every way out of drawFrame (a present that fails
-// throws past the capture): once the frame is submitted, after its fence, since the copy into
-// the buffer may still be running; before that, at once.
-struct Readback {
-    tp3::Context& ctx;
-    Buffer buffer;
-    VkFence submittedWith = VK_NULL_HANDLE;
-    explicit Readback(tp3::Context& c) : ctx(c) {}
-    Readback(const Readback&) = delete;
-    Readback& operator=(const Readback&) = delete;
-    ~Readback() {
-        if (!buffer.buffer) return;
-        // A destructor cannot throw: a failed wait (a lost device) leaves nothing to wait for.
-        if (submittedWith) (void)vkWaitForFences(ctx.device, 1, &submittedWith, VK_TRUE, UINT64_MAX);
-        tp3::destroyBuffer(ctx, buffer);
-    }
-};
-
-}  // namespace
-
 SwapchainPresenter::SwapchainPresenter(tp3::Context& ctx, VkSurfaceKHR surface, VkFormat format,
-                                       int failPresentAt)
-    : ctx_(ctx), surface_(surface), format_(format), failPresentAt_(failPresentAt) {
+                                       const Faults& faults)
+    : ctx_(ctx), surface_(surface), format_(format), faults_(faults) {
     try {
         for (InFlight& f : frames_) {
             tp3::createFrameCommands(ctx, f.commands, true);  // the first wait must not block
@@ -126,7 +131,7 @@ void SwapchainPresenter::abandonAcquire(InFlight& f) {
     // The acquire left a signal pending on f.acquired: waiting for it in an empty batch (fenced,
     // so the slot's next wait still works) makes the semaphore reusable and destroyable. The
     // acquired image is never presented, so the swapchain is recreated before the next frame.
-    submit(ctx_, VK_NULL_HANDLE, f.commands.done, f.acquired, VK_NULL_HANDLE);
+    submit(VK_NULL_HANDLE, f.commands.done, f.acquired, VK_NULL_HANDLE);
     stale_ = true;
 }
 
@@ -180,11 +185,11 @@ FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
             VK_CHECK(vkEndCommandBuffer(cmd));
             const VkSemaphore wait = submitted ? VK_NULL_HANDLE : f.acquired;  // waited on once
             submitted = true;  // from here the fence and the semaphore belong to the submit
-            submit(ctx, cmd, f.commands.done, wait, p.layered ? VK_NULL_HANDLE : sc.renderFinished[image]);
-            readback.submittedWith = f.commands.done;
+            submit(cmd, f.commands.done, wait, p.layered ? VK_NULL_HANDLE : sc.renderFinished[image]);
             if (p.layered) VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
+            else readback.submittedWith = f.commands.done;  // the copy may still be running
         });
-        if (drawn.layered) submit(ctx, VK_NULL_HANDLE, f.commands.done, VK_NULL_HANDLE, sc.renderFinished[image]);
+        if (drawn.layered) submit(VK_NULL_HANDLE, f.commands.done, VK_NULL_HANDLE, sc.renderFinished[image]);
     } catch (...) {
         if (submitted) {  // a redraw failed: the image acquired is never presented
             vkDeviceWaitIdle(ctx.device);
@@ -201,7 +206,7 @@ FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
     present.pSwapchains = &sc.handle;
     present.pImageIndices = &image;
     VkResult presented = vkQueuePresentKHR(ctx.queue, &present);
-    if (++presents_ == failPresentAt_) presented = VK_ERROR_SURFACE_LOST_KHR;  // window/faults.h
+    if (++presents_ == faults_.present) presented = VK_ERROR_SURFACE_LOST_KHR;  // window/faults.h
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) stale_ = true;
     else if (presented != VK_SUCCESS) tp3::throwVulkanError("vkQueuePresentKHR", presented);
 
