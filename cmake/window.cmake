@@ -15,8 +15,8 @@ pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
 # is what only the benchmarks and the tests drive (--bench and its X server, --soak, the
 # frame-time log).
 set(TP3_WINDOW_SOURCES
-  tools/window/app.cpp tools/window/faults.cpp tools/window/input.cpp tools/window/main_loop.cpp
-  tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
+  tools/window/app.cpp tools/window/fallback_presenter.cpp tools/window/faults.cpp
+  tools/window/input.cpp tools/window/main_loop.cpp tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
   tools/window/bench/bench.cpp tools/window/bench/child_process.cpp tools/window/bench/frame_times.cpp
@@ -266,6 +266,15 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
            ${fault} TP3_FAULT=put@1 ${tp3} --validate --keys ${still}
     DUMP ${dump} --validate --keys ${still} --out ${w}/shm_put_dump.png
     COMPARE ${w}/shm_put.png ${w}/shm_put_dump.png)
+  # Then the first frame sent with core PutImage names a drawable the server does not know
+  # (BadDrawable): a swapchain takes the window over, with one line more, and shows the frame.
+  tp3_window_test(window_shm_core_put_refused
+    PATTERN "present: shm[^\n]*imported.*present: X server error on the shared-memory present path: BadShmSeg [^\n]*: frames go through the X connection \\(PutImage\\) from now on\n.*present: X server error on the shared-memory present path: BadDrawable [^\n]*: frames go through the swapchain \\(VK_KHR_swapchain, FIFO\\) from now on\n.*tp3_window_grab: 900x600"
+    REJECT "swapchain \\(VK_KHR_swapchain, FIFO\\) from now on.*from now on"
+    WINDOW ${x} bash ${shown} ${w}/shm_core_put.png "through the swapchain"
+           ${fault} TP3_FAULT=put@1,coreput@1 ${tp3} --validate --keys ${still}
+    DUMP ${dump} --validate --keys ${still} --out ${w}/shm_core_put_dump.png
+    COMPARE ${w}/shm_core_put.png ${w}/shm_core_put_dump.png)
   # A present that fails during a screenshot ends tp3 (exit 1, naming it) with nothing leaked:
   # the validation layer would name the readback buffer at the device's destruction.
   tp3_window_test(window_swapchain_present_fails_in_screenshot EXPECT 1

@@ -7,6 +7,7 @@
 #include "gpu/check.h"
 #include "gpu/shader_compiler.h"
 #include "gpu/swapchain.h"
+#include "window/fallback_presenter.h"
 #include "window/faults.h"
 #include "window/shm_presenter.h"
 #include "window/swapchain_presenter.h"
@@ -99,8 +100,17 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
         closeX11Shm(x);
         throw;
     }
-    if (shm) app.presenter = std::make_unique<ShmPresenter>(app.ctx, std::move(x));
-    else app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format, faults);
+    if (shm) {
+        // An X error on its last way, core PutImage, hands the window to a swapchain.
+        auto makeSurface = [&app] {
+            VK_CHECK(glfwCreateWindowSurface(app.ctx.instance, app.window, nullptr, &app.surface));
+            return app.surface;
+        };
+        app.presenter = std::make_unique<FallbackPresenter>(
+            app.ctx, std::make_unique<ShmPresenter>(app.ctx, std::move(x)), makeSurface, format, faults);
+    } else {
+        app.presenter = std::make_unique<SwapchainPresenter>(app.ctx, app.surface, format, faults);
+    }
     std::string line = "present: " + app.presenter->describe();
     // Auto on a CPU device that could not have shared memory says why, in the same line.
     if (!shm && path == PresentPath::Auto && noShm != "not a CPU device") line += "; no shm: " + noShm;

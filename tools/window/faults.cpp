@@ -31,11 +31,12 @@ Faults parseFaults(const std::string& list) {
         else if (const auto bytes = after("shmmax=")) f.shmmax = size_t(bytes);
         else if (const auto bytes = after("requestmax=")) f.requestmax = size_t(bytes);
         else if (const auto n = after("put@"); n && n < 1000000) f.put = int(n);
+        else if (const auto n = after("coreput@"); n && n < 1000000) f.coreput = int(n);
         else if (const auto n = after("present@"); n && n < 1000000) f.present = int(n);
         else if (const auto n = after("submit@"); n && n < 1000000) f.submit = int(n);
         else
             throw tp3cli::UsageError("TP3_FAULT: unknown item '" + item +
-                                     "' (expected shmmax=BYTES, requestmax=BYTES, import, put@N, present@N or submit@N)");
+                                     "' (expected shmmax=BYTES, requestmax=BYTES, import, put@N, coreput@N, present@N or submit@N)");
     }
     return f;
 }

@@ -7,6 +7,8 @@
 //                 (262140), so PutImage goes in bands of rows
 //   import        importing the segments as Vulkan host memory is refused
 //   put@N         the N-th ShmPutImage names a segment the server does not know: a real X error
+//   coreput@N     the N-th frame sent with core PutImage (the shm path's fallback) names a
+//                 drawable the server does not know: a real X error (BadDrawable)
 //   present@N     the N-th vkQueuePresentKHR's result becomes VK_ERROR_SURFACE_LOST_KHR
 //   submit@N      the swapchain path's N-th vkQueueSubmit2 is not made and fails with
 //                 VK_ERROR_OUT_OF_DEVICE_MEMORY, after the fence's reset, as a real one would
@@ -22,6 +24,7 @@ struct Faults {
     size_t requestmax = 0;  // 0: the server's
     bool import = false;
     int put = 0;      // 0: none
+    int coreput = 0;  // 0: none
     int present = 0;  // 0: none
     int submit = 0;   // 0: none
 };

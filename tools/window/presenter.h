@@ -1,7 +1,9 @@
 // What the window's main loop draws through. Two paths, picked once at start (window/app.h):
 // a swapchain (window/swapchain_presenter.h: every GPU) or, for a CPU device on X11, an offscreen
 // target whose pixels go to the window through MIT-SHM (window/shm_presenter.h), because
-// lavapipe's own X11 swapchain makes the X server convert every frame under Xvfb. No GLFW.
+// lavapipe's own X11 swapchain makes the X server convert every frame under Xvfb; that one
+// hands over to a swapchain when the X server refuses even its last way (window/
+// fallback_presenter.h). No GLFW.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -120,7 +120,7 @@ void ShmPresenter::waitForSegmentOrFallBack(size_t k) {
             say(std::string("present: ") + e.what() + ": frames go through the X connection (PutImage) from now on");
         }
     }
-    pollEvents(x_);  // an X error now, on the core requests, ends the program
+    pollEvents(x_);  // an X error now, on core PutImage, throws (window/fallback_presenter.h)
 }
 
 VkBuffer ShmPresenter::hostBufferFor(size_t k) const {

@@ -224,9 +224,12 @@ void putPixels(X11Shm& x, const uint8_t* pixels, uint32_t width, uint32_t height
     // A row is at most 64 KiB (16384 pixels), under the protocol's least limit (256 KiB).
     if (row > limit) throw X11Error("a row of " + std::to_string(width) + " pixels exceeds an X request");
     const uint32_t band = uint32_t(std::max<size_t>(1, std::min<size_t>(height, limit / row)));
+    // The test seam: a drawable id the server never made, which it answers with BadDrawable.
+    const bool fault = ++x.corePuts == x.faults.coreput;
+    const xcb_drawable_t drawable = fault ? xcb_generate_id(x.conn) : x.window;
     for (uint32_t y = 0; y < height; y += band) {
         const uint32_t rows = std::min(band, height - y);
-        xcb_put_image(x.conn, XCB_IMAGE_FORMAT_Z_PIXMAP, x.window, x.gc, uint16_t(width), uint16_t(rows), 0,
+        xcb_put_image(x.conn, XCB_IMAGE_FORMAT_Z_PIXMAP, drawable, x.gc, uint16_t(width), uint16_t(rows), 0,
                       int16_t(y), 0, x.depth, uint32_t(rows * row), pixels + y * row);
     }
     if (xcb_flush(x.conn) <= 0) connectionBroke(x);

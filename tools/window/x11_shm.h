@@ -43,6 +43,7 @@ struct X11Shm {
     std::function<void()> lost;
     Faults faults;  // the test seam's (window/faults.h): set before openX11Shm
     int puts = 0;   // ShmPutImage requests sent, for Faults::put
+    int corePuts = 0;  // frames sent with core PutImage, for Faults::coreput
 };
 
 struct X11Lost : std::runtime_error {
