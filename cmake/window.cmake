@@ -67,9 +67,10 @@ if(TP3_BUILD_TESTS)
   set(compare $<TARGET_FILE:tp3_png_compare>)
 
   # tp3_window_test(name [EXPECT code] [PATTERN regex] [REJECT regex] [BREAK_SHADERS dir]
-  #                 [WINDOW cmd...] [DUMP cmd...] [COMPARE a.png b.png])
+  #                 [RASTERIZER_THREADS] [WINDOW cmd...] [DUMP cmd...] [COMPARE a.png b.png])
   function(tp3_window_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 T "" "EXPECT;PATTERN;REJECT;BREAK_SHADERS" "WINDOW;DUMP;COMPARE")
+    cmake_parse_arguments(PARSE_ARGV 1 T "RASTERIZER_THREADS" "EXPECT;PATTERN;REJECT;BREAK_SHADERS"
+                          "WINDOW;DUMP;COMPARE")
     if(NOT DEFINED T_EXPECT)
       set(T_EXPECT 0)
     endif()
@@ -80,6 +81,7 @@ if(TP3_BUILD_TESTS)
       "-DWINDOW=${T_WINDOW}" -DEXPECT=${T_EXPECT} "-DPATTERN=${T_PATTERN}" "-DREJECT=${T_REJECT}"
       "-DDUMP=${T_DUMP}" "-DCOMPARE=${T_COMPARE}"
       -DBREAK_SHADERS=${T_BREAK_SHADERS} -DSHADERS=${CMAKE_SOURCE_DIR}/shaders
+      -DRASTERIZER_THREADS=${T_RASTERIZER_THREADS}
       -P ${CMAKE_SOURCE_DIR}/tests/window/window_test.cmake)
     # One X server at a time: xvfb-run -a picks its display number racily. TP3_TEST_NAME names
     # the folder of png_compare's images if the frames differ (tests/artifacts.h).
@@ -153,7 +155,8 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
       set(p --present ${path})
       set(uses "present: ${path}.*")
     endif()
-    tp3_window_test(window_default_frame${sfx}
+    # The rasterizer-thread line must be the one of the case the run is in (window_test.cmake).
+    tp3_window_test(window_default_frame${sfx} RASTERIZER_THREADS
       PATTERN "${uses}device: llvmpipe[^\n]*\n[0-9]+ rasterizer threads?[ ,:].*pacing: none \\(--frames\\).*wrote [^ ]*default${sfx}.png \\(900x600"
       WINDOW ${x} ${tp3} ${p} --validate --frames 3 --screenshot ${w}/default${sfx}.png
       DUMP ${dump} --validate --out ${w}/default_dump${sfx}.png
