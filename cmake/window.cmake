@@ -41,6 +41,9 @@ if(TP3_BUILD_TESTS)
                  tools/window/input.cpp tools/window/pacing.cpp
                  tools/window/bench/key_freezes.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+  # The freeze rule's test runs tools/measure/freezes.py on the same log.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  target_compile_definitions(tp3_window_input_tests PRIVATE TP3_PYTHON="${Python3_EXECUTABLE}")
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_window_input_tests PRIVATE tp3_engine glfw GTest::gtest_main)
   gtest_discover_tests(tp3_window_input_tests PROPERTIES LABELS "window;${TP3_ASAN_LABEL}"

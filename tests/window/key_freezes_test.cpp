@@ -111,11 +111,32 @@ TEST(KeyFreezes, BeforeIsTheMedianOfTheFramesJustBeforeTheKeysFrame) {
     EXPECT_DOUBLE_EQ(k[0].steadyMs, 3);
 }
 
+// The keys line tools/measure/freezes.py prints for log (its second, without the indent),
+// run by the Python found at configure time; "" when it fails.
+std::string freezesPy(const std::string& log) {
+    const std::string command = std::string("'") + TP3_PYTHON + "' '" + TP3_SOURCE_DIR +
+                                "/tools/measure/freezes.py' '" + log + "' 2>&1";
+    std::FILE* p = popen(command.c_str(), "r");
+    if (!p) return "";
+    std::string out;
+    char buf[4096];
+    for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    if (pclose(p) != 0) {
+        ADD_FAILURE() << command << " failed:\n" << out;
+        return "";
+    }
+    const size_t line = out.find("\n   ");
+    if (line == std::string::npos) return "";
+    const size_t end = out.find('\n', line + 1);
+    return out.substr(line + 4, end == std::string::npos ? std::string::npos : end - line - 4);
+}
+
 // A real run's log (the teapot, hybrid, cold caches, the key table's sequence on a loaded
 // machine): each key's worst interval and freeze as tools/measure/freezes.py prints them for
 // the same file ("key worst" with a * for a freeze), so the two stay the same rule.
 TEST(KeyFreezes, AgreesWithFreezesPyOnARealLog) {
-    const auto k = keyFreezes(tp3w::readFrameLog(std::string(TP3_SOURCE_DIR) + "/tests/window/key_run_frames.tsv"));
+    const std::string log = std::string(TP3_SOURCE_DIR) + "/tests/window/key_run_frames.tsv";
+    const auto k = keyFreezes(tp3w::readFrameLog(log));
     std::string printed;
     for (const auto& f : k) {
         char buf[64];
@@ -123,10 +144,8 @@ TEST(KeyFreezes, AgreesWithFreezesPyOnARealLog) {
                       f.froze ? "*" : "");
         printed += buf;
     }
-    EXPECT_EQ(printed,
-              "i 94*  i 145*  r 51*  s 82*  a 24  z 24  d 33*  e 30  j 27  u 31  x 48*  p 40*  LEFT 36*  "
-              "UP 60*  RIGHT 33*  DOWN 40*  t 182*  c 59*  k 36  o 43  o 146*  i 151*  r 94  g 217  n 112  "
-              "n 201  t 206  o 156*  SPACE 128*  0 59  v 122  m 31");
+    EXPECT_EQ(k.size(), 32u);  // the key table's sequence, every key late enough to count
+    EXPECT_EQ(printed, freezesPy(log));
 }
 
 }  // namespace
