@@ -1,12 +1,13 @@
 # `cmake --build <dir> --target remise`: remise.zip with what the course's `make remise` hands in
-# (sources, shaders, CMake files, textures, Rapport.txt), taken from the source tree only.
+# (sources, shaders, CMake files, textures, Rapport.txt), taken from the source tree only, and
+# README.md with docs/, which it links to (pages and figures: 1.8 MB), so no link in it is dead.
 set(TP3_REMISE_ZIP ${CMAKE_BINARY_DIR}/remise.zip)
-set(TP3_REMISE_CONTENT CMakeLists.txt cmake engine shaders textures tools tests Rapport.txt README.md)
+set(TP3_REMISE_CONTENT CMakeLists.txt cmake engine shaders textures tools tests Rapport.txt README.md docs)
 add_custom_target(remise
   COMMAND ${CMAKE_COMMAND} -E rm -f ${TP3_REMISE_ZIP}
   COMMAND ${CMAKE_COMMAND} -E tar cf ${TP3_REMISE_ZIP} --format=zip ${TP3_REMISE_CONTENT}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  COMMENT "remise.zip: sources, shaders, CMake files, textures, Rapport.txt"
+  COMMENT "remise.zip: sources, shaders, CMake files, textures, Rapport.txt, README.md and docs"
   VERBATIM)
 
 # Not in the sanitizer build: the unpacked copy is built without sanitizers either way, so there
@@ -19,5 +20,13 @@ if(TP3_BUILD_TESTS AND NOT TP3_SANITIZE)
             -DWORK=${CMAKE_BINARY_DIR}/remise-test -DDUMP=$<TARGET_FILE:tp3-dump>
             -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -P ${CMAKE_SOURCE_DIR}/tests/remise_test.cmake)
   set_tests_properties(remise_builds_and_renders PROPERTIES
-    LABELS remise TIMEOUT 1800 ENVIRONMENT "${TP3_TEST_ENV}")
+    LABELS remise TIMEOUT 1800 ENVIRONMENT "${TP3_TEST_ENV}" RESOURCE_LOCK tp3_remise_zip)
+  # The same up to the README's links, without the build (a minute, not half an hour).
+  add_test(NAME remise_readme_links
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DZIP=${TP3_REMISE_ZIP}
+            -DWORK=${CMAKE_BINARY_DIR}/remise-links -DLINKS_ONLY=ON
+            -P ${CMAKE_SOURCE_DIR}/tests/remise_test.cmake)
+  # Both remake the one remise.zip.
+  set_tests_properties(remise_readme_links PROPERTIES
+    LABELS remise TIMEOUT 300 RESOURCE_LOCK tp3_remise_zip)
 endif()
