@@ -15,8 +15,8 @@ pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
 # is what only the benchmarks and the tests drive (--bench and its X server, --soak, the
 # frame-time log).
 set(TP3_WINDOW_SOURCES
-  tools/window/app.cpp tools/window/faults.cpp tools/window/input.cpp tools/window/main_loop.cpp
-  tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
+  tools/window/app.cpp tools/window/fallback_presenter.cpp tools/window/faults.cpp
+  tools/window/input.cpp tools/window/main_loop.cpp tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
   tools/window/bench/bench.cpp tools/window/bench/child_process.cpp tools/window/bench/frame_times.cpp
@@ -34,12 +34,16 @@ if(TP3_BUILD_TESTS)
   include(GoogleTest)
   set(TP3_WINDOW_TEST_ENV ${TP3_TEST_ENV})
 
-  # The window's event-to-token mapping, its pacing rule and the key table's freeze rule,
-  # without a display.
+  # The window's event-to-token mapping, its pacing rule, the key table's freeze rule and the
+  # frame-log reader, without a display.
   add_executable(tp3_window_input_tests tests/window/input_test.cpp tests/window/pacing_test.cpp
-                 tests/window/key_freezes_test.cpp tools/window/input.cpp tools/window/pacing.cpp
+                 tests/window/key_freezes_test.cpp tests/window/frame_log_test.cpp
+                 tools/window/input.cpp tools/window/pacing.cpp
                  tools/window/bench/key_freezes.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+  # The freeze rule's test runs tools/measure/freezes.py on the same log.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  target_compile_definitions(tp3_window_input_tests PRIVATE TP3_PYTHON="${Python3_EXECUTABLE}")
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3_window_input_tests PRIVATE tp3_engine glfw GTest::gtest_main)
   gtest_discover_tests(tp3_window_input_tests PROPERTIES LABELS "window;${TP3_ASAN_LABEL}"
@@ -66,9 +70,10 @@ if(TP3_BUILD_TESTS)
   set(compare $<TARGET_FILE:tp3_png_compare>)
 
   # tp3_window_test(name [EXPECT code] [PATTERN regex] [REJECT regex] [BREAK_SHADERS dir]
-  #                 [WINDOW cmd...] [DUMP cmd...] [COMPARE a.png b.png])
+  #                 [RASTERIZER_THREADS] [WINDOW cmd...] [DUMP cmd...] [COMPARE a.png b.png])
   function(tp3_window_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 T "" "EXPECT;PATTERN;REJECT;BREAK_SHADERS" "WINDOW;DUMP;COMPARE")
+    cmake_parse_arguments(PARSE_ARGV 1 T "RASTERIZER_THREADS" "EXPECT;PATTERN;REJECT;BREAK_SHADERS"
+                          "WINDOW;DUMP;COMPARE")
     if(NOT DEFINED T_EXPECT)
       set(T_EXPECT 0)
     endif()
@@ -79,6 +84,7 @@ if(TP3_BUILD_TESTS)
       "-DWINDOW=${T_WINDOW}" -DEXPECT=${T_EXPECT} "-DPATTERN=${T_PATTERN}" "-DREJECT=${T_REJECT}"
       "-DDUMP=${T_DUMP}" "-DCOMPARE=${T_COMPARE}"
       -DBREAK_SHADERS=${T_BREAK_SHADERS} -DSHADERS=${CMAKE_SOURCE_DIR}/shaders
+      -DRASTERIZER_THREADS=${T_RASTERIZER_THREADS}
       -P ${CMAKE_SOURCE_DIR}/tests/window/window_test.cmake)
     # One X server at a time: xvfb-run -a picks its display number racily. TP3_TEST_NAME names
     # the folder of png_compare's images if the frames differ (tests/artifacts.h).
@@ -152,7 +158,8 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
       set(p --present ${path})
       set(uses "present: ${path}.*")
     endif()
-    tp3_window_test(window_default_frame${sfx}
+    # The rasterizer-thread line must be the one of the case the run is in (window_test.cmake).
+    tp3_window_test(window_default_frame${sfx} RASTERIZER_THREADS
       PATTERN "${uses}device: llvmpipe[^\n]*\n[0-9]+ rasterizer threads?[ ,:].*pacing: none \\(--frames\\).*wrote [^ ]*default${sfx}.png \\(900x600"
       WINDOW ${x} ${tp3} ${p} --validate --frames 3 --screenshot ${w}/default${sfx}.png
       DUMP ${dump} --validate --out ${w}/default_dump${sfx}.png
@@ -265,6 +272,15 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
            ${fault} TP3_FAULT=put@1 ${tp3} --validate --keys ${still}
     DUMP ${dump} --validate --keys ${still} --out ${w}/shm_put_dump.png
     COMPARE ${w}/shm_put.png ${w}/shm_put_dump.png)
+  # Then the first frame sent with core PutImage names a drawable the server does not know
+  # (BadDrawable): a swapchain takes the window over, with one line more, and shows the frame.
+  tp3_window_test(window_shm_core_put_refused
+    PATTERN "present: shm[^\n]*imported.*present: X server error on the shared-memory present path: BadShmSeg [^\n]*: frames go through the X connection \\(PutImage\\) from now on\n.*present: X server error on the shared-memory present path: BadDrawable [^\n]*: frames go through the swapchain \\(VK_KHR_swapchain, FIFO\\) from now on\n.*tp3_window_grab: 900x600"
+    REJECT "swapchain \\(VK_KHR_swapchain, FIFO\\) from now on.*from now on"
+    WINDOW ${x} bash ${shown} ${w}/shm_core_put.png "through the swapchain"
+           ${fault} TP3_FAULT=put@1,coreput@1 ${tp3} --validate --keys ${still}
+    DUMP ${dump} --validate --keys ${still} --out ${w}/shm_core_put_dump.png
+    COMPARE ${w}/shm_core_put.png ${w}/shm_core_put_dump.png)
   # A present that fails during a screenshot ends tp3 (exit 1, naming it) with nothing leaked:
   # the validation layer would name the readback buffer at the device's destruction.
   tp3_window_test(window_swapchain_present_fails_in_screenshot EXPECT 1
@@ -272,6 +288,15 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     REJECT "validation"
     WINDOW ${x} ${fault} TP3_FAULT=present@2 ${tp3} --validate --present swapchain --frames 2
            --screenshot ${w}/present_fails.png)
+  # A submit that fails in a screenshot's frame after the frame's first one (the transparent
+  # teapot's frame is waited for, then drawn again while its lists grow) ends tp3 the same way,
+  # without waiting for the fence that failed submit left reset (it waited for ever: timeout).
+  tp3_window_test(window_swapchain_submit_fails_in_screenshot EXPECT 1
+    PATTERN "present: swapchain.*vkQueueSubmit2[^\n]*VK_ERROR_OUT_OF_DEVICE_MEMORY"
+    REJECT "validation"
+    WINDOW ${x} ${fault} TP3_FAULT=submit@2 timeout 30 ${tp3} --validate --present swapchain
+           --state ${CMAKE_SOURCE_DIR}/tests/window/half_transparent_teapot.json --frames 1
+           --screenshot ${w}/submit_fails.png)
 
   # The same refusal from the kernel itself: kernel.shmmax at 4 MiB in an IPC namespace of the
   # test's own, a resize from 900x600 to 1800x1200.
