@@ -213,14 +213,14 @@ tp3_soak(soak_swapchain ${TP3_SOAK_SWAPCHAIN_FRAMES} 3 OFF --present swapchain -
 # soak_hybrid_paced: hybrid at 60 frames a second (--max-fps 60), as a person's session runs:
 # one random event every 12 frames, the lens and tessellation keys too, so that anticipation,
 # off-screen first draws and eviction run in the idle time between frames; it starts with a
-# truncated die (key t refuses) and gets the usable files at frame 600. Every pipeline alive
-# is counted at the readings (ready, made ahead, retired), and the frames written at 1000,
+# truncated die (key t refuses) and gets the usable files at frame 600. Every pipeline kept
+# is counted at the readings (ready, and made but waiting for a first draw), and the frames written at 1000,
 # 1250, ... and the last are each tp3-dump's for their state.
 set(paced_frames ${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.frames)
 add_test(NAME soak_hybrid_paced COMMAND ${CMAKE_COMMAND}
   "-DCMD=${x};${tp3};--validate;--shading;hybrid;--max-fps;60;--size;320x240;--soak;${TP3_SOAK_PACED_FRAMES};--seed;4;--soak-log;${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.log;--soak-frames;${paced_frames};--soak-fix-textures;${CMAKE_SOURCE_DIR}/textures"
   -DFRAMES=${TP3_SOAK_PACED_FRAMES} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=ON -DSAME_PIPELINES=OFF
-  -DMAX_PIPELINES=28 -DTOLERANCE=5 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump>
+  -DMAX_PIPELINES=28 -DTOLERANCE=5 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
   -DCOMPARE=$<TARGET_FILE:tp3_png_compare> "-DREFUSED=de.png: cannot decode.*the texture stays as it was"
   -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
 set_tests_properties(soak_hybrid_paced PROPERTIES LABELS soak RESOURCE_LOCK tp3_xvfb TIMEOUT 900

@@ -63,10 +63,14 @@ std::map<PipelineKey, uint64_t>::iterator leastRecentlyDrawn(ModelPipelines& m) 
 }
 
 // Made-ahead variants waiting for their first draw count against the bound as the ready ones
-// do: they hold as much of the driver's memory.
+// do: they hold as much of the driver's memory. Not those a frame asked for: they are due for
+// their first draw and join the ready ones then; counting them would evict, for a batch of
+// them (a quick run of keys), the ready ones their own states draw with (the other layer of a
+// transparent frame), which their first draws would then ask for again, for ever.
 void evictBeyondBound(ModelPipelines& m) {
     if (m.maxVariants == 0) return;
-    size_t variants = m.lastDrawn.size() + m.created.size();
+    size_t variants = m.lastDrawn.size();
+    for (const auto& [key, c] : m.created) variants += m.speculative.count(key);
     while (variants > m.maxVariants) {
         const auto oldest = leastRecentlyDrawn(m);
         if (oldest == m.lastDrawn.end()) return;  // only the frame's own are left: they stay
@@ -316,7 +320,7 @@ State takeCreated(ModelPipelines& m, PipelineKey key) {
     return std::move(c.askedBy);
 }
 
-size_t pipelinesAlive(const ModelPipelines& m) { return m.ready.size() + m.created.size() + m.retired.size(); }
+size_t pipelinesAlive(const ModelPipelines& m) { return m.ready.size() + m.created.size(); }
 
 std::string hybridSummary(const ModelPipelines& m) {
     size_t variants = 0;

@@ -174,8 +174,9 @@ void handOverWorkers(ModelPipelines& from, ModelPipelines& to);
 // A variant waiting in created joins ready (drawn from now on; its off-screen first draw is
 // the caller's next step) and is counted in warmed. Returns the state that asked for it.
 State takeCreated(ModelPipelines& m, PipelineKey key);
-// Every model pipeline alive: ready (über and variants), made ahead and waiting for a first
-// draw, and retired (destroyed once no frame in flight can use them).
+// Every model pipeline kept: ready (über and variants) and made, waiting for a first draw
+// (ahead of its key or asked for). The retired ones are not counted: they go within
+// framesInFlight + 1 frames (SpecializedVsUber.EvictionNeverDestroysAPipelineInFlight).
 size_t pipelinesAlive(const ModelPipelines& m);
 // One line on what hybrid did: "hybrid: 40 variants built (31 ahead of their key), 40 first
 // drawn off-screen, 3 frames drawn by über meanwhile, 28 evicted".

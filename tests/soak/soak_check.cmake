@@ -7,13 +7,14 @@
 #   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
 #     percent of its resident memory at the reference (frame 1000, both printed); in hybrid
 #     (CHECK_PIPELINES) at most TOLERANCE percent above it;
-#   - when CHECK_PIPELINES is on (hybrid), the model pipelines alive at the end (ready, made
-#     ahead, retired) are as many as at the reference (unless SAME_PIPELINES is OFF: paced, what
+#   - when CHECK_PIPELINES is on (hybrid), the model pipelines kept at the end (ready, and made
+#     but waiting for a first draw) are as many as at the reference (unless SAME_PIPELINES is OFF: paced, what
 #     anticipation has made ahead at a reading depends on the idle time), and at most
 #     MAX_PIPELINES (the über pipelines and the bounded variant cache: the least recently drawn
 #     variants are destroyed past the bound);
 #   - when FRAMES_DIR is set (tp3 --soak-frames), every frame written there as presented is the
-#     frame tp3-dump (DUMP) draws from its state, byte for byte (COMPARE, png_compare);
+#     frame tp3-dump (DUMP, with TP3_TEXTURE_DIR=DUMP_TEXTURES) draws from its state, byte for
+#     byte (COMPARE, png_compare);
 #   - when REFUSED is set, that pattern (a key refused for an unusable texture) is in the output.
 # Under AddressSanitizer CHECK_MEMORY is off: the allocator's quarantine (freed memory held back
 # to catch use-after-free) grows the RSS by design.
@@ -104,7 +105,8 @@ if(FRAMES_DIR)
   endif()
   foreach(state ${states})
     string(REGEX REPLACE "\\.json$" "" base "${state}")
-    execute_process(COMMAND ${DUMP} --state ${state} --out ${base}.dump.png RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+    # The textures the soak ended with (--soak-fix-textures), not the test's unusable ones.
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env TP3_TEXTURE_DIR=${DUMP_TEXTURES} ${DUMP} --state ${state} --out ${base}.dump.png RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "tp3-dump --state ${state} exited ${rc}: ${o}${e}")
     endif()

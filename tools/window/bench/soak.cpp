@@ -99,6 +99,16 @@ constexpr int kDrawStates = combinations(kDrawStateDials);          // 432
 constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 453, after the frame of the v
 constexpr int kReloads[] = {1, 1 + kTourFrames + 1};
 static_assert(kReloads[1] + kTourFrames < kMemoryFrame - kStill, "the warm-up ends before the memory reference");
+// Paced, after the second tour: the keys only the paced soak presses, so that what they make
+// for the first time (the lens's pipelines per shape and llvmpipe's variants of them, the
+// meshes of each tessellation) is made before the memory reference: the lens on each model
+// (an odometer over l and m), then each model's tessellations 64, 32, 16, 8 and back to 32.
+constexpr Dial kLensDials[] = {{"l", 3}, {"m", 7}};
+constexpr const char* kTessellationRound[] = {"2", "1", "1", "1", "2", "2"};
+constexpr int kTessellationSteps = int(std::size(kTessellationRound));
+constexpr int kPacedTourFrames = combinations(kLensDials) + kTessellationSteps * 7;
+static_assert(kReloads[1] + kTourFrames + kPacedTourFrames < kMemoryFrame - kStill,
+              "the paced tour ends before the memory reference");
 // The frames after kMemoryFrame are timed against the stall limits (window/bench/frame_times.h): the
 // two first tours compile every pipeline and driver variant for the first time, which is the
 // start-up's cost, not a stall. The later tours (after each v) are checked.
@@ -137,6 +147,14 @@ const std::vector<std::string>& soakKeys() {
         }
         return k;
     }();
+    return keys;
+}
+
+std::vector<const char*> pacedTourKeys(int step) {
+    if (step < combinations(kLensDials)) return turnDials(kLensDials, step);
+    step -= combinations(kLensDials);
+    std::vector<const char*> keys{kTessellationRound[step % kTessellationSteps]};
+    if (step % kTessellationSteps == kTessellationSteps - 1) keys.push_back("m");  // the next model
     return keys;
 }
 
@@ -228,7 +246,7 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         finishShaderReload(app, s);  // a key v's pipelines, swapped in
         tp3::finishBuilding(app.ctx, app.renderer.modelPipelines);
         while (tp3::warmNextVariant(app.renderer)) {}  // and their first draws, done
-        // Every pipeline alive: ready, made ahead and waiting for a first draw, retired.
+        // Every pipeline kept: ready, and made but waiting for a first draw (ahead or asked).
         pipelines_ = tp3::pipelinesAlive(app.renderer.modelPipelines);
         times_->restartFrame();
     }
@@ -255,6 +273,14 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     if (tourStart_ >= 0 && step < kTourFrames) {
         for (const char* key : step < kDrawStates ? turnDials(kDrawStateDials, step)
                                                   : turnDials(kMeshDials, step - kDrawStates)) {
+            press(app, key);
+            ++keys_;
+        }
+        return;
+    }
+    const int pacedStep = step - kTourFrames;
+    if (paced_ && tourStart_ == kReloads[1] && pacedStep >= 0 && pacedStep < kPacedTourFrames) {
+        for (const char* key : pacedTourKeys(pacedStep)) {
             press(app, key);
             ++keys_;
         }
