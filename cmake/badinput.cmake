@@ -158,6 +158,14 @@ tp3_bad_input(badinput_window_texture_while_running EXPECT 0 LABEL window
   CMD ${x} ${tp3} --validate --size 320x240 --soak 400 --seed 3
   ENV TP3_TEXTURE_DIR=${bi}/textures_truncated TIMEOUT 180)
 set_tests_properties(badinput_window_texture_while_running PROPERTIES RESOURCE_LOCK tp3_xvfb)
+# Review F1: the same file, the window paced (its idle time anticipates the states one key
+# away, key t's among them) and no key pressed: the window goes on (before: after about a
+# second it closed with exit 2 and the usage line), and it did anticipate.
+tp3_bad_input(badinput_window_texture_anticipated EXPECT 0 LABEL window
+  PATTERN "pacing: at most 60 frames.*hybrid: [0-9]+ variants built [(][1-9][0-9]* ahead of their key"
+  CMD ${x} ${tp3} --validate --size 320x240 --max-fps 60 --frames 150
+  ENV TP3_TEXTURE_DIR=${bi}/textures_truncated TIMEOUT 180)
+set_tests_properties(badinput_window_texture_anticipated PROPERTIES RESOURCE_LOCK tp3_xvfb)
 # The X server killed under a running tp3: GLFW 3.3 leaves a lost connection to Xlib, whose I/O
 # error handler (tp3's, window/x11_glfw.h) prints "X connection to :N broken" and exits 1; no
 # crash, no hang.

@@ -357,7 +357,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   # flight, under the validation layer, on both present paths.
   foreach(path shm swapchain)
     tp3_window_test(window_anticipates_${path}
-      PATTERN "hybrid: [0-9]+ variants built \\([1-9][0-9]* ahead of their key\\), [1-9][0-9]* first drawn off-screen"
+      PATTERN "hybrid: [0-9]+ variants built \\([1-9][0-9]* ahead of their key, [0-9]+ of those dropped unused\\), [1-9][0-9]* first drawn off-screen"
       REJECT "[Vv]alidation|warning|error"
       WINDOW ${x} ${tp3} --validate --present ${path} --size 320x240 --bench-inject "i r t o o g n i"
              --bench-key-gap 400)
