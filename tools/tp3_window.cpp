@@ -38,14 +38,18 @@ void probeTexture(const tp3::State& before, const tp3::State& after) {
 
 // The exit never waits for idle-priority work (an anticipated variant's build, which a busy
 // machine may give no core for seconds): it is raised back to normal priority, and where the
-// system refuses (Linux, unprivileged: RLIMIT_NICE), tp3 ends at once without tearing the
-// device down (a driver call still runs on that thread; the process's end frees it all).
+// system refuses (Linux, unprivileged: RLIMIT_NICE), tp3 takes its window off the screen and
+// ends at once without tearing the device down (a driver call still runs on that thread; the
+// process's end frees it all). The kernel still ends the process only once that thread has run
+// again (measured with 4 busy loops on 2 cores: 11-17 s), which no call of ours can shorten;
+// the window is gone meanwhile.
 void endWithoutIdleWork(App& app, tp3::ValidationLog& log, bool validate) {
     tp3::ModelPipelines& m = app.renderer.modelPipelines;
     if (!tp3::idleWorkRunning(m) || tp3::raiseIdleWork(m)) return;  // then the teardown waits boundedly
     say("exit: a pipeline build still runs at idle priority and the system will not raise it; "
         "ending without waiting for it (the pipeline cache is not saved this time)");
     const int code = tp3::validationExitCode(log, validate, "tp3");
+    app.hide();
     std::fflush(nullptr);
     std::_Exit(code);
 }

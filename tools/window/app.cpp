@@ -59,6 +59,12 @@ void App::close() {
     glfwStarted = false;
 }
 
+void App::hide() {
+    if (!window) return;
+    glfwHideWindow(window);
+    glfwPollEvents();  // sends the request to the X server now
+}
+
 void openApp(App& app, int width, int height, tp3::ContextOptions options,
              const tp3::RendererOptions& rendererOptions, PresentPath path) {
     const Faults faults = faultsFromEnvironment();  // a bad test seam fails before any window

@@ -38,6 +38,8 @@ struct App {
     App& operator=(const App&) = delete;
     ~App() { close(); }
     void close();
+    // Takes the window off the screen now (the process may outlive it: tp3_window.cpp's exit).
+    void hide();
 };
 
 // Opens a width x height window (screen coordinates) and everything that draws into it, on the
