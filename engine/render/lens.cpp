@@ -136,6 +136,27 @@ VkRect2D exactAreaOf(int shape, const State& s) {
                         {uint32_t(std::max(s.width, 1)), uint32_t(std::max(s.height, 1))});
 }
 
+namespace {
+
+// l's descriptor pool and its one set 1 (the frame, the exact surface, the counts), of
+// l.setLayout.
+void createLensSet(Context& ctx, Lens& l) {
+    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool.maxSets = 1;
+    pool.poolSizeCount = 2;
+    pool.pPoolSizes = sizes;
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &l.pool));
+    VkDescriptorSetAllocateInfo a{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    a.descriptorPool = l.pool;
+    a.descriptorSetCount = 1;
+    a.pSetLayouts = &l.setLayout;
+    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &a, &l.set));
+}
+
+}  // namespace
+
 void createLens(Context& ctx, Lens& l, VkDescriptorSetLayout sceneSet, uint32_t slots) {
     VkDescriptorSetLayoutBinding bindings[3]{};
     for (uint32_t i = 0; i < 3; ++i)
@@ -153,18 +174,7 @@ void createLens(Context& ctx, Lens& l, VkDescriptorSetLayout sceneSet, uint32_t 
     layout.pushConstantRangeCount = 1;
     layout.pPushConstantRanges = &push;
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &layout, nullptr, &l.layout));
-    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
-                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool.maxSets = 1;
-    pool.poolSizeCount = 2;
-    pool.pPoolSizes = sizes;
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &l.pool));
-    VkDescriptorSetAllocateInfo a{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    a.descriptorPool = l.pool;
-    a.descriptorSetCount = 1;
-    a.pSetLayouts = &l.setLayout;
-    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &a, &l.set));
+    createLensSet(ctx, l);
     l.sampler = createTextureSampler(ctx, TextureFilter::Nearest);
     slots = std::max(slots, 1u);
     l.stats = createBuffer(ctx, kCountsSize * slots, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -283,18 +293,7 @@ Lens createWarmLens(Context& ctx, const Lens& l, uint32_t width, uint32_t height
     w.layout = l.layout;
     w.sampler = l.sampler;
     try {
-        const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-        VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        pool.maxSets = 1;
-        pool.poolSizeCount = 2;
-        pool.pPoolSizes = sizes;
-        VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &w.pool));
-        VkDescriptorSetAllocateInfo a{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        a.descriptorPool = w.pool;
-        a.descriptorSetCount = 1;
-        a.pSetLayouts = &w.setLayout;
-        VK_CHECK(vkAllocateDescriptorSets(ctx.device, &a, &w.set));
+        createLensSet(ctx, w);
         w.stats = createBuffer(ctx, kCountsSize, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                true);
         w.recorded.assign(1, false);

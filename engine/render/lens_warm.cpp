@@ -31,17 +31,8 @@ bool warmLens(Renderer& r, const State& asked) {
     w.lens = LensFrame;
     w.showAxes = w.showLightMarker = false;
     const std::optional<LensStats> lensNumbers = r.lastLensStats;
-    r.warming = true;
-    FramePlan plan;
-    try {
-        plan = prepareFrame(r, w);
-    } catch (...) {
-        r.warming = false;
-        throw;
-    }
-    r.warming = false;
     const uint32_t width = warmSide(asked.width), height = warmSide(asked.height);
-    if (plan.layered) plan.layersArea = {{0, 0}, {width, height}};
+    const FramePlan plan = prepareWarmPlan(r, w, {width, height});
     // The exact surface at the small size, so that its pass shades pixels.
     State small = asked;
     small.width = int(width);

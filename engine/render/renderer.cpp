@@ -534,24 +534,7 @@ void warmFrame(Renderer& r, const State& s) {
     State w = s;
     w.lens = LensFrame;
     const std::optional<LensStats> lensNumbers = r.lastLensStats;
-    r.warming = true;
-    FramePlan plan;
-    try {
-        plan = prepareFrame(r, w);
-    } catch (...) {
-        r.warming = false;
-        throw;
-    }
-    r.warming = false;
-    // The resolve over the whole small target: the frame's own rectangle (the model's, at the
-    // frame's size) mostly falls outside 16x16, and a resolve cut to nothing is never first
-    // drawn, so the key that first shows transparent texels compiled it on its frame.
-    // One band: the frame's own are rows of the frame's size, outside the small target (the
-    // code compiled is the same for any band).
-    if (plan.layered) {
-        plan.layersArea = {{0, 0}, r.warmTarget.colour.extent};
-        plan.bands = 1;
-    }
+    FramePlan plan = prepareWarmPlan(r, w, r.warmTarget.colour.extent);
     VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
     recordFrame(r, cmd, w, plan, renderTargetOf(r.warmTarget), r.warmSlot);
     submitAndWait(ctx, r.warmCommands);
@@ -561,6 +544,28 @@ void warmFrame(Renderer& r, const State& s) {
     // A slow one is remembered for a while (Mesa's cache cold, the next is likely slow too),
     // then forgotten as quick ones follow: the expected cost errs on the long side.
     r.warmDrawSeconds = std::max(seconds, r.warmDrawSeconds * 0.75);
+}
+
+FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small) {
+    r.warming = true;
+    FramePlan plan;
+    try {
+        plan = prepareFrame(r, s);
+    } catch (...) {
+        r.warming = false;
+        throw;
+    }
+    r.warming = false;
+    // The resolve over the whole small target: the frame's own rectangle (the model's, at the
+    // frame's size) mostly falls outside it, and a resolve cut to nothing is never first
+    // drawn, so the key that first shows transparent texels compiled it on its frame.
+    // One band: the frame's own are rows of the frame's size, outside the small target (review
+    // F4: render areas outside it; the code compiled is the same for any band).
+    if (plan.layered) {
+        plan.layersArea = {{0, 0}, small};
+        plan.bands = 1;
+    }
+    return plan;
 }
 
 bool warmNextVariant(Renderer& r) {

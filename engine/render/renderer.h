@@ -158,6 +158,10 @@ std::vector<State> warmUpStates(const Renderer& r, const State& like);
 bool warmNextVariant(Renderer& r);
 // Draws s once into the small off-screen target with the pipelines prepareFrame picks.
 void warmFrame(Renderer& r, const State& s);
+// The plan of an off-screen first draw of s into a target of extent small: s's own (its size:
+// the same passes, culls and layers), not counted as a frame, its layers resolved over the
+// whole small target in one band.
+FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small);
 // The lens's first frame without its costs, for idle time (implemented in render/lens_warm.cpp):
 // makes the lens pipeline and the exact pipeline of s's model (the ones the frame that turns
 // the lens on would make), and with warm draws (warmDrawsOn) draws them once off-screen, into

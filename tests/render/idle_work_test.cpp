@@ -73,9 +73,11 @@ TEST(IdleWork, AnticipationPassesOverATextureThatCannotBeLoaded) {
 }
 
 // A worker that a busy machine gives no core: the builds made on an idle-priority thread
-// (anticipated variants) block until released; the others go through.
+// (anticipated variants) block until released; the others go through. policyAfter: the
+// blocked thread's scheduling policy once released.
 struct StarvedIdleWorkers {
     std::atomic<bool> released{false}, blockedOne{false}, timedOut{false};
+    std::atomic<int> policyAfter{-1};
     void install(ModelPipelines& m) {
         m.beforeBuild = [this](const PipelineKey&) {
             if (sched_getscheduler(0) != SCHED_IDLE) return;
@@ -85,7 +87,11 @@ struct StarvedIdleWorkers {
             while (!released && std::chrono::steady_clock::now() < until)
                 std::this_thread::sleep_for(std::chrono::milliseconds(2));
             if (!released) timedOut = true;
+            policyAfter = sched_getscheduler(0);
         };
+    }
+    void waitUntilBlocked() const {
+        while (!blockedOne) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
 };
 
@@ -109,7 +115,7 @@ TEST(IdleWork, AVariantAFrameNeedsNeverWaitsForIdleTime) {
     });
     ASSERT_NE(neighbour, controlsTable().end());
     const State next = withKeys(s, neighbour->tokens.front());
-    while (!starved.blockedOne) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    starved.waitUntilBlocked();
     EXPECT_TRUE(idleWorkRunning(m));
     renderFrame(h, next);  // über, and the variant asked for
     finishBuilding(h.ctx, m);
@@ -138,7 +144,7 @@ TEST(IdleWork, AReloadNeverWaitsForIdleTime) {
     const State s = smallGouraud();
     drawUntilSwitched(h, s);
     ASSERT_TRUE(anticipateStep(h.renderer, s, 1.0, false));
-    while (!starved.blockedOne) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    starved.waitUntilBlocked();
     std::unique_ptr<ShaderSet> set = buildShaderSet(h.renderer, shaderSetRecipe(h.renderer, &s), builtShaderSpirv());
     while (warmShaderSetStep(h.renderer, *set, s)) {}
     installShaderSet(h.renderer, *set);
@@ -162,24 +168,17 @@ TEST(IdleWork, TheExitRaisesIdleWorkersOrSaysItCannot) {
     Headless h;
     createBoundedHybrid(h, kDefaultMaxVariants);
     ModelPipelines& m = h.renderer.modelPipelines;
-    std::atomic<bool> release{false};
-    std::atomic<int> policyAfter{-1};
-    m.beforeBuild = [&](const PipelineKey&) {
-        if (sched_getscheduler(0) != SCHED_IDLE) return;
-        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-        while (!release && std::chrono::steady_clock::now() < until)
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        policyAfter = sched_getscheduler(0);
-    };
+    StarvedIdleWorkers starved;
+    starved.install(m);
     const State s = smallGouraud();
     drawUntilSwitched(h, s);
     ASSERT_TRUE(anticipateStep(h.renderer, s, 1.0, false));
     ASSERT_TRUE(idleWorkRunning(m));
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // inside the build, at idle priority
+    starved.waitUntilBlocked();  // inside the build, at idle priority
     const bool raised = raiseIdleWork(m);
-    release = true;
+    starved.released = true;
     finishBuilding(h.ctx, m);
-    EXPECT_EQ(policyAfter.load() == SCHED_OTHER, raised) << "raiseIdleWork's answer is not what the thread got";
+    EXPECT_EQ(starved.policyAfter.load() == SCHED_OTHER, raised) << "raiseIdleWork's answer is not what the thread got";
     std::printf("idle worker raised back to normal priority: %s\n", raised ? "yes" : "no (refused here)");
     destroyHeadless(h);
     EXPECT_FALSE(anyLogged(h));
