@@ -99,10 +99,10 @@ struct StarvedIdleWorkers {
 // priority: the frame's variant comes while the idle one is still starved; the idle one's
 // pipeline is destroyed once it finishes.
 TEST(IdleWork, AVariantAFrameNeedsNeverWaitsForIdleTime) {
+    StarvedIdleWorkers starved;  // before h: its workers, joined by h's teardown, use it
     Headless h;
     createBoundedHybrid(h, kDefaultMaxVariants);
     ModelPipelines& m = h.renderer.modelPipelines;
-    StarvedIdleWorkers starved;
     starved.install(m);
     const State s = smallGouraud();
     drawUntilSwitched(h, s);
@@ -137,9 +137,9 @@ TEST(IdleWork, AVariantAFrameNeedsNeverWaitsForIdleTime) {
 // F2: key v swaps its set in without waiting for the previous set's idle-priority workers;
 // they finish later with the modules they read, and nothing leaks.
 TEST(IdleWork, AReloadNeverWaitsForIdleTime) {
+    StarvedIdleWorkers starved;  // before h: its workers, joined by h's teardown, use it
     Headless h;
     createBoundedHybrid(h, kDefaultMaxVariants);
-    StarvedIdleWorkers starved;
     starved.install(h.renderer.modelPipelines);
     const State s = smallGouraud();
     drawUntilSwitched(h, s);
@@ -165,10 +165,10 @@ TEST(IdleWork, AReloadNeverWaitsForIdleTime) {
 // system allows it (root, CAP_SYS_NICE), so the teardown's wait is bounded; where it refuses
 // (unprivileged), raiseIdleWork says so and the window ends without waiting (tp3_window.cpp).
 TEST(IdleWork, TheExitRaisesIdleWorkersOrSaysItCannot) {
+    StarvedIdleWorkers starved;  // before h: its workers, joined by h's teardown, use it
     Headless h;
     createBoundedHybrid(h, kDefaultMaxVariants);
     ModelPipelines& m = h.renderer.modelPipelines;
-    StarvedIdleWorkers starved;
     starved.install(m);
     const State s = smallGouraud();
     drawUntilSwitched(h, s);
