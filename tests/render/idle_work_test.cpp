@@ -90,10 +90,27 @@ struct StarvedIdleWorkers {
             policyAfter = sched_getscheduler(0);
         };
     }
+    // An idle thread may itself wait for a core before it reaches the seam (the suite runs
+    // beside other tests): bounded, so that a regression fails rather than hangs.
     void waitUntilBlocked() const {
-        while (!blockedOne) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (!blockedOne && std::chrono::steady_clock::now() < until)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        ASSERT_TRUE(blockedOne) << "the idle worker never reached its build";
     }
 };
+
+// Draws s until the leftover builds are reaped. Released, an idle worker still needs a core to
+// finish: raised back to normal priority where the system allows it, else given time (bounded).
+void drawUntilReaped(Headless& h, const State& s) {
+    ModelPipelines& m = h.renderer.modelPipelines;
+    (void)raiseIdleWork(m);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!m.leftovers.empty() && std::chrono::steady_clock::now() < until) {
+        renderFrame(h, s);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+}
 
 // F2: a variant started speculatively, then asked for by a frame, is built again at normal
 // priority: the frame's variant comes while the idle one is still starved; the idle one's
@@ -124,10 +141,7 @@ TEST(IdleWork, AVariantAFrameNeedsNeverWaitsForIdleTime) {
     EXPECT_FALSE(starved.timedOut) << "the frame's build waited for the idle worker";
     EXPECT_EQ(m.leftovers.size(), 1u);
     starved.released = true;
-    for (int i = 0; i < 200 && !m.leftovers.empty(); ++i) {
-        renderFrame(h, next);
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    drawUntilReaped(h, next);
     EXPECT_TRUE(m.leftovers.empty()) << "the superseded build was never reaped";
     EXPECT_FALSE(idleWorkRunning(m));
     destroyHeadless(h);
@@ -152,10 +166,7 @@ TEST(IdleWork, AReloadNeverWaitsForIdleTime) {
     EXPECT_EQ(h.renderer.modelPipelines.leftovers.size(), 1u) << "the old set's worker was not handed over";
     renderFrame(h, s);
     starved.released = true;
-    for (int i = 0; i < 200 && !h.renderer.modelPipelines.leftovers.empty(); ++i) {
-        renderFrame(h, s);
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    drawUntilReaped(h, s);
     EXPECT_TRUE(h.renderer.modelPipelines.leftovers.empty());
     destroyHeadless(h);
     EXPECT_FALSE(anyLogged(h)) << "the old modules or the late pipeline leaked";
