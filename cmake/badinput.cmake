@@ -224,11 +224,15 @@ tp3_soak(soak_swapchain ${TP3_SOAK_SWAPCHAIN_FRAMES} 3 OFF --present swapchain -
 # truncated die (key t refuses) and gets the usable files at frame 600. Every pipeline kept
 # is counted at the readings (ready, and made but waiting for a first draw), and the frames written at 1000,
 # 1250, ... and the last are each tp3-dump's for their state.
+# Its memory at the end may be at most 30% above frame 1,000's: paced, what exists then depends
+# on timing (what anticipation had made ahead, which worker threads' heaps were used), measured
+# -3% to +17% over four runs of the same seed; a leak of 0.5 MB per event (about 250 events)
+# would still show as +50%. The unpaced soaks, deterministic, hold the 5% line.
 set(paced_frames ${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.frames)
 add_test(NAME soak_hybrid_paced COMMAND ${CMAKE_COMMAND}
   "-DCMD=${x};${tp3};--validate;--shading;hybrid;--max-fps;60;--size;320x240;--soak;${TP3_SOAK_PACED_FRAMES};--seed;4;--soak-log;${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.log;--soak-frames;${paced_frames};--soak-fix-textures;${CMAKE_SOURCE_DIR}/textures"
   -DFRAMES=${TP3_SOAK_PACED_FRAMES} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=ON -DSAME_PIPELINES=OFF
-  -DMAX_PIPELINES=28 -DTOLERANCE=5 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
+  -DMAX_PIPELINES=28 -DTOLERANCE=30 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
   -DCOMPARE=$<TARGET_FILE:tp3_png_compare> "-DREFUSED=de.png: cannot decode.*the texture stays as it was"
   -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
 set_tests_properties(soak_hybrid_paced PROPERTIES LABELS soak RESOURCE_LOCK tp3_xvfb TIMEOUT 900
