@@ -10,6 +10,7 @@
 #include "cli_args.h"
 #include "dump_bench.h"
 #include "gpu/check.h"
+#include "gpu/driver_quirks.h"
 #include "render/headless.h"
 #include "scene/controls.h"
 #include "scene/shapes.h"
@@ -216,7 +217,7 @@ int run(const Options& o) {
         }
         lens = tp3::lensStats(h.renderer, 0);
     }
-    std::printf("device: %s\n", h.ctx.properties.deviceName);
+    std::printf("device: %s\n%s\n", h.ctx.properties.deviceName, tp3::anisotropyChoice(h.ctx).c_str());
     if (o.listPipelines) {
         tp3::finishBuilding(h.ctx, h.renderer.modelPipelines);
         for (const std::string& line : tp3::builtPipelines(h.renderer)) std::printf("pipeline: %s\n", line.c_str());

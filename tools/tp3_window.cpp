@@ -8,6 +8,7 @@
 #include <vector>
 #include <utility>
 #include "gpu/check.h"
+#include "gpu/driver_quirks.h"
 #include "gpu/rasterizer_threads.h"
 #include "scene/controls.h"
 #include "scene/state_json.h"
@@ -91,6 +92,7 @@ int run(const Options& o) {
         tp3w::openApp(app, windowWidth, windowHeight, co, ro, o.present);
         log = app.ctx.log;
         say(std::string("device: ") + app.ctx.properties.deviceName);
+        say(tp3::anisotropyChoice(app.ctx));
         if (const tp3::RasterizerThreads t = tp3::keepRasterizerThreadsApart(); !t.line.empty()) say(t.line);
         // A run of --bench's key table: the keys pressed into the window's own input queue.
         tp3w::KeyScript script(tp3::splitInputs(o.bench.inject), o.bench.keyGapMs / 1000.0);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 #include "gpu/check.h"
+#include "gpu/driver_quirks.h"
 
 namespace tp3 {
 namespace {
@@ -188,6 +189,11 @@ void pickPhysicalDevice(Context& ctx, const ContextOptions& o) {
                                      : "no suitable Vulkan device matches '" + o.device + "'" + reasons);
     ctx.physical = devices[size_t(best)];
     vkGetPhysicalDeviceProperties(ctx.physical, &ctx.properties);
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(ctx.physical, &properties);
+    ctx.driverId = driver.driverID;
 }
 
 bool deviceOffers(VkPhysicalDevice pd, const char* extension) {
@@ -208,7 +214,8 @@ void createDevice(Context& ctx, const ContextOptions& o) {
     features.features.geometryShader = supported.geometryShader && !o.withoutGeometryShader;
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
     features.features.wideLines = supported.wideLines;
-    features.features.samplerAnisotropy = supported.samplerAnisotropy;
+    // Off where the driver cannot bound it: its cost has no ceiling (gpu/driver_quirks.h).
+    features.features.samplerAnisotropy = supported.samplerAnisotropy && boundsAnisotropy(ctx.driverId);
     // The transparent layers' lists (render/layers.h); without it, two blended passes.
     features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
     ctx.features = features.features;

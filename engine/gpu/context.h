@@ -33,6 +33,7 @@ struct Context {
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
+    VkDriverId driverId{};  // from VkPhysicalDeviceDriverProperties (gpu/driver_quirks.h)
     VkPhysicalDeviceFeatures features{};  // what was enabled
     VkDevice device = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;

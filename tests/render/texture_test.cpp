@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include "compare.h"
+#include "gpu/driver_quirks.h"
 #include "gpu_fixture.h"
 #include "scene/controls.h"
 #include "scene/shapes.h"
@@ -268,22 +269,29 @@ TEST_F(Die, E12_TransparentTexelsShowWhatIsBehind) {
     }
 }
 
-// The program filters anisotropically by default; lavapipe's anisotropic filter changes even
-// magnified texels a little (which is why the oracle comparisons turn it off).
-TEST_F(Die, AnisotropicFilteringIsOnByDefault) {
+// The program filters anisotropically by default, where the driver can bound the filter's
+// footprint. lavapipe offers samplerAnisotropy but its llvmpipe never clamps the footprint
+// (gpu/driver_quirks.h): tests/data/uber_aniso_slow_frame.json took 7.9 s a frame with it. So
+// on lavapipe the feature stays off, the start-up line says so, and the state's anisotropic
+// filtering draws the trilinear frame.
+TEST_F(Die, AnisotropicFilteringIsOffWhereTheDriverCannotBoundIt) {
     EXPECT_TRUE(State{}.anisotropicFiltering);
-    ASSERT_TRUE(gpu8().ctx.features.samplerAnisotropy) << "lavapipe offers samplerAnisotropy";
+    const Context& ctx = gpu8().ctx;
+    ASSERT_EQ(ctx.driverId, VK_DRIVER_ID_MESA_LLVMPIPE) << "the suite runs on lavapipe";
+    VkPhysicalDeviceFeatures offered{};
+    vkGetPhysicalDeviceFeatures(ctx.physical, &offered);
+    EXPECT_TRUE(offered.samplerAnisotropy) << "lavapipe offers it";
+    EXPECT_FALSE(ctx.features.samplerAnisotropy) << "and it is not enabled";
+    EXPECT_NE(anisotropyChoice(ctx).find("off"), std::string::npos) << anisotropyChoice(ctx);
+    EXPECT_NE(anisotropyChoice(ctx).find("llvmpipe"), std::string::npos) << anisotropyChoice(ctx);
+    EXPECT_FALSE(boundsAnisotropy(VK_DRIVER_ID_MESA_LLVMPIPE));
+    EXPECT_TRUE(boundsAnisotropy(VK_DRIVER_ID_MESA_RADV)) << "on elsewhere";
+    EXPECT_TRUE(boundsAnisotropy(VK_DRIVER_ID_NVIDIA_PROPRIETARY));
     State plain = dieScene(30, -30), aniso = plain;
+    plain.anisotropicFiltering = false;
     aniso.anisotropicFiltering = true;
-    FrameRGBA8 a = renderFrame(gpu8(), plain), b = renderFrame(gpu8(), aniso);
-    size_t differ = 0, far = 0;
-    for (size_t i = 0; i < a.rgba.size(); ++i) {
-        const int d = std::abs(int(a.rgba[i]) - int(b.rgba[i]));
-        differ += d > 0;
-        far += d > 3;
-    }
-    EXPECT_GT(differ, 100u) << "the anisotropic sampler is in use";
-    EXPECT_LT(far, a.rgba.size() / 50) << "and it stays close to the trilinear image";
+    EXPECT_TRUE(renderFrame(gpu8(), plain).rgba == renderFrame(gpu8(), aniso).rgba)
+        << "the anisotropic sampler filters trilinearly here";
 }
 
 // Report question 2, demonstrated: with k the board slides with the frame clock, seamlessly.
