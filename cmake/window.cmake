@@ -21,7 +21,7 @@ set(TP3_WINDOW_SOURCES
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
   tools/window/bench/bench.cpp tools/window/bench/child_process.cpp tools/window/bench/frame_times.cpp
   tools/window/bench/key_freezes.cpp tools/window/bench/key_script.cpp tools/window/bench/key_table.cpp
-  tools/window/bench/soak.cpp tools/window/bench/x_server.cpp)
+  tools/window/bench/soak.cpp tools/window/bench/state_sample.cpp tools/window/bench/state_table.cpp tools/window/bench/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_cli glfw PkgConfig::X11SHM)
@@ -38,8 +38,9 @@ if(TP3_BUILD_TESTS)
   # frame-log reader, without a display.
   add_executable(tp3_window_input_tests tests/window/input_test.cpp tests/window/pacing_test.cpp
                  tests/window/key_freezes_test.cpp tests/window/frame_log_test.cpp
+                 tests/window/state_sample_test.cpp
                  tools/window/input.cpp tools/window/pacing.cpp
-                 tools/window/bench/key_freezes.cpp tools/window/frame_log.cpp)
+                 tools/window/bench/key_freezes.cpp tools/window/bench/state_sample.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
   # The freeze rule's test runs tools/measure/freezes.py on the same log.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -324,6 +325,18 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
            ${tp3} --validate --bench --bench-table steady --bench-frames 2,5 --bench-repeat 1
            --bench-size 160x120)
   set_tests_properties(window_bench PROPERTIES TIMEOUT 300)
+
+  # tp3 --bench's state table, briefly (its first states, one small size, a few frames, the
+  # validation layer on in every run): the default state is measured, each row has its figures,
+  # and the table says how many states miss 60 Hz. No time is checked: a benchmark.
+  string(CONCAT pattern
+    "State table: 5 states.*160x120: [0-9]+ of 5 states over 16.7 ms \\(60 Hz\\), [0-9]+ over 3x the default state's [0-9.]+ ms.*"
+    "\\| # \\| state \\| keys \\| median \\| p95 \\| x default \\| first present \\|.*"
+    "\\| default \\(cube, filled, orthographic, Phong\\) \\| - \\| [0-9.]+ ms \\| [0-9.]+ ms \\| [0-9.]+x \\| [0-9.]+ ms \\|")
+  tp3_window_test(window_bench_states PATTERN "${pattern}" REJECT "failed|FAILED|[Vv]alidation"
+    WINDOW ${x} ${tp3} --validate --bench --bench-table states --bench-size 160x120 --bench-model cube
+           --bench-frames 2,4 --bench-state-limit 5)
+  set_tests_properties(window_bench_states PROPERTIES TIMEOUT 120)
 
   # tp3 --bench's key table, briefly (one model, size and shading, keys 0.4 s apart), with the
   # validation layer on in every run: each key of the sequence (the one of

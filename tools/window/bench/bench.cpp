@@ -16,6 +16,7 @@
 #include "window/options.h"
 #include "window/bench/key_table.h"
 #include "window/bench/models.h"
+#include "window/bench/state_table.h"
 #include "window/bench/x_server.h"
 
 namespace tp3w {
@@ -140,7 +141,8 @@ int steadyTable(const Options& o, const BenchOptions& b, pid_t server, const std
         device = h.ctx.properties.deviceName;
         for (const auto& [w, hgt] : b.sizes)
             for (const Model& m : kModels) {
-                if (!b.models.empty() && std::find(b.models.begin(), b.models.end(), m.name) == b.models.end())
+                if (b.models.empty() ? !m.steady
+                                     : std::find(b.models.begin(), b.models.end(), m.name) == b.models.end())
                     continue;
                 const tp3::State s = sceneOf(m, w, hgt);
                 // Interleaved, each repeat in a rotated order (headless, swapchain, shm; then
@@ -203,10 +205,11 @@ void declareBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
     cli.flag("--bench", b.on,
              "time the window against the headless renderer on both present\n"
              "paths, four models, two sizes; then whether each key freezes the\n"
-             "paced window (an Xvfb of its own if there is no display)");
+             "paced window; --bench-table states: every state the keys reach\n"
+             "(an Xvfb of its own if there is no display)");
     cli.value("--bench-frames", "A,B",
               "with --bench: steady frame = (time of B frames - time of A) / (B - A),\n"
-              "default 21,321",
+              "default 21,321; the state table: intervals of frames A to B, default 10,60",
               [&b](const std::string& v) {
                   const size_t comma = v.find(',');
                   if (comma == std::string::npos)
@@ -217,22 +220,28 @@ void declareBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
                       throw tp3cli::UsageError("--bench-frames: expected A,B with 1 <= A < B, got '" + v + "'");
                   b.first = first;
                   b.last = last;
+                  b.framesGiven = true;
               });
     cli.count("--bench-repeat", b.repeats, 1, 100, "with --bench: medians of N runs, default 3");
     cli.value("--bench-size", "WxH", "with --bench, repeatable: default 900x600 and 1800x1200",
               [&b](const std::string& v) { b.sizes.push_back(tp3cli::parseSize(v, "--bench-size")); });
-    repeatedChoice(cli, "--bench-table", {"steady", "keys", "all"},
-                   "with --bench: the steady table, the key table (does a key freeze the\n"
-                   "paced window?), or both (default all)",
+    repeatedChoice(cli, "--bench-table", {"steady", "keys", "states", "all"},
+                   "with --bench, repeatable: the steady table, the key table (does a key\n"
+                   "freeze the paced window?), the state table (every state the keys\n"
+                   "reach, worst first), or all three (default: steady and keys)",
                    [&b](size_t i) {
-                       b.steadyTable = i != 1;
-                       b.keyTable = i != 0;
+                       if (!b.tablesGiven) b.steadyTable = b.keyTable = b.stateTable = false;
+                       b.tablesGiven = true;
+                       b.steadyTable |= i == 0 || i == 3;
+                       b.keyTable |= i == 1 || i == 3;
+                       b.stateTable |= i == 2 || i == 3;
                    });
     std::vector<std::string> models;
     for (const Model& m : kModels) models.push_back(m.name);
     repeatedChoice(cli, "--bench-model", models,
-                   "with --bench, repeatable: only these models (default: the four in\n"
-                   "the steady table, cube and teapot in the key table)",
+                   "with --bench, repeatable: only these models (default: cube, torus,\n"
+                   "sphere and teapot in the steady table, cube and teapot in the key\n"
+                   "table, all five in the state table)",
                    [&b, models](size_t i) { b.models.push_back(models[i]); });
     const auto shadings = tp3cli::shadingChoices();
     std::vector<std::string> shadingNames;
@@ -251,6 +260,7 @@ void declareBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
 void declareHiddenBenchOptions(tp3cli::OptionReader& cli, BenchOptions& b) {
     cli.text("--bench-inject", b.inject, "KEYS", "");
     cli.count("--bench-key-gap", b.keyGapMs, 50, 10000, "");
+    cli.count("--bench-state-limit", b.stateLimit, 1, 100000, "");
 }
 
 int runBench(const Options& o) {
@@ -288,7 +298,14 @@ int runBench(const Options& o) {
                                           : std::string(display) + " (not ours: its CPU is not measured)";
     const int steady = b.steadyTable ? steadyTable(o, b, own.pid, xName) : 0;
     const int keys = b.keyTable ? runKeyTable(o, b, xName) : 0;
-    return steady == 1 || keys == 1 ? 1 : std::max(steady, keys);
+    BenchOptions sb = b;
+    if (!b.framesGiven) {
+        sb.first = 10;
+        sb.last = 60;
+    }
+    const int states = b.stateTable ? runStateTable(o, sb, xName) : 0;
+    if (steady == 1 || keys == 1 || states == 1) return 1;
+    return std::max({steady, keys, states});
 }
 
 }  // namespace tp3w

@@ -1,4 +1,5 @@
-// tp3 --bench: two tables. The steady table: the window's steady frame against the headless
+// tp3 --bench: three tables. The state table: what each state the keys reach costs the window
+// (window/bench/state_table.h). The steady table: the window's steady frame against the headless
 // renderer's (tp3-dump's) of the same scene, in the same run, on both present paths, with the
 // X server's CPU per frame. The key table: whether each key of a scripted sequence freezes the
 // paced window (window/bench/key_table.h). A benchmark that prints figures; no test asserts them.
@@ -21,9 +22,12 @@ struct BenchOptions {
     // Steady frame = (time after `last` frames - time after `first`) / (last - first): the
     // start (window, device, first pipelines) cancels out.
     int first = 21, last = 321;
+    bool framesGiven = false;  // --bench-frames; else the state table's own 10,60
     int repeats = 3;  // each figure is the median of this many runs
     std::vector<std::pair<int, int>> sizes;  // empty: 900x600 and 1800x1200
-    bool steadyTable = true, keyTable = true;  // --bench-table steady|keys|all
+    // --bench-table steady|keys|states|all, repeatable; default the steady and key tables.
+    bool steadyTable = true, keyTable = true, stateTable = false;
+    bool tablesGiven = false;
     // The subsets a person can run alone; each empty: its defaults (the steady table's four
     // models and the key table's cube and teapot; all three shadings; cold and warm).
     std::vector<std::string> models;
@@ -32,6 +36,7 @@ struct BenchOptions {
     // Hidden: what the bench passes to each key-table run (a tp3 process of its own).
     std::string inject;   // --bench-inject KEYS: press them (window/bench/key_script.h), then q
     int keyGapMs = 700;   // --bench-key-gap MS: between two keys (smaller in the test)
+    int stateLimit = 0;   // --bench-state-limit N: the state table's first N states only (the test)
 };
 
 // Declares --bench, --bench-frames A,B, --bench-repeat N, --bench-size WxH (repeatable),

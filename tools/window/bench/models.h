@@ -7,8 +7,13 @@ namespace tp3w {
 struct Model {
     const char* name;
     const char* keys;  // from the default state
+    bool steady = true;  // one of the steady table's default four (the state table has them all)
 };
-inline constexpr Model kModels[] = {{"cube", ""}, {"torus", "m"}, {"sphere", "m m"}, {"teapot", "m m m"}};
+inline constexpr Model kModels[] = {{"cube", ""},
+                                    {"torus", "m"},
+                                    {"sphere", "m m"},
+                                    {"teapot", "m m m"},
+                                    {"cone", "m m m m m m", false}};
 
 // The entry named `name` (one of kModels'; the options have checked it).
 inline const Model& benchModel(const std::string& name) {
