@@ -149,6 +149,14 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     DUMP ${dump} --validate --lambert derivatives --keys "i m m" --frames 2 --out ${w}/lambert_derivatives_dump.png
     COMPARE ${w}/lambert_derivatives.png ${w}/lambert_derivatives_dump.png)
 
+  # The first frame comes before the warm-up (window/main_loop.cpp): a run of one frame never
+  # pays it, and still draws the frame tp3-dump draws.
+  tp3_window_test(window_first_frame_first PATTERN "pacing: none \\(--frames\\).*wrote [^ ]*first_frame.png"
+    REJECT "warm-up|[Vv]alidation"
+    WINDOW ${x} ${tp3} --validate --frames 1 --screenshot ${w}/first_frame.png
+    DUMP ${dump} --validate --out ${w}/first_frame_dump.png
+    COMPARE ${w}/first_frame.png ${w}/first_frame_dump.png)
+
   foreach(path auto swapchain)
     if(path STREQUAL auto)
       set(sfx "")
@@ -161,7 +169,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
     endif()
     # The rasterizer-thread line must be the one of the case the run is in (window_test.cmake).
     tp3_window_test(window_default_frame${sfx} RASTERIZER_THREADS
-      PATTERN "${uses}device: llvmpipe[^\n]*\n[0-9]+ rasterizer threads?[ ,:].*pacing: none \\(--frames\\).*wrote [^ ]*default${sfx}.png \\(900x600"
+      PATTERN "${uses}device: llvmpipe[^\n]*\nanisotropic filtering: off, trilinear instead \\(llvmpipe cannot bound[^\n]*\n[0-9]+ rasterizer threads?[ ,:].*pacing: none \\(--frames\\).*warm-up \\(after the first frame\\): [0-9]+ pipelines made, [1-9][0-9]* off-screen first draws.*wrote [^ ]*default${sfx}.png \\(900x600"
       WINDOW ${x} ${tp3} ${p} --validate --frames 3 --screenshot ${w}/default${sfx}.png
       DUMP ${dump} --validate --out ${w}/default_dump${sfx}.png
       COMPARE ${w}/default${sfx}.png ${w}/default_dump${sfx}.png)

@@ -87,6 +87,7 @@ int run(const Options& o) {
         tp3::RendererOptions ro;
         ro.shading = o.shading;
         ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
+        ro.uberAtCreation = false;  // the first frame first (window/main_loop.cpp)
         if (o.maxVariants) ro.maxVariants = size_t(*o.maxVariants);
         if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
         tp3w::openApp(app, windowWidth, windowHeight, co, ro, o.present);

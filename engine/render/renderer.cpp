@@ -468,8 +468,9 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         like.maxVariants = options.shading == Shading::Hybrid ? options.maxVariants : 0;
         like.framesInFlight = framesInFlight;
         initModelPipelines(r, spirv, like, r.modelPipelines);
-        if (options.shading == Shading::Hybrid)  // the fallbacks exist before the first key press
-            buildUberPipelines(r, r.modelPipelines);
+        // The fallbacks exist before the first key press (the window builds them after its
+        // first frame, warmUp).
+        if (options.shading == Shading::Hybrid && options.uberAtCreation) buildUberPipelines(r, r.modelPipelines);
         r.whiteTexture = createWhiteTexture(ctx);
         r.whiteSampler = createTextureSampler(ctx, TextureFilter::Nearest);
         r.sampler = createTextureSampler(ctx, TextureFilter::Trilinear);

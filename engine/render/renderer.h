@@ -63,6 +63,10 @@ struct RendererOptions {
     // Hybrid: the variants kept at most (the least recently drawn go first; über pipelines are
     // always kept); 0: no bound. What one costs: model_pipelines.h, kDefaultMaxVariants.
     size_t maxVariants = kDefaultMaxVariants;
+    // Hybrid: the über pipelines (the fallbacks) are built by createRenderer. The window says
+    // false: it shows its first frame first (building only that frame's über pipeline, on
+    // demand), then calls warmUp, which builds the others (340 ms of a 0.6 s start on lavapipe).
+    bool uberAtCreation = true;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.

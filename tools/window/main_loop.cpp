@@ -22,6 +22,22 @@ void say(const std::string& line) {
     std::fflush(stdout);
 }
 
+// Builds and first-draws off-screen what the frames after the first may use (render/renderer.h).
+void warmUpAfterFirstFrame(App& app, const tp3::State& shown) {
+    const double start = glfwGetTime();
+    tp3::State like = shown;  // at the framebuffer's size: the transparency lists are made for it
+    if (app.input.framebufferWidth > 0 && app.input.framebufferHeight > 0) {
+        like.width = app.input.framebufferWidth;
+        like.height = app.input.framebufferHeight;
+    }
+    const tp3::WarmUpReport w = tp3::warmUp(app.renderer, like);
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "warm-up (after the first frame): %d pipelines made, %d off-screen first draws, in %.0f ms",
+                  w.pipelines, w.frames, (glfwGetTime() - start) * 1000.0);
+    say(line);
+}
+
 // Applies one token; returns false if it asks to quit. A texture the new state shows is
 // uploaded before the state is taken, so a file that cannot be used refuses the key that asked
 // for it (this throws TextureError and the state stays) rather than a later frame.
@@ -95,19 +111,6 @@ void runWindow(App& app, const Options& o, tp3::State s,
                const std::function<void(int presented)>& afterFrame) {
     FrameLog log(o.frameLog, app.opened);
     tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
-    {
-        const double start = glfwGetTime();
-        tp3::State like = s;  // at the framebuffer's size: the transparency lists are made for it
-        if (app.input.framebufferWidth > 0 && app.input.framebufferHeight > 0) {
-            like.width = app.input.framebufferWidth;
-            like.height = app.input.framebufferHeight;
-        }
-        const tp3::WarmUpReport w = tp3::warmUp(app.renderer, like);
-        char line[160];
-        std::snprintf(line, sizeof line, "warm-up: %d pipelines made, %d off-screen first draws, in %.0f ms",
-                      w.pipelines, w.frames, (glfwGetTime() - start) * 1000.0);
-        say(line);
-    }
     for (const std::string& token : tp3::splitInputs(o.keys))
         if (!apply(app, o, s, token, log, false)) return;
     int presented = 0, titleFrames = 0;
@@ -196,6 +199,10 @@ void runWindow(App& app, const Options& o, tp3::State s,
         soak.afterFrame(presented, s);
         if (afterFrame) afterFrame(presented);
         if (screenshot) saveScreenshot(o, shot);
+        // The first frame shows before the warm-up (the über pipelines of every other pass and
+        // their first draws: about 0.6 s on lavapipe), which then runs at once, before the
+        // second frame; a run of one frame never pays it.
+        if (presented == 1 && (o.frames == 0 || presented < o.frames)) warmUpAfterFirstFrame(app, s);
         if (capture && soak.wantsCapture(presented)) soak.captured(presented, s, shot);
         if (lensLineIn > 0 && --lensLineIn == 0 && app.renderer.lastLensStats)
             say(lensLine(s, *app.renderer.lastLensStats));
