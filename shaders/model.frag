@@ -6,7 +6,8 @@ layout(location = 0) out vec4 outColour;
 
 // Transparent texels (E12) are drawn in layers (engine/render/layers.h): this pass
 // draws what the layer keeps and leaves the rest out, colour and depth alike.
-layout(constant_id = 14) const int SC_LAYER = 0;  // 0 everything, 1 the opaque fragments only
+// 0 everything, 1 the opaque fragments only, 2 blended: all but the fully transparent ones
+layout(constant_id = 14) const int SC_LAYER = 0;
 
 void main() {
     SurfaceInputs i = surfaceInputs();
@@ -14,5 +15,8 @@ void main() {
     // no layer: it writes nothing, so what lies behind it shows whatever the triangle order).
     // Decided before the lighting: llvmpipe skips the rest of a block whose lanes all left.
     if (SC_LAYER == 1 && !(surfaceAlpha(i) >= 1.0)) discard;
+    // Blended: a fully transparent fragment writes no depth either, so that a back face's
+    // does not hide the front face at the same depth (a fold).
+    if (SC_LAYER == 2 && !(surfaceAlpha(i) > 0.0)) discard;
     outColour = surfaceFragment(i);
 }

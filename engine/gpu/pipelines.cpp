@@ -88,7 +88,7 @@ VkPipeline createGraphicsPipeline(Context& ctx, VkPipelineLayout layout, const P
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = d.depthTest ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = d.depthWrite ? VK_TRUE : VK_FALSE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    depth.depthCompareOp = d.depthCompare;
 
     VkPipelineColorBlendAttachmentState attachment{};
     if (d.colourWrite)

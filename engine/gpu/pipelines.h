@@ -26,7 +26,8 @@ struct PipelineDesc {
     bool dynamicCull = false;  // set by vkCmdSetCullMode at each draw (cullMode ignored)
     Blend blend = Blend::None;
     bool colourWrite = true;
-    bool depthTest = true;    // LESS
+    bool depthTest = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     bool depthWrite = true;
     VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;

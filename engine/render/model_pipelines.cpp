@@ -31,6 +31,9 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.polygonMode = key.wireframe && s.fillModeNonSolid ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
     d.dynamicCull = true;
     d.blend = key.layer == ModelLayer::Blended ? Blend::Straight : Blend::None;
+    // Blended: back faces, then front faces over them; where a fold makes the two depths
+    // bit-equal the front face must still land (the lists' opaque layer draws it first).
+    if (key.layer == ModelLayer::Blended) d.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
     // The partial layer tests against the opaque layer's depth and writes only its lists.
     d.colourWrite = d.depthWrite = key.layer != ModelLayer::Partial;
     d.colourFormat = s.colourFormat;
@@ -38,9 +41,10 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.cache = s.cache;
     // Constant 14 (model.frag's SC_LAYER) is the pass, not a switch: über pipelines set it too;
     // so is 15 (SC_GEOMETRY_FACING): with the geometry stage, the facing comes from it.
-    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque || key.lambert) {
+    const int layer = key.layer == ModelLayer::Opaque ? 1 : key.layer == ModelLayer::Blended ? 2 : 0;
+    if (key.constants != kUberSpecialization || layer != 0 || key.lambert) {
         d.specialization.assign(key.constants.begin(), key.constants.end());
-        d.specialization.push_back(key.layer == ModelLayer::Opaque ? 1 : 0);
+        d.specialization.push_back(layer);
         d.specialization.push_back(key.lambert ? 1 : 0);
     }
     return createGraphicsPipeline(ctx, s.layout, d);

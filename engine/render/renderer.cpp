@@ -657,13 +657,24 @@ State asDrawnHere(const Renderer& r, const State& asked) {
     return s;
 }
 
+// A convex model, filled and not mirrored: every pixel has at most one back-face fragment and
+// one front-face fragment, the front one nearer, so the two blended passes (back faces, then
+// front faces over them) composite its transparent texels exactly, for a third of the lists'
+// cost on lavapipe (no partial pass, no resolve: docs/transparency.md). Not a wireframe: its
+// lines meet, two of one side at a corner's pixels.
+bool twoLayersAtMost(const State& s) {
+    if (!modelIsConvex(s.model) || s.wireframe) return false;
+    const FrameMatrices m = computeMatrices(s);
+    return glm::determinant(glm::mat3(m.view * m.model)) > 0.0f;
+}
+
 PassShape passShapeOf(const Renderer& r, const State& s, const Effects& effects) {
     PassShape shape;
     shape.lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
     // From the effect set, not the raw state: normals as colours fetch no texel and have alpha
     // 1, so their frame is opaque and takes no list pass.
     const bool transparent = effects.textured && effects.blackTexel == BlackTexelTransparent;
-    if (transparent && r.options.transparencyLists &&
+    if (transparent && r.options.transparencyLists && !twoLayersAtMost(s) &&
         layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height)))
         shape.kind = PassShape::Layered;
     else if (transparent)

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <numeric>
+#include <vector>
 
 namespace tp3 {
 namespace {
@@ -25,7 +27,50 @@ bool isClosed(const Mesh& mesh) {
     return true;
 }
 
+// The triangles joined by their edges (by position): the number of pieces.
+size_t pieces(const Mesh& mesh, const std::map<std::pair<Point, Point>, size_t>& triangleOf) {
+    const size_t n = mesh.indices.size() / 3;
+    std::vector<size_t> parent(n);
+    std::iota(parent.begin(), parent.end(), size_t(0));
+    auto root = [&](size_t t) {
+        while (parent[t] != t) t = parent[t] = parent[parent[t]];
+        return t;
+    };
+    for (const auto& [edge, t] : triangleOf) {
+        auto other = triangleOf.find({edge.second, edge.first});
+        if (other != triangleOf.end()) parent[root(t)] = root(other->second);
+    }
+    size_t count = 0;
+    for (size_t t = 0; t < n; ++t) count += root(t) == t;
+    return count;
+}
+
 }  // namespace
+
+bool isConvex(const Mesh& mesh) {
+    if (!isClosed(mesh)) return false;
+    // Each directed edge's triangle and that triangle's third corner.
+    std::map<std::pair<Point, Point>, size_t> triangleOf;
+    std::map<std::pair<Point, Point>, glm::dvec3> thirdOf;
+    auto corner = [&](size_t t, int k) { return glm::dvec3(mesh.vertices[mesh.indices[t * 3 + size_t(k)]].position); };
+    for (size_t t = 0; t < mesh.indices.size() / 3; ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::pair<Point, Point> e{pointOf(glm::vec3(corner(t, k))), pointOf(glm::vec3(corner(t, (k + 1) % 3)))};
+            triangleOf[e] = t;
+            thirdOf[e] = corner(t, (k + 2) % 3);
+        }
+    if (pieces(mesh, triangleOf) != 1) return false;
+    for (const auto& [edge, t] : triangleOf) {
+        const glm::dvec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+        const glm::dvec3 n = glm::cross(b - a, c - a);  // outward: counter-clockwise from outside
+        const double area = glm::length(n);
+        if (!(area > 0.0)) continue;
+        const glm::dvec3 far = thirdOf.at({edge.second, edge.first});
+        const glm::dvec3 toFar = far - glm::dvec3(edge.first[0], edge.first[1], edge.first[2]);
+        if (glm::dot(n, toFar) > 1e-5 * area * glm::length(toFar)) return false;
+    }
+    return true;
+}
 
 MeshBounds boundsOf(const Mesh& mesh) {
     MeshBounds b;

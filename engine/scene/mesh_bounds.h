@@ -18,4 +18,11 @@ struct MeshBounds {
 
 MeshBounds boundsOf(const Mesh& mesh);
 
+// Closed, in one piece, and no edge folds inwards (the far corner of each edge's other
+// triangle lies on or below the triangle's plane, within 1e-5 of the lengths involved: the
+// sphere's quads are planar but their corners are floats): such a surface bounds a convex solid. Zero-area triangles
+// (a sphere's poles) have no plane and are passed over. For the tests (shapes.h,
+// modelIsConvex); the renderer does not call it per mesh.
+bool isConvex(const Mesh& mesh);
+
 }  // namespace tp3

@@ -342,6 +342,10 @@ glm::mat4 modelPlacement(int model) {
     }
 }
 
+bool modelIsConvex(int model) {
+    return model == Cube || model == SecondCube || model == Sphere || model == Cylinder || model == Cone;
+}
+
 const char* modelName(int model) {
     static const char* const kNames[ModelCount] = {"cube",        "torus",    "sphere", "teapot",
                                                    "second cube", "cylinder", "cone"};

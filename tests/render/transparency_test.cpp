@@ -233,3 +233,45 @@ TEST_F(GpuTest, NormalsWithTransparentTexelsTakeTheOpaquePath) {
 
 }  // namespace
 }  // namespace tp3::test
+
+namespace tp3::test {
+namespace {
+
+// A convex model composites its transparent texels in two blended passes (back faces, then
+// front faces), without lists: at most two fragments a pixel, the front one nearer, so the
+// order is exact (TransparentLayers.MatchTheCompositedOracle holds it to the oracle on the cube,
+// sphere, cylinder and cone). The torus and the teapot, whose surfaces overlap, keep the lists;
+// so does a convex model in wireframe (its lines meet at the corners).
+TEST_F(GpuTest, ConvexModelsBlendTheirTransparentTexelsWithoutLists) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    struct Case {
+        int model;
+        bool wireframe;
+        bool lists;
+    };
+    for (const Case c : {Case{Cube, false, false}, Case{Sphere, false, false}, Case{Cylinder, false, false},
+                         Case{Cone, false, false}, Case{SecondCube, false, false}, Case{Torus, false, true},
+                         Case{Teapot, false, true}, Case{Cube, true, true}}) {
+        Headless h;
+        createHeadless(h, o);
+        State s = transparentScene(c.model, true, 30, 20);
+        s.wireframe = c.wireframe;
+        (void)renderFrame(h, s);
+        bool blended = false, partial = false;
+        for (const std::string& p : builtPipelines(h.renderer)) {
+            blended |= p.find("+blend") != std::string::npos;
+            partial |= p.find("partial layer") != std::string::npos;
+        }
+        const bool lists = h.renderer.layers.nodes.buffer != VK_NULL_HANDLE;
+        destroyHeadless(h);
+        const std::string name = std::string(modelName(c.model)) + (c.wireframe ? ", wireframe" : "");
+        EXPECT_EQ(lists, c.lists) << name;
+        EXPECT_EQ(partial, c.lists) << name;
+        EXPECT_EQ(blended, !c.lists) << name;
+        EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0) << name;
+    }
+}
+
+}  // namespace
+}  // namespace tp3::test

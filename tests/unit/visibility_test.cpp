@@ -23,6 +23,39 @@ TEST(MeshBounds, ClosedModelsAreTheWatertightOnes) {
             }
 }
 
+// modelIsConvex, which picks the transparent texels' two blended passes, said of the meshes
+// themselves, at every tessellation the keys reach.
+TEST(MeshBounds, ConvexModelsAreTheOnesSaidConvex) {
+    for (int model = 0; model < ModelCount; ++model)
+        for (int tessellation : {0, 8, 16, 64, 256}) {
+            if (model == Teapot && tessellation > 16) continue;  // open anyway, and large
+            EXPECT_EQ(isConvex(makeModelMesh(model, tessellation)), modelIsConvex(model))
+                << modelName(model) << " tessellation " << tessellation;
+        }
+}
+
+TEST(MeshBounds, ADentOrASecondPieceIsNotConvex) {
+    Mesh cube = makeCube(1.0f);
+    ASSERT_TRUE(isConvex(cube));
+    // Two cubes apart: each convex, together not.
+    Mesh two = cube;
+    const uint32_t offset = uint32_t(two.vertices.size());
+    for (Vertex v : cube.vertices) {
+        v.position.x += 5.0f;
+        two.vertices.push_back(v);
+    }
+    for (uint32_t i : cube.indices) two.indices.push_back(i + offset);
+    ASSERT_TRUE(boundsOf(two).closed);
+    EXPECT_FALSE(isConvex(two));
+    // The torus is closed but folds inwards round its hole.
+    EXPECT_TRUE(boundsOf(makeTorus(0.4f, 0.8f, 16, 16)).closed);
+    EXPECT_FALSE(isConvex(makeTorus(0.4f, 0.8f, 16, 16)));
+    // A cube wound inside out folds inwards at every edge.
+    Mesh inside = cube;
+    for (size_t t = 0; t < inside.indices.size(); t += 3) std::swap(inside.indices[t + 1], inside.indices[t + 2]);
+    EXPECT_FALSE(isConvex(inside));
+}
+
 TEST(MeshBounds, OpenOrInconsistentMeshesAreNotClosed) {
     Mesh cube = makeCube(1.0f);
     ASSERT_TRUE(boundsOf(cube).closed);
