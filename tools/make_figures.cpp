@@ -17,6 +17,7 @@
 #include <vector>
 #include <stb_image_resize.h>
 #include "cli_args.h"
+#include "gpu/heap_reuse.h"
 #include "scene/image_io.h"
 #include "scene/texture_io.h"
 
@@ -377,6 +378,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    tp3::keepFreedMemoryForReuse();  // lavapipe frees and refaults megabytes a draw otherwise
     Options o;
     tp3cli::OptionReader cli("tp3-make-figures",
                              "Renders the scenes of figures 1 to 7 of the TP3 statement with tp3-dump, one PNG per\n"

@@ -13,13 +13,14 @@
 #include <thread>
 #include <tuple>
 #include "bench/counts.h"
-#include "cli_args.h"
 #include "bench/error.h"
 #include "bench/plan.h"
 #include "bench/progress.h"
 #include "bench/report.h"
 #include "bench/timing.h"
+#include "cli_args.h"
 #include "gpu/check.h"
+#include "gpu/heap_reuse.h"
 #include "reference/exact.h"
 #include "render/headless.h"
 #include "scene/image_io.h"
@@ -409,6 +410,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    tp3::keepFreedMemoryForReuse();  // lavapipe frees and refaults megabytes a draw otherwise
     Options o;
     tp3cli::OptionReader cli(
         "tp3-bench",

@@ -11,10 +11,11 @@
 #include "dump_bench.h"
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
+#include "gpu/heap_reuse.h"
 #include "render/headless.h"
 #include "scene/controls.h"
-#include "scene/shapes.h"
 #include "scene/image_io.h"
+#include "scene/shapes.h"
 #include "scene/state_json.h"
 #include "scene/texture_io.h"
 #ifdef TP3_HAVE_TINYEXR
@@ -244,6 +245,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    tp3::keepFreedMemoryForReuse();  // lavapipe frees and refaults megabytes a draw otherwise
     Options o;
     tp3cli::OptionReader cli(
         "tp3-dump", "Renders the INF2705 TP3 scene offscreen (no window, no display) and writes a PNG.",

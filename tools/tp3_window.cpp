@@ -9,6 +9,7 @@
 #include <utility>
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
+#include "gpu/heap_reuse.h"
 #include "gpu/rasterizer_threads.h"
 #include "scene/controls.h"
 #include "scene/state_json.h"
@@ -16,9 +17,9 @@
 #include "window/app.h"
 #include "window/bench/bench.h"
 #include "window/bench/key_script.h"
+#include "window/bench/soak.h"
 #include "window/main_loop.h"
 #include "window/options.h"
-#include "window/bench/soak.h"
 
 namespace {
 
@@ -109,6 +110,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    tp3::keepFreedMemoryForReuse();  // lavapipe frees and refaults megabytes a draw otherwise
     Options o;
     const auto cli = tp3w::optionReader(o);
     return tp3cli::runReportingErrors("tp3", cli->usage(), [&] {
