@@ -110,12 +110,15 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    tp3::keepFreedMemoryForReuse();  // lavapipe frees and refaults megabytes a draw otherwise
     Options o;
     const auto cli = tp3w::optionReader(o);
     return tp3cli::runReportingErrors("tp3", cli->usage(), [&] {
         if (!cli->parse(argc, argv)) return 0;
         tp3w::finishOptions(o);
+        // lavapipe frees and refaults megabytes a draw otherwise. Not in a soak with its memory
+        // reported: its bound is about leaks, and the slack kept at the top of each thread's
+        // arena, which malloc_trim cannot return, would pass for one (+12 MB over 9,000 frames).
+        if (!o.soak.reportMemory) tp3::keepFreedMemoryForReuse();
         return run(o);
     });
 }

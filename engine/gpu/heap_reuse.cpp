@@ -11,7 +11,9 @@ bool keepFreedMemoryForReuse() {
     if (const char* v = std::getenv("TP3_HEAP_REUSE"); v && std::strcmp(v, "0") == 0) return false;
 #if defined(__GLIBC__)
     // Setting either turns glibc's own adjustment of the two thresholds off, so both are set.
-    constexpr int kTrimBytes = 64 << 20, kMmapBytes = 32 << 20;
+    // 16 MB is the least that stops the trims of the wireframe teapot's frames at 1800x1200
+    // (8 MB does not).
+    constexpr int kTrimBytes = 16 << 20, kMmapBytes = 32 << 20;
     return mallopt(M_TRIM_THRESHOLD, kTrimBytes) == 1 && mallopt(M_MMAP_THRESHOLD, kMmapBytes) == 1;
 #else
     return false;

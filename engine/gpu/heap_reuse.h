@@ -10,7 +10,8 @@
 
 namespace tp3 {
 
-// Free memory up to 64 MB an arena stays mapped; blocks up to 32 MB (glibc's ceiling) come from
+// Free memory up to 16 MB at the top of an arena stays mapped (malloc_trim cannot return a
+// thread arena's top: the slack is up to that much per thread that allocates); blocks up to 32 MB (glibc's ceiling) come from
 // the arenas, not from mmap, so they are reused too. Returns whether the allocator took it.
 // TP3_HEAP_REUSE=0 leaves glibc's defaults (to price it).
 bool keepFreedMemoryForReuse();

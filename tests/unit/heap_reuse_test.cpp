@@ -21,12 +21,13 @@ long residentBytes() {
     return n == 2 ? resident * sysconf(_SC_PAGESIZE) : -1;
 }
 
-// What the resident set loses when a thread frees 32 blocks of 1 MB it had written.
+// What the resident set loses when a thread frees 8 blocks of 1 MB it had written (less than
+// the 16 MB kept).
 long droppedByFrees() {
     long dropped = 0;
     std::thread([&] {
         std::vector<char*> blocks;
-        for (int i = 0; i < 32; ++i) {
+        for (int i = 0; i < 8; ++i) {
             blocks.push_back(new char[1 << 20]);
             std::memset(blocks.back(), i + 1, 1 << 20);
         }
@@ -42,9 +43,9 @@ long droppedByFrees() {
 TEST(HeapReuse, NotGlibcsAllocatorUnderAddressSanitizer) { EXPECT_FALSE(tp3::keepFreedMemoryForReuse()); }
 #else
 TEST(HeapReuse, FreedMemoryStaysForTheNextFrame) {
-    EXPECT_GT(droppedByFrees(), 16l << 20) << "glibc's defaults hand the blocks back (the measure sees it)";
+    EXPECT_GT(droppedByFrees(), 6l << 20) << "glibc's defaults hand the blocks back (the measure sees it)";
     ASSERT_TRUE(tp3::keepFreedMemoryForReuse());
-    EXPECT_LT(droppedByFrees(), 8l << 20) << "kept for reuse";
+    EXPECT_LT(droppedByFrees(), 2l << 20) << "kept for reuse";
 }
 #endif
 
