@@ -99,6 +99,11 @@ layout(constant_id = 13) const int SC_GUARDS = -1;
 // draws wrong vertices for a geometry stage in polygon mode LINE when the fragment shader reads
 // gl_FrontFacing (README, "Soak"; tests/render/wireframe_test.cpp).
 layout(constant_id = 15) const int SC_GEOMETRY_FACING = 0;
+// Not an effect: 1 in the wireframe pipelines drawn filled (engine/render/wireframe.h), whose
+// mesh is its triangles' corners one after another: the vertex stage gives each corner its
+// barycentric, and the fragment stage keeps only the fragments near an edge (surface.glsl).
+// (16 is exact.frag's SC_SHAPE.)
+layout(constant_id = 17) const int SC_FILLED_WIREFRAME = 0;
 
 int illuminationModel() { return SC_ILLUMINATION >= 0 ? SC_ILLUMINATION : varsUnif.typeIllumination; }
 bool blinnSpecular() { return SC_BLINN >= 0 ? SC_BLINN == 1 : varsUnif.utiliseBlinn; }

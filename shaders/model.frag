@@ -9,6 +9,11 @@ layout(location = 0) out vec4 outColour;
 layout(constant_id = 14) const int SC_LAYER = 0;  // 0 everything, 1 the opaque fragments only
 
 void main() {
+    // The filled wireframe's fragments off the edges go first, before any fetch or lighting:
+    // llvmpipe then skips whole the 4x4 blocks inside the triangles. It shades a quad's lanes
+    // together, masking the discarded ones, so the derivatives taken after are still the
+    // quad's (the filled wireframe is for llvmpipe: render/wireframe.h).
+    if (SC_FILLED_WIREFRAME == 1 && offTheEdges()) discard;
     SurfaceInputs i = surfaceInputs();
     // Partly or fully transparent: not in the opaque layer (a fully transparent fragment is in
     // no layer: it writes nothing, so what lies behind it shows whatever the triangle order).

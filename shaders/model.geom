@@ -13,6 +13,7 @@ layout(location = 2) in vec2 inTexCoord[];
 layout(location = 3) in vec4 inGouraudColour[];
 layout(location = 4) in vec4 inGouraudBack[];
 layout(location = 5) flat in uint inGeometryFrontFacing[];  // model.vert's placeholder: unused
+layout(location = 6) in vec3 inCorner[];
 
 layout(location = 0) out vec3 eyePosition;
 layout(location = 1) out vec3 eyeNormal;
@@ -25,6 +26,7 @@ layout(location = 4) out vec4 gouraudBack;
 // cut by the near plane. Counter-clockwise in the flipped viewport (renderer.cpp) is front, as
 // the pipelines' frontFace says; a zero determinant is a back face, as in Mesa's rasterizer.
 layout(location = 5) flat out uint geometryFrontFacing;
+layout(location = 6) out vec3 corner;  // the filled wireframe's (model.vert)
 
 void main() {
     // A zero-area triangle (a repeated or collinear corner) has no face normal (0 marks it):
@@ -43,6 +45,7 @@ void main() {
         if (writesGouraud()) gouraudColour = inGouraudColour[i];
         if (writesGouraudBack()) gouraudBack = inGouraudBack[i];
         geometryFrontFacing = front;
+        if (SC_FILLED_WIREFRAME == 1) corner = inCorner[i];
         gl_Position = gl_in[i].gl_Position;
         EmitVertex();
     }

@@ -14,6 +14,11 @@ layout(location = 4) out vec4 gouraudBack;  // two-sided: the back side, lit wit
 // Read only after a geometry stage, which writes its own (model.geom); declared here so that
 // the stages' interfaces match in every pipeline.
 layout(location = 5) flat out uint geometryFrontFacing;
+// The filled wireframe's: the corner's barycentric, (1,0,0), (0,1,0) or (0,0,1). Interpolated
+// with perspective: over the half pixel that matters it is as linear on the screen as a
+// noperspective one (the oracle takes the same), and Mesa 22.3's llvmpipe clipper gives a
+// noperspective output of a clipped vertex wrong values (whole triangles near the camera kept).
+layout(location = 6) out vec3 corner;
 
 void main() {
     vec4 P = draw.matrVisuModel * vec4(inPosition, 1.0);
@@ -36,5 +41,9 @@ void main() {
         if (writesGouraudBack()) gouraudBack = gouraud && twoSided() ? surfaceColour(P.xyz, -N) : vec4(0.0);
     }
     geometryFrontFacing = 1u;
+    if (SC_FILLED_WIREFRAME == 1) {
+        int k = gl_VertexIndex % 3;  // vertex 3t + k is corner k of triangle t
+        corner = vec3(k == 0, k == 1, k == 2);
+    }
     gl_Position = draw.matrProj * P;
 }

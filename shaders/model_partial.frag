@@ -9,6 +9,7 @@ layout(early_fragment_tests) in;
 #include "layers.glsl"
 
 void main() {
+    if (SC_FILLED_WIREFRAME == 1 && offTheEdges()) discard;  // first, as in model.frag
     SurfaceInputs i = surfaceInputs();
     // Opaque (drawn already) or fully transparent: decided before the lighting, and by discard,
     // which lets llvmpipe skip the rest of a block whose lanes all left (a return does not).

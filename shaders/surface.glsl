@@ -10,6 +10,20 @@ layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 gouraudColour;
 layout(location = 4) in vec4 gouraudBack;
 layout(location = 5) flat in uint geometryFrontFacing;  // model.geom's: 1 front, 0 back
+layout(location = 6) in vec3 corner;       // the filled wireframe's (model.vert)
+
+// The filled wireframe (SC_FILLED_WIREFRAME): a fragment is on an edge where its sample lies
+// at most half a pixel from the edge along the screen axis the edge crosses more steeply,
+// the one-pixel-wide parallelogram Vulkan rasterizes a line as. corner[k] is 0 on the edge
+// opposite corner k and, within a pixel of it, as good as linear on screen, so the larger of
+// |dFdx| and |dFdy| of it is its change per pixel along that axis. At exactly half a pixel (an edge on a pixel boundary, the
+// samples on both sides that far) the fragment stays: a silhouette edge, with a triangle on
+// one side only, would otherwise lose all its pixels. The oracle's test is the same
+// (engine/reference/oracle.cpp).
+bool offTheEdges() {
+    vec3 halfPixel = 0.5 * max(abs(dFdx(corner)), abs(dFdy(corner)));
+    return all(greaterThan(corner, halfPixel));
+}
 
 // With a geometry stage the facing comes from it (blocks.glsl, SC_GEOMETRY_FACING): the
 // specialized fragment shader then does not read gl_FrontFacing at all.

@@ -187,7 +187,12 @@ void pickPhysicalDevice(Context& ctx, const ContextOptions& o) {
                                      ? "no suitable Vulkan device:" + reasons
                                      : "no suitable Vulkan device matches '" + o.device + "'" + reasons);
     ctx.physical = devices[size_t(best)];
-    vkGetPhysicalDeviceProperties(ctx.physical, &ctx.properties);
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(ctx.physical, &properties);
+    ctx.properties = properties.properties;
+    ctx.driverId = driver.driverID;
 }
 
 bool deviceOffers(VkPhysicalDevice pd, const char* extension) {

@@ -33,6 +33,8 @@ struct Context {
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
+    // Which driver: choices made for one (llvmpipe's slow polygon-mode lines) key on it.
+    VkDriverId driverId{};
     VkPhysicalDeviceFeatures features{};  // what was enabled
     VkDevice device = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;

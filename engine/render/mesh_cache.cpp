@@ -20,7 +20,8 @@ void retire(std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, std::map<MeshKey, 
 void destroyMesh(Context& ctx, GpuMesh& m) {
     destroyBuffer(ctx, m.vertices);
     destroyBuffer(ctx, m.indices);
-    m.count = 0;
+    destroyBuffer(ctx, m.corners);
+    m.count = m.cornerCount = 0;
 }
 
 void useMesh(Context& ctx, std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, const MeshKey& key, uint64_t frame,

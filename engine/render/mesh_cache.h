@@ -20,6 +20,10 @@ struct GpuMesh {
     Buffer indices;     // empty for non-indexed overlays
     uint32_t count = 0;  // indices, or vertices when not indexed
     MeshBounds bounds;   // the models' (overlays: unused)
+    // The triangles' corners one after another, for the filled wireframe (render/wireframe.h):
+    // made by the first frame that draws it, kept and released with the mesh.
+    Buffer corners;
+    uint32_t cornerCount = 0;
 };
 
 void destroyMesh(Context& ctx, GpuMesh& m);

@@ -28,7 +28,8 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.vertex = s.vertex;
     d.geometry = key.lambert ? s.geometry : VK_NULL_HANDLE;
     d.fragment = key.layer == ModelLayer::Partial ? s.partialFragment : s.fragment;
-    d.polygonMode = key.wireframe && s.fillModeNonSolid ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
+    const bool edges = key.wireframe && s.filledWireframe;
+    d.polygonMode = key.wireframe && !edges ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
     d.dynamicCull = true;
     d.blend = key.layer == ModelLayer::Blended ? Blend::Straight : Blend::None;
     // The partial layer tests against the opaque layer's depth and writes only its lists.
@@ -37,11 +38,14 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.depthFormat = s.depthFormat;
     d.cache = s.cache;
     // Constant 14 (model.frag's SC_LAYER) is the pass, not a switch: über pipelines set it too;
-    // so is 15 (SC_GEOMETRY_FACING): with the geometry stage, the facing comes from it.
-    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque || key.lambert) {
+    // so is 15 (SC_GEOMETRY_FACING): with the geometry stage, the facing comes from it; and 17
+    // (SC_FILLED_WIREFRAME): the fragments off the edges discarded (16 is exact.frag's).
+    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque || key.lambert || edges) {
         d.specialization.assign(key.constants.begin(), key.constants.end());
         d.specialization.push_back(key.layer == ModelLayer::Opaque ? 1 : 0);
         d.specialization.push_back(key.lambert ? 1 : 0);
+        d.specialization.push_back(0);
+        d.specialization.push_back(edges ? 1 : 0);
     }
     return createGraphicsPipeline(ctx, s.layout, d);
 }

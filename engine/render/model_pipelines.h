@@ -55,6 +55,8 @@ struct PipelineSources {
                    partialFragment = VK_NULL_HANDLE;  // model_partial.frag
     VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
     bool fillModeNonSolid = false;
+    // The wireframe as filled edges (render/wireframe.h), not polygon mode LINE.
+    bool filledWireframe = false;
     VkPipelineCache cache = VK_NULL_HANDLE;
 };
 

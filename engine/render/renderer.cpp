@@ -106,23 +106,36 @@ void writeUniforms(Renderer& r, const FrameSlot& slot, const UniformBlocks& u) {
     std::memcpy(base + r.blockOffsets[3], &u.varsUnif, sizeof u.varsUnif);
 }
 
-// keep: one of warmUp's meshes, never released. The others are (render/mesh_cache.h), once no
-// frame in flight can draw them: the plan's mesh pointer is recorded before the next prepareFrame.
-const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false) {
-    // The cube's coordinates depend on the texture (die atlas or 0..3); other models ignore it.
-    const int tex = (s.model == Cube || s.model == SecondCube) ? s.varsUnif.texnumero : 0;
-    auto key = std::make_tuple(s.model, s.tessellation, tex);
-    const bool made = !r.meshes.count(key);
-    if (!made) {
-        useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, false);
-        return r.meshes.at(key);
-    }
+// The model's mesh as the renderer makes it (the test seam's triangle order included).
+Mesh modelMeshData(const Renderer& r, const State& s, int tex) {
     Mesh mesh = makeModelMesh(s.model, s.tessellation, tex);
     if (r.options.reverseTriangles)
         for (size_t i = 0, j = mesh.indices.size() - 3; i < j; i += 3, j -= 3)
             std::swap_ranges(mesh.indices.begin() + i, mesh.indices.begin() + i + 3, mesh.indices.begin() + j);
-    GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
-    m.bounds = boundsOf(mesh);
+    return mesh;
+}
+
+// keep: one of warmUp's meshes, never released. The others are (render/mesh_cache.h), once no
+// frame in flight can draw them: the plan's mesh pointer is recorded before the next prepareFrame.
+// corners: the filled wireframe draws it, so its corners are made if they are not yet.
+const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false, bool corners = false) {
+    // The cube's coordinates depend on the texture (die atlas or 0..3); other models ignore it.
+    const int tex = (s.model == Cube || s.model == SecondCube) ? s.varsUnif.texnumero : 0;
+    auto key = std::make_tuple(s.model, s.tessellation, tex);
+    const bool made = !r.meshes.count(key);
+    std::optional<Mesh> mesh;
+    if (made) {
+        mesh = modelMeshData(r, s, tex);
+        GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh->vertices, &mesh->indices);
+        m.bounds = boundsOf(*mesh);
+    }
+    GpuMesh& m = r.meshes.at(key);
+    if (corners && !m.corners.buffer) {
+        if (!mesh) mesh = modelMeshData(r, s, tex);
+        const std::vector<Vertex> c = cornersOf(*mesh);
+        m.corners = createBufferWithData(*r.ctx, c.data(), c.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        m.cornerCount = uint32_t(c.size());
+    }
     useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, made);
     return m;
 }
@@ -130,14 +143,18 @@ const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false) {
 // A layered plan's passes: the opaque layer's front faces, its back faces, the partial layer.
 constexpr uint32_t kPartialPass = 2;
 
-void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push) {
+// corners: the mesh's corners one after another (the filled wireframe), not its index buffer.
+void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push,
+                 bool corners = false) {
     vkCmdPushConstants(cmd, layout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
                            VK_SHADER_STAGE_FRAGMENT_BIT,
                        0, sizeof push, &push);
     VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &zero);
-    if (m.indices.buffer) {
+    vkCmdBindVertexBuffers(cmd, 0, 1, corners ? &m.corners.buffer : &m.vertices.buffer, &zero);
+    if (corners) {
+        vkCmdDraw(cmd, m.cornerCount, 1, 0, 0);
+    } else if (m.indices.buffer) {
         vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, 0);
     } else {
@@ -276,6 +293,7 @@ void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_
     m.sources.colourFormat = r.colourFormat;
     m.sources.depthFormat = kDepthFormat;
     m.sources.fillModeNonSolid = ctx.features.fillModeNonSolid;
+    m.sources.filledWireframe = r.filledWireframe;
     m.sources.cache = r.pipelineCache.cache;
     m.sources.vertex = createShaderModule(ctx, spirv.at(0));
     // A geometry stage's module needs the feature; without it Lambert uses derivatives.
@@ -298,7 +316,6 @@ void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
         for (bool wireframe : {false, true}) {
-            if (wireframe && !r.ctx->features.fillModeNonSolid) continue;
             pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe});
             for (ModelLayer layer : transparentLayers(r))
                 pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer});
@@ -440,6 +457,13 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
     try {
         if (!ctx.features.geometryShader) {
             std::printf("%s has no geometry shader: Lambert's face normal comes from derivatives\n",
+                        ctx.properties.deviceName);
+            std::fflush(stdout);
+        }
+        r.filledWireframe = filledWireframe(ctx, options.wireframe);
+        if (r.filledWireframe && options.wireframe == WireframeStyle::Auto) {
+            std::printf("%s: the wireframe is drawn as filled triangles whose fragments away from the edges "
+                        "are discarded (its polygon-mode lines are slow)\n",
                         ctx.properties.deviceName);
             std::fflush(stdout);
         }
@@ -707,7 +731,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     plan.sampler = s.varsUnif.texnumero == TextureNone ? r.whiteSampler
                    : s.anisotropicFiltering            ? r.anisotropicSampler
                                                        : r.sampler;
-    const GpuMesh& mesh = modelMesh(r, s);
+    plan.corners = s.wireframe && r.filledWireframe;
+    const GpuMesh& mesh = modelMesh(r, s, false, plan.corners);
     plan.mesh = &mesh;
     plan.matrices = computeMatrices(s);
     const glm::mat4 modelView = plan.matrices.view * plan.matrices.model;
@@ -812,7 +837,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
             const VkRect2D band = layersBandRect(r.layers, 0);
             vkCmdSetScissor(cmd, 0, 1, &band);
         }
-        bindAndDraw(cmd, r.layout, *plan.mesh, model);
+        bindAndDraw(cmd, r.layout, *plan.mesh, model, plan.corners);
     }
     vkCmdEndRendering(cmd);
     if (!plan.layered) return;
@@ -824,7 +849,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 2, sets, 0, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[kPartialPass]);
         vkCmdSetCullMode(cmd, plan.culls[kPartialPass]);
-        bindAndDraw(cmd, r.layout, *plan.mesh, model);
+        bindAndDraw(cmd, r.layout, *plan.mesh, model, plan.corners);
         vkCmdEndRendering(cmd);
         recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex, b);
     }

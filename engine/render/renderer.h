@@ -23,6 +23,7 @@
 #include "render/lens.h"
 #include "render/mesh_cache.h"
 #include "render/model_pipelines.h"
+#include "render/wireframe.h"
 #include "scene/mesh_bounds.h"
 #include "scene/state.h"
 
@@ -63,6 +64,9 @@ struct RendererOptions {
     // Hybrid: the variants kept at most (the least recently drawn go first; über pipelines are
     // always kept); 0: no bound. What one costs: model_pipelines.h, kDefaultMaxVariants.
     size_t maxVariants = kDefaultMaxVariants;
+    // How the wireframe is drawn (render/wireframe.h); PolygonLines: the course's LINE even on
+    // llvmpipe, for the test that compares the two and for the benchmark.
+    WireframeStyle wireframe = WireframeStyle::Auto;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
@@ -112,6 +116,7 @@ struct Renderer {
     // one only where it fits (tools/window/pacing.h firstDrawNow, render/anticipation.h).
     double warmDrawSeconds = 0.0;
     bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
+    bool filledWireframe = false;  // decided once from the device (render/wireframe.h)
 };
 
 // Everything one frame draws with, resolved by prepareFrame.
@@ -119,6 +124,7 @@ struct FramePlan {
     FrameMatrices matrices;
     UniformBlocks uniforms;
     const GpuMesh* mesh = nullptr;
+    bool corners = false;  // the filled wireframe: mesh's corners drawn, not its index buffer
     VkImageView textureView = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
     std::array<VkPipeline, 3> passes{};  // the model's, in order

@@ -1,3 +1,7 @@
+// The wireframe (key g). On llvmpipe it is drawn as filled triangles whose fragments away from
+// the edges are discarded (render/wireframe.h): these tests compare its lines with polygon mode
+// LINE's, the course's way, which a RendererOptions field still forces.
+//
 // Wireframe with the geometry-shader Lambert (found by the soak: a frame that took seconds). On Mesa 22.3's
 // llvmpipe, a pipeline with a geometry stage, polygon mode LINE and a fragment shader that reads
 // gl_FrontFacing draws its lines from wrong vertices (lines across the whole frame, converging
@@ -5,11 +9,13 @@
 // frame take seconds. The über shader reads gl_FrontFacing whatever the uniforms say, and so
 // does a two-sided variant, so the geometry stage now hands the facing to the fragment stage
 // (shaders/model.geom). These tests count the pixels the lines cover: the same edges must show
-// whichever way Lambert's face normal is made.
+// whichever way Lambert's face normal is made, in either wireframe style.
 #include <algorithm>
 #include <vector>
+#include "compare.h"
 #include "gpu_fixture.h"
 #include "scene/state.h"
+#include "scene/shapes.h"
 
 namespace tp3::test {
 namespace {
@@ -53,23 +59,115 @@ State wireframeLambert(int model, bool twoSide, bool derivatives = false) {
     return s;
 }
 
+// A headless renderer of the given shading and wireframe style, validated as gpu8 is.
+struct StyledRenderer {
+    Headless h;
+    StyledRenderer(Shading shading, WireframeStyle style) {
+        ContextOptions o = contextOptionsFromEnvironment({});
+        o.validate = true;
+        RendererOptions ro;
+        ro.shading = shading;
+        ro.wireframe = style;
+        createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    }
+    ~StyledRenderer() { destroyHeadless(h); }
+    int messages() const { return h.ctx.log->errors.load() + h.ctx.log->warnings.load(); }
+};
+
 class Wireframe : public GpuTest {};
 
 // Über and specialized, one-sided and two-sided: the edges are the same as without the geometry
-// stage. Before the fix the über frames and the two-sided ones differed by hundreds of pixels
-// on every model (1065 on the default cube at 320x240).
+// stage, filled (the default here) and in polygon mode LINE. Before the fix the LINE über frames
+// and the two-sided ones differed by hundreds of pixels on every model (1065 on the default
+// cube at 320x240).
 TEST_F(Wireframe, GeometryStageDrawsTheSameEdges) {
-    for (int model = 0; model < ModelCount; ++model) {
-        const std::vector<bool> expected = covered(renderFrame(gpu8(), wireframeLambert(model, false, true)));
-        ASSERT_GT(count(expected), 500u) << "model " << model << ": the edges show";
-        for (bool twoSide : {false, true})
-            for (Headless* h : {&gpu8(), &gpu8Uber()}) {
-                const std::vector<bool> c = covered(renderFrame(*h, wireframeLambert(model, twoSide)));
-                EXPECT_EQ(differing(c, expected), 0u)
-                    << "model " << model << (twoSide ? ", two-sided" : ", one-sided")
-                    << (h == &gpu8Uber() ? ", uber" : ", specialized");
-            }
+    for (WireframeStyle style : {WireframeStyle::Auto, WireframeStyle::PolygonLines}) {
+        const char* name = style == WireframeStyle::Auto ? "filled" : "lines";
+        StyledRenderer specialized(Shading::Specialized, style), uber(Shading::Uber, style);
+        for (int model = 0; model < ModelCount; ++model) {
+            const std::vector<bool> expected =
+                covered(renderFrame(specialized.h, wireframeLambert(model, false, true)));
+            ASSERT_GT(count(expected), 500u) << "model " << model << ": the edges show (" << name << ")";
+            for (bool twoSide : {false, true})
+                for (Headless* h : {&specialized.h, &uber.h}) {
+                    const std::vector<bool> c = covered(renderFrame(*h, wireframeLambert(model, twoSide)));
+                    EXPECT_EQ(differing(c, expected), 0u)
+                        << "model " << model << (twoSide ? ", two-sided" : ", one-sided")
+                        << (h == &uber.h ? ", uber" : ", specialized") << ", " << name;
+                }
+        }
+        EXPECT_EQ(specialized.messages() + uber.messages(), 0);
     }
+}
+
+// Whether some pixel of c lies within one pixel (its 3x3 neighbourhood) of (x, y).
+bool nearby(const std::vector<bool>& c, int w, int h, int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if (nx >= 0 && ny >= 0 && nx < w && ny < h && c[size_t(ny) * w + nx]) return true;
+        }
+    return false;
+}
+
+// The pixels of a that have none of b within one pixel.
+size_t farFrom(const std::vector<bool>& a, const std::vector<bool>& b, int w, int h) {
+    size_t n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) n += a[size_t(y) * w + x] && !nearby(b, w, h, x, y);
+    return n;
+}
+
+// The filled wireframe's lines against polygon mode LINE's, every model, turned so that front
+// and back faces show, Phong and the geometry stage's Lambert, at 640x480. Between two
+// triangles a filled edge covers the samples within half a pixel of it along its minor axis,
+// as a line does, so the filled wireframe adds nothing: no pixel LINE leaves out but a
+// handful at the lines' ends (a line stops at its vertex, the band where the next edge's
+// begins; measured: at most 3 pixels, 0.01%), none farther than one pixel from a LINE one.
+// What it loses are the silhouette edges' outer halves: a silhouette has triangles on one side
+// only, so it keeps about half its pixels, dotted, and none at all where the edge runs along a
+// pixel row or column and the samples inside lie more than half a pixel from it. Measured:
+// 5.1% of LINE's pixels on the teapot, 8-10% on the torus, sphere, cylinder and cone, 16.9%
+// on the cube, 28.8% on the second cube (small, its outline most of its lines); the bounds
+// leave a few points above the worst. (Drawing silhouettes whole needs each edge's neighbour
+// triangle in the fragment stage: not done.)
+constexpr double kMostLost = 0.32, kMostAdded = 0.001;
+// LINE pixels with no filled one within one pixel (whole silhouette edges lost): 12.1% on the
+// second cube, at most 1.1% on the others.
+constexpr double kMostFar = 0.15;
+TEST_F(Wireframe, FilledEdgesCoverWhatPolygonLinesCover) {
+    StyledRenderer lines(Shading::Specialized, WireframeStyle::PolygonLines);
+    StyledRenderer filled(Shading::Specialized, WireframeStyle::FilledEdges);
+    for (int model = 0; model < ModelCount; ++model)
+        for (bool lambert : {false, true}) {
+            State s = wireframeLambert(model, false);
+            s.width = 640;
+            s.height = 480;
+            if (!lambert) s.varsUnif.typeIllumination = Phong;
+            const FrameRGBA8 lineFrame = renderFrame(lines.h, s), filledFrame = renderFrame(filled.h, s);
+            const std::vector<bool> l = covered(lineFrame), f = covered(filledFrame);
+            const size_t inLines = count(l);
+            size_t onlyLines = 0, onlyFilled = 0;
+            for (size_t i = 0; i < l.size(); ++i) {
+                onlyLines += l[i] && !f[i];
+                onlyFilled += f[i] && !l[i];
+            }
+            const double lost = double(onlyLines) / double(inLines), added = double(onlyFilled) / double(inLines);
+            const std::string what = std::string(modelName(model)) + (lambert ? ", Lambert" : ", Phong");
+            std::printf("%s: LINE %zu px, filled %zu px; only LINE %zu (%.1f%%), only filled %zu (%.1f%%); "
+                        "farther than 1 px: %zu, %zu\n",
+                        what.c_str(), inLines, count(f), onlyLines, 100 * lost, onlyFilled, 100 * added,
+                        farFrom(l, f, s.width, s.height), farFrom(f, l, s.width, s.height));
+            ASSERT_GT(inLines, 1000u) << what;
+            EXPECT_LE(lost, kMostLost) << what;
+            EXPECT_LE(added, kMostAdded) << what;
+            EXPECT_LE(double(farFrom(l, f, s.width, s.height)) / double(inLines), kMostFar)
+                << what << ": LINE pixels with no filled one near";
+            EXPECT_EQ(farFrom(f, l, s.width, s.height), 0u) << what << ": a filled pixel with no LINE one near";
+            if (HasFailure())
+                ADD_FAILURE() << saveFailedComparison(toImage(lineFrame), toImage(filledFrame), what);
+        }
+    EXPECT_EQ(lines.messages() + filled.messages(), 0);
 }
 
 // The soak's slow frame (seed 1, frame 1,270): the sphere in wireframe, Lambert, the sliding
