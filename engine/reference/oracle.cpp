@@ -126,9 +126,9 @@ Assembly assemble(const State& s, const std::vector<ClipVertex>& vertices, const
                   OracleCull cull) {
     Assembly a;
     for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-        const std::array<ClipVertex, 3> corners = {vertices[mesh.indices[i]],
-                                                   vertices[mesh.indices[i + 1]],
-                                                   vertices[mesh.indices[i + 2]]};
+        std::array<ClipVertex, 3> corners = {vertices[mesh.indices[i]], vertices[mesh.indices[i + 1]],
+                                             vertices[mesh.indices[i + 2]]};
+        for (int k = 0; k < 3; ++k) corners[k].corner[k] = 1.0;
         a.faceNormals.push_back(faceNormal(corners[0], corners[1], corners[2]));
         assembleTriangle(corners, int(i / 3), s.width, s.height, cull, a.triangles);
     }
@@ -316,10 +316,65 @@ struct LayerFragment {
     double key = 1.0;
     int triangle = -1;  // into Assembly::triangles
     bool nearEdge = false;
+    bool kept = true;  // the wireframe: within half a pixel of an edge (wireframeTest)
 };
 
-// Every fragment of every triangle, per pixel, nearest first.
-std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int width, int height, bool perspective) {
+// The filled wireframe's corner barycentrics of t at a window point, perspective-correct as
+// the GPU interpolates them (shaders/model.vert says why not noperspective).
+glm::dvec3 cornerAt(const RasterTriangle& t, const glm::dvec2& p) {
+    const glm::dvec3 lambda = barycentricsAt(t, p);
+    glm::dvec3 w(lambda[0] / t.v[0].clip.w, lambda[1] / t.v[1].clip.w, lambda[2] / t.v[2].clip.w);
+    w /= w[0] + w[1] + w[2];
+    return w[0] * t.v[0].corner + w[1] * t.v[1].corner + w[2] * t.v[2].corner;
+}
+
+// The filled wireframe's test (shaders/surface.glsl offTheEdges) at the centre of pixel
+// (px, py) of t: kept where the sample lies at most half a pixel from an edge of the mesh
+// triangle along the axis that edge crosses more steeply: corner[k] over its change per pixel
+// along that axis. The GPU takes that change across its 2x2 quad, from either of the quad's
+// rows (columns): under perspective the change varies over the quad, so the test is made with
+// each, and a pixel where they decide apart is uncertain.
+struct WireframeTest {
+    bool kept = false;
+    bool uncertain = false;  // within kNearThreshold of deciding otherwise, or decided apart
+};
+
+WireframeTest wireframeTest(const RasterTriangle& t, int px, int py) {
+    // The GPU's window positions are the oracle's to about 1e-4 pixel; its interpolation of
+    // the corner and its differences add as little. 1/128 pixel, as rule 3 of the edge mask,
+    // is far beyond both.
+    constexpr double kNearThreshold = 1.0 / 128.0;
+    auto at = [&t](int x, int y) { return cornerAt(t, glm::dvec2(x + 0.5, y + 0.5)); };
+    const glm::dvec3 value = at(px, py);
+    const int qx = px & ~1, qy = py & ~1;
+    bool kept[4]{}, undecided = false;
+    for (int row = 0; row < 2; ++row)
+        for (int column = 0; column < 2; ++column) {
+            const glm::dvec3 dx = at(qx + 1, qy + row) - at(qx, qy + row);
+            const glm::dvec3 dy = at(qx + column, qy + 1) - at(qx + column, qy);
+            bool& k = kept[row * 2 + column];
+            for (int c = 0; c < 3; ++c) {
+                const double perPixel = std::max(std::abs(dx[c]), std::abs(dy[c]));
+                if (!(perPixel > 0.0)) {  // no gradient (a sliver): the GPU's decision is rounding's
+                    undecided = true;
+                    continue;
+                }
+                const double distance = value[c] / perPixel;  // pixels along that axis
+                if (distance < 0.5 - kNearThreshold) k = true;
+                else if (distance <= 0.5 + kNearThreshold) undecided = true;  // the GPU keeps 0.5 itself
+            }
+        }
+    WireframeTest w;
+    w.kept = kept[0] && kept[1] && kept[2] && kept[3];
+    const bool any = kept[0] || kept[1] || kept[2] || kept[3];
+    w.uncertain = (any && !w.kept) || (!w.kept && undecided);
+    return w;
+}
+
+// Every fragment of every triangle, per pixel, nearest first; in the filled wireframe, those
+// off the edges too, marked not kept.
+std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int width, int height, bool perspective,
+                                                     bool wireframe) {
     constexpr double kNearEdge = 1.0 / 128.0;
     std::vector<std::vector<LayerFragment>> out(size_t(width) * height);
     for (size_t i = 0; i < a.triangles.size(); ++i) {
@@ -336,7 +391,13 @@ std::vector<std::vector<LayerFragment>> allFragments(const Assembly& a, int widt
                     const double invW = l[0] / t.v[0].clip.w + l[1] / t.v[1].clip.w + l[2] / t.v[2].clip.w;
                     key = 1.0 / invW;
                 }
-                out[size_t(py) * width + px].push_back({z, key, int(i), edgeDistance(t, e) < kNearEdge});
+                LayerFragment f{z, key, int(i), edgeDistance(t, e) < kNearEdge};
+                if (wireframe) {
+                    const WireframeTest w = wireframeTest(t, px, py);
+                    f.kept = w.kept;
+                    f.nearEdge = f.nearEdge || w.uncertain;
+                }
+                out[size_t(py) * width + px].push_back(f);
             }
     }
     for (auto& list : out)
@@ -379,7 +440,8 @@ OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const Oracl
     const DoubleFrame f = makeFrame(s);
     const Assembly a = assemble(s, transformVertices(s, f, mesh), mesh, options.cull);
     const Topology topology(positionsOf(mesh), mesh.indices);
-    const std::vector<std::vector<LayerFragment>> fragments = allFragments(a, s.width, s.height, s.perspective);
+    const std::vector<std::vector<LayerFragment>> fragments =
+        allFragments(a, s.width, s.height, s.perspective, s.wireframe);
     std::vector<double> slopes(a.triangles.size());
     for (size_t i = 0; i < a.triangles.size(); ++i) slopes[i] = depthSlope(a.triangles[i]);
     img.depth.assign(fragments.size(), 1.0);
@@ -403,7 +465,8 @@ OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const Oracl
         for (int x = 0; x < s.width; ++x) {
             const size_t p = size_t(y) * s.width + x;
             const std::vector<LayerFragment>& list = fragments[p];
-            img.fragments[p] = uint16_t(std::min<size_t>(list.size(), UINT16_MAX));
+            const size_t kept = size_t(std::count_if(list.begin(), list.end(), [](const LayerFragment& f) { return f.kept; }));
+            img.fragments[p] = uint16_t(std::min<size_t>(kept, UINT16_MAX));
             const glm::dvec4 bg = img.color[p];
             bool edge = layerTie(topology, a, list, s.perspective);
             for (size_t j = 0; j < shifts.size(); ++j) {
@@ -414,6 +477,7 @@ OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const Oracl
                     if (alpha >= 1.0) break;  // hidden
                     ++ranks;
                     edge = edge || frag.nearEdge;
+                    if (!frag.kept) continue;  // the wireframe's: discarded, nothing at all
                     const RasterTriangle& t = a.triangles[size_t(frag.triangle)];
                     std::array<int64_t, 3> e{};
                     covers(t, x, y, e);
@@ -438,7 +502,7 @@ OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const Oracl
                     img.high[p] = glm::max(img.high[p], c);
                 }
             }
-            img.covered[p] = !list.empty();
+            img.covered[p] = kept > 0;
             img.edge[p] = edge;
         }
     // Silhouettes and occlusion boundaries of the layers that show, once every pixel's are known.

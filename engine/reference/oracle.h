@@ -26,7 +26,8 @@ struct OracleImage {
     std::vector<glm::dvec3> position;  // eye-space position, perspective-correctly interpolated
     std::vector<glm::dvec3> normal;    // eye-space unit normal used for lighting (Gouraud: the
                                        // renormalised interpolated vertex normal, for information)
-    std::vector<uint16_t> fragments;   // fragments generated before the depth test (all triangles)
+    std::vector<uint16_t> fragments;   // fragments generated before the depth test (all triangles;
+                                       // the composited wireframe: those it keeps)
 };
 
 enum class OracleCull { None, Front, Back };  // Back: draw only front faces (CCW on screen)
@@ -59,6 +60,7 @@ struct OracleOptions {
 //     rounding on the GPU may give the sample to the neighbouring triangle);
 //  4. another triangle not connected to the front-most one covers the sample at a depth within
 //     1e-6 of it (a depth-test tie the GPU may resolve the other way).
+// The state's wireframe is not modelled here (see renderOracleComposited).
 OracleImage renderOracle(const State& s, const Mesh& mesh, const OracleOptions& options = {});
 
 // Transparent texels as the renderer composites them (render/layers.h): every fragment of a
@@ -68,6 +70,12 @@ OracleImage renderOracle(const State& s, const Mesh& mesh, const OracleOptions& 
 // neighbour has another number of fragments (the silhouette of some layer); or at some depth
 // rank the neighbour's fragment is of a triangle not connected to this one's, or connected but
 // whose depth jumps as in rule 2.
+// With s.wireframe, the wireframe drawn filled (render/wireframe.h): of each triangle only the
+// fragments within half a pixel of one of its edges, along the axis that edge crosses more
+// steeply, computed in double from the screen derivatives of the corner barycentrics
+// (perspective-correct, as the GPU interpolates them); a
+// fragment within 1/128 pixel of that threshold makes its pixel an edge. The neighbour rules
+// compare all the triangles' fragments, kept or not: the lines themselves are not edges.
 OracleImage renderOracleComposited(const State& s, const Mesh& mesh, const OracleOptions& options = {});
 
 // The lit colour of one surface point, in eye space (exposed for unit tests); clamped to [0,1].

@@ -41,6 +41,7 @@ struct ClipVertex {
     glm::dvec4 color;      // Gouraud: the clamped per-vertex colour
     glm::dvec4 backColor;  // Gouraud with LightModel.twoSide: the colour lit with -N
     glm::dvec2 texCoord;
+    glm::dvec3 corner{0.0};  // the filled wireframe's barycentric of the mesh triangle's corner
 };
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t);

@@ -82,6 +82,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
     r.color = glm::mix(a.color, b.color, t);
     r.backColor = glm::mix(a.backColor, b.backColor, t);
     r.texCoord = glm::mix(a.texCoord, b.texCoord, t);
+    r.corner = glm::mix(a.corner, b.corner, t);
     return r;
 }
 

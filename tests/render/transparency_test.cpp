@@ -1,6 +1,9 @@
 // Transparent texels composited in depth order on every model, against the
 // oracle that composites every fragment of a pixel sorted by depth; the image does not depend
 // on the triangle order; fully transparent fragments write no depth.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include "compare.h"
 #include "gpu_fixture.h"
 #include "reference/oracle.h"
@@ -79,6 +82,73 @@ INSTANTIATE_TEST_SUITE_P(Views, TransparentLayers,
                          ::testing::Combine(::testing::Range(0, int(std::size(kViews))), ::testing::Bool(),
                                             ::testing::Bool()),
                          viewName);
+
+// The wireframe with transparent texels, drawn filled (render/wireframe.h) through the same
+// layers: exact against the oracle that keeps of each triangle the fragments within half a
+// pixel of an edge, decided in double from the corner barycentrics' screen derivatives. The
+// pixels where the GPU's float test and the oracle's may decide apart (a fragment within 1/128
+// pixel of the threshold, or decided apart by the derivatives of either row or column of its
+// quad: the GPU's positions are the oracle's to about 1e-4 pixel) are edges, skipped, as the
+// triangles' silhouettes are: 4-25% of the pixels the lines cover here. The image comparison's own criterion lets a pixel
+// next to a jump (every line pixel here) take any colour of its neighbourhood, so the lines'
+// place is checked apart: no other pixel is out of the oracle's range by more than 3/255.
+const View kWireframeViews[] = {
+    {"teapot_spout_handle", Teapot, 5, 15}, {"torus_oblique", Torus, 30, 45, 0.7f},
+    {"sphere", Sphere, 30, 20},             {"cube", Cube, 25, -20},
+};
+
+using WireframeParams = std::tuple<int, bool>;  // view, perspective
+class TransparentWireframe : public GpuTest, public ::testing::WithParamInterface<WireframeParams> {};
+
+// The non-edge pixels (background included) more than tolerance units out of the oracle's range.
+size_t outOfRange(const FrameRGBA8& gpu, const OracleImage& o, int tolerance) {
+    size_t n = 0;
+    for (size_t i = 0; i < o.color.size(); ++i) {
+        if (o.edge[i]) continue;
+        for (int k = 0; k < 3; ++k) {
+            auto units = [](double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+            const int lo = units(o.low.empty() ? o.color[i][k] : o.low[i][k]);
+            const int hi = units(o.high.empty() ? o.color[i][k] : o.high[i][k]);
+            const int g = gpu.rgba[i * 4 + k];
+            if (g < lo - tolerance || g > hi + tolerance) {
+                ++n;
+                break;
+            }
+        }
+    }
+    return n;
+}
+
+TEST_P(TransparentWireframe, MatchesTheCompositedOracle) {
+    auto [view, perspective] = GetParam();
+    const View& v = kWireframeViews[view];
+    State s = transparentScene(v.model, perspective, v.theta, v.phi, v.zoom);
+    s.wireframe = true;
+    const FrameRGBA8 gpu = renderFrame(gpu8(), s);
+    const OracleImage oracle = compositedOracleOf(s, gpu8().ctx.properties.limits);
+    const Comparison c = compareToOracle(gpu, oracle);
+    EXPECT_TRUE(oracleMatch(c));
+    EXPECT_GT(c.compared, 2000u) << v.name << ": the lines are compared, not skipped as edges";
+    const size_t stray = outOfRange(gpu, oracle, 3);
+    std::printf("%s: %zu px compared, %zu edge px, %zu out of range\n", v.name, c.compared, c.edges, stray);
+    EXPECT_EQ(stray, 0u) << v.name;
+    // The teapot and the torus show lines through their transparent texels (and each other's
+    // near the vertices): the lists composite them.
+    size_t deep = 0;
+    for (uint16_t n : oracle.fragments) deep += n >= 2;
+    if (v.model == Torus || v.model == Teapot) {
+        EXPECT_GT(deep, 20u) << v.name;
+    }
+}
+
+std::string wireframeViewName(const ::testing::TestParamInfo<WireframeParams>& info) {
+    auto [view, perspective] = info.param;
+    return std::string(kWireframeViews[view].name) + (perspective ? "_persp" : "_ortho");
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, TransparentWireframe,
+                         ::testing::Combine(::testing::Range(0, int(std::size(kWireframeViews))), ::testing::Bool()),
+                         wireframeViewName);
 
 // The same frame with the index buffer's triangles in the reverse order is identical: no
 // fully transparent fragment hides what is behind it, and the lists sort their fragments.
