@@ -111,6 +111,18 @@ const char* const kLambertHelp =
     "shader, no geometry stage); overrides the state file. A device\n"
     "without geometry shaders always uses derivatives";
 
+std::vector<std::pair<std::string, tp3::WireframeStyle>> wireframeChoices() {
+    return {{"auto", tp3::WireframeStyle::Auto},
+            {"lines", tp3::WireframeStyle::PolygonLines},
+            {"filled", tp3::WireframeStyle::FilledEdges}};
+}
+
+const char* const kWireframeHelp =
+    "how key g draws: auto (default: filled on llvmpipe, whose\n"
+    "polygon-mode lines are slow; lines elsewhere), lines (polygon\n"
+    "mode LINE, as the course), filled (triangles whose fragments\n"
+    "off the edges are discarded)";
+
 OptionReader::OptionReader(std::string program, std::string description, std::string footer)
     : app_(std::make_unique<CLI::App>(description, program)), program_(std::move(program)) {
     app_->set_help_flag();  // ours below: answered in order, and in this project's layout

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 #include "render/effects.h"
+#include "render/wireframe.h"
 
 namespace CLI {
 class App;
@@ -37,6 +38,9 @@ std::vector<std::pair<std::string, tp3::Shading>> shadingChoices();
 // unset keeps the state file's (or the default, geometry).
 std::vector<std::pair<std::string, std::optional<bool>>> lambertChoices();
 extern const char* const kLambertHelp;
+// --wireframe's choices: auto, lines, filled (render/wireframe.h).
+std::vector<std::pair<std::string, tp3::WireframeStyle>> wireframeChoices();
+extern const char* const kWireframeHelp;
 
 class OptionReader {
 public:

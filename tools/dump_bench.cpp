@@ -167,6 +167,31 @@ void transparencyTable(const tp3::ContextOptions& o, int frames) {
     }
 }
 
+// What the filled wireframe saves: polygon-mode lines against filled triangles whose fragments
+// off the edges are discarded (render/wireframe.h), at the window's default size and twice it.
+void wireframeTable(const tp3::ContextOptions& o, int frames) {
+    const Scene rows[] = {{"cube", "g"},
+                          {"teapot", "m m m g"},
+                          {"teapot, Lambert (geometry shader)", "m m m i g"},
+                          {"teapot, die, perspective", "m m m t g p"},
+                          {"teapot, checkerboard transparent, perspective", "m m m t t o o g p"}};
+    std::printf("\nWhat the filled wireframe saves (specialized, steady frame):\n\n");
+    std::printf("| scene | size | polygon-mode lines | filled edges | saved |\n|---|---|---:|---:|---:|\n");
+    for (const Scene& row : rows)
+        for (int scale : {1, 2}) {
+            tp3::State s = withKeys(row.keys);
+            s.width *= scale;
+            s.height *= scale;
+            tp3::RendererOptions lines, filled;
+            lines.wireframe = tp3::WireframeStyle::PolygonLines;
+            filled.wireframe = tp3::WireframeStyle::FilledEdges;
+            const double l = time(o, lines, s, frames).steady, f = time(o, filled, s, frames).steady;
+            std::printf("| %s | %dx%d | %.2f ms | %.2f ms | %.0f%% |\n", row.name, s.width, s.height, l, f,
+                        100.0 * (1.0 - f / l));
+            std::fflush(stdout);
+        }
+}
+
 }  // namespace
 
 int runShadingBench(const tp3::ContextOptions& o, int frames) {
@@ -209,6 +234,7 @@ int runShadingBench(const tp3::ContextOptions& o, int frames) {
     firstDrawTable(o);
     safetyTable(o, frames);
     transparencyTable(o, frames);
+    wireframeTable(o, frames);
     return 0;
 }
 

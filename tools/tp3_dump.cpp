@@ -36,6 +36,7 @@ struct Options {
     std::string device;
     tp3::Shading shading = tp3::Shading::Specialized;
     std::optional<bool> lambertByDerivatives;
+    tp3::WireframeStyle wireframe = tp3::WireframeStyle::Auto;
     bool pipelineCache = true;
     bool listPipelines = false;
     bool bench = false;
@@ -67,6 +68,7 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
                "first needed; uber: one shader reads every switch from uniforms\n"
                "(statement 3.2); hybrid: uber while the variant is being built");
     cli.choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
+    cli.choice("--wireframe", o.wireframe, tp3cli::wireframeChoices(), tp3cli::kWireframeHelp);
     cli.flag("--no-pipeline-cache", o.pipelineCache,
              "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n~/.cache/tp3)", false);
     cli.flag("--list-pipelines", o.listPipelines, "print the model pipelines the run built");
@@ -173,6 +175,7 @@ int run(const Options& o) {
     tp3::Headless h;
     tp3::RendererOptions ro;
     ro.shading = o.shading;
+    ro.wireframe = o.wireframe;
     ro.maxLayerNodes = uint32_t(o.maxLayerNodes);
     ro.warmDraws = true;  // hybrid: a variant's first draw off-screen, between two frames
     if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();

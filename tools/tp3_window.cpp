@@ -85,6 +85,7 @@ int run(const Options& o) {
         App app;
         tp3::RendererOptions ro;
         ro.shading = o.shading;
+        ro.wireframe = o.wireframe;
         ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
         if (o.maxVariants) ro.maxVariants = size_t(*o.maxVariants);
         if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();

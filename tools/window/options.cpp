@@ -51,6 +51,7 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                 "while a variant is built on a worker thread and, on a CPU device,\n"
                 "first drawn off-screen in the idle time between frames");
     cli->choice("--lambert", o.lambertByDerivatives, tp3cli::lambertChoices(), tp3cli::kLambertHelp);
+    cli->choice("--wireframe", o.wireframe, tp3cli::wireframeChoices(), tp3cli::kWireframeHelp);
     cli->flag("--no-pipeline-cache", o.pipelineCache,
               "do not load or save the pipeline cache ($XDG_CACHE_HOME/tp3 or\n"
               "~/.cache/tp3)", false);

@@ -31,6 +31,7 @@ struct Options {
     bool validate = false;
     std::string device;
     tp3::Shading shading = tp3::Shading::Hybrid;
+    tp3::WireframeStyle wireframe = tp3::WireframeStyle::Auto;  // --wireframe
     std::optional<bool> lambertByDerivatives;  // --lambert; unset: the state file's
     bool pipelineCache = true;
     bool listDevices = false;
