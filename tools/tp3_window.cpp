@@ -8,6 +8,7 @@
 #include <vector>
 #include <utility>
 #include "gpu/check.h"
+#include "gpu/driver_quirks.h"
 #include "gpu/rasterizer_threads.h"
 #include "scene/controls.h"
 #include "scene/state_json.h"
@@ -87,11 +88,13 @@ int run(const Options& o) {
         ro.shading = o.shading;
         ro.wireframe = o.wireframe;
         ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
+        ro.uberAtCreation = false;  // the first frame first (window/main_loop.cpp)
         if (o.maxVariants) ro.maxVariants = size_t(*o.maxVariants);
         if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();
         tp3w::openApp(app, windowWidth, windowHeight, co, ro, o.present);
         log = app.ctx.log;
         say(std::string("device: ") + app.ctx.properties.deviceName);
+        say(tp3::anisotropyChoice(app.ctx));
         if (const tp3::RasterizerThreads t = tp3::keepRasterizerThreadsApart(); !t.line.empty()) say(t.line);
         // A run of --bench's key table: the keys pressed into the window's own input queue.
         tp3w::KeyScript script(tp3::splitInputs(o.bench.inject), o.bench.keyGapMs / 1000.0);

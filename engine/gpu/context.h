@@ -33,8 +33,7 @@ struct Context {
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
-    // Which driver: choices made for one (llvmpipe's slow polygon-mode lines) key on it.
-    VkDriverId driverId{};
+    VkDriverId driverId{};  // from VkPhysicalDeviceDriverProperties (gpu/driver_quirks.h)
     VkPhysicalDeviceFeatures features{};  // what was enabled
     VkDevice device = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;

@@ -67,6 +67,10 @@ struct RendererOptions {
     // How the wireframe is drawn (render/wireframe.h); PolygonLines: the course's LINE even on
     // llvmpipe, for the test that compares the two and for the benchmark.
     WireframeStyle wireframe = WireframeStyle::Auto;
+    // Hybrid: the über pipelines (the fallbacks) are built by createRenderer. The window says
+    // false: it shows its first frame first (building only that frame's über pipeline, on
+    // demand), then calls warmUp, which builds the others (340 ms of a 0.6 s start on lavapipe).
+    bool uberAtCreation = true;
 };
 
 // The axes and the light marker: unlit, from line.vert / line.frag.
