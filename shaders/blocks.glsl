@@ -104,6 +104,9 @@ layout(constant_id = 15) const int SC_GEOMETRY_FACING = 0;
 // barycentric, and the fragment stage keeps only the fragments near an edge (surface.glsl).
 // (16 is exact.frag's SC_SHAPE.)
 layout(constant_id = 17) const int SC_FILLED_WIREFRAME = 0;
+// Not an effect: 1 in the wireframe pipelines whose edges are lines made by model_lines.geom
+// with Lambert's face normal (the key's geometry-stage Lambert); 0 each vertex's own normal.
+layout(constant_id = 18) const int SC_LINE_FACE_NORMAL = 0;
 
 int illuminationModel() { return SC_ILLUMINATION >= 0 ? SC_ILLUMINATION : varsUnif.typeIllumination; }
 bool blinnSpecular() { return SC_BLINN >= 0 ? SC_BLINN == 1 : varsUnif.utiliseBlinn; }

@@ -114,14 +114,16 @@ const char* const kLambertHelp =
 std::vector<std::pair<std::string, tp3::WireframeStyle>> wireframeChoices() {
     return {{"auto", tp3::WireframeStyle::Auto},
             {"lines", tp3::WireframeStyle::PolygonLines},
-            {"filled", tp3::WireframeStyle::FilledEdges}};
+            {"filled", tp3::WireframeStyle::FilledEdges},
+            {"geometry", tp3::WireframeStyle::GeometryLines}};
 }
 
 const char* const kWireframeHelp =
     "how key g draws: auto (default: filled on llvmpipe, whose\n"
     "polygon-mode lines are slow; lines elsewhere), lines (polygon\n"
     "mode LINE, as the course), filled (triangles whose fragments\n"
-    "off the edges are discarded)";
+    "off the edges are discarded), geometry (each triangle's edges\n"
+    "as lines from a geometry stage)";
 
 OptionReader::OptionReader(std::string program, std::string description, std::string footer)
     : app_(std::make_unique<CLI::App>(description, program)), program_(std::move(program)) {

@@ -26,10 +26,12 @@ namespace {
 VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key) {
     PipelineDesc d;
     d.vertex = s.vertex;
-    d.geometry = key.lambert ? s.geometry : VK_NULL_HANDLE;
+    const bool edges = key.wireframe && s.wireframe == WireframeStyle::FilledEdges;
+    const bool lines = key.wireframe && s.wireframe == WireframeStyle::GeometryLines;
+    d.geometry = lines ? s.lineGeometry : key.lambert ? s.geometry : VK_NULL_HANDLE;
     d.fragment = key.layer == ModelLayer::Partial ? s.partialFragment : s.fragment;
-    const bool edges = key.wireframe && s.filledWireframe;
-    d.polygonMode = key.wireframe && !edges ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
+    d.polygonMode = key.wireframe && s.wireframe == WireframeStyle::PolygonLines ? VK_POLYGON_MODE_LINE
+                                                                                 : VK_POLYGON_MODE_FILL;
     d.dynamicCull = true;
     d.blend = key.layer == ModelLayer::Blended ? Blend::Straight : Blend::None;
     // The partial layer tests against the opaque layer's depth and writes only its lists.
@@ -39,13 +41,15 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     d.cache = s.cache;
     // Constant 14 (model.frag's SC_LAYER) is the pass, not a switch: über pipelines set it too;
     // so is 15 (SC_GEOMETRY_FACING): with the geometry stage, the facing comes from it; and 17
-    // (SC_FILLED_WIREFRAME): the fragments off the edges discarded (16 is exact.frag's).
-    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque || key.lambert || edges) {
+    // (SC_FILLED_WIREFRAME): the fragments off the edges discarded (16 is exact.frag's); and 18
+    // (SC_LINE_FACE_NORMAL): model_lines.geom gives its lines Lambert's face normal.
+    if (key.constants != kUberSpecialization || key.layer == ModelLayer::Opaque || key.lambert || edges || lines) {
         d.specialization.assign(key.constants.begin(), key.constants.end());
         d.specialization.push_back(key.layer == ModelLayer::Opaque ? 1 : 0);
-        d.specialization.push_back(key.lambert ? 1 : 0);
+        d.specialization.push_back(key.lambert || lines ? 1 : 0);
         d.specialization.push_back(0);
         d.specialization.push_back(edges ? 1 : 0);
+        d.specialization.push_back(lines && key.lambert ? 1 : 0);
     }
     return createGraphicsPipeline(ctx, s.layout, d);
 }
@@ -295,8 +299,8 @@ void handOverWorkers(ModelPipelines& from, ModelPipelines& to) {
     from.askedBy.clear();
     if (!l.workers.empty()) {  // they read from's modules: those go with them
         PipelineSources& s = from.sources;
-        l.modules = {s.vertex, s.geometry, s.fragment, s.partialFragment};
-        s.vertex = s.geometry = s.fragment = s.partialFragment = VK_NULL_HANDLE;
+        l.modules = {s.vertex, s.geometry, s.lineGeometry, s.fragment, s.partialFragment};
+        s.vertex = s.geometry = s.lineGeometry = s.fragment = s.partialFragment = VK_NULL_HANDLE;
         to.leftovers.push_back(std::move(l));
     }
     for (ModelPipelines::Leftover& old : from.leftovers) to.leftovers.push_back(std::move(old));
@@ -349,10 +353,12 @@ void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     m.pinned.clear();
     m.frameOwn.clear();
     m.waitingSince.clear();
-    for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.fragment, m.sources.partialFragment})
+    for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.lineGeometry, m.sources.fragment,
+                             m.sources.partialFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();
-    m.sources.vertex = m.sources.geometry = m.sources.fragment = m.sources.partialFragment = VK_NULL_HANDLE;
+    m.sources.vertex = m.sources.geometry = m.sources.lineGeometry = m.sources.fragment = m.sources.partialFragment =
+        VK_NULL_HANDLE;
 }
 
 }  // namespace tp3

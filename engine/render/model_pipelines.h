@@ -18,6 +18,7 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
+#include "render/wireframe.h"
 #include "render/effects.h"
 #include "render/idle_priority.h"
 #include "scene/state.h"
@@ -55,8 +56,10 @@ struct PipelineSources {
                    partialFragment = VK_NULL_HANDLE;  // model_partial.frag
     VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
     bool fillModeNonSolid = false;
-    // The wireframe as filled edges (render/wireframe.h), not polygon mode LINE.
-    bool filledWireframe = false;
+    // How the wireframe is drawn (render/wireframe.h): never Auto.
+    WireframeStyle wireframe = WireframeStyle::PolygonLines;
+    // model_lines.geom, for GeometryLines (where the device has a geometry stage).
+    VkShaderModule lineGeometry = VK_NULL_HANDLE;
     VkPipelineCache cache = VK_NULL_HANDLE;
 };
 

@@ -293,11 +293,12 @@ void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_
     m.sources.colourFormat = r.colourFormat;
     m.sources.depthFormat = kDepthFormat;
     m.sources.fillModeNonSolid = ctx.features.fillModeNonSolid;
-    m.sources.filledWireframe = r.filledWireframe;
+    m.sources.wireframe = r.wireframe;
     m.sources.cache = r.pipelineCache.cache;
     m.sources.vertex = createShaderModule(ctx, spirv.at(0));
     // A geometry stage's module needs the feature; without it Lambert uses derivatives.
     if (ctx.features.geometryShader) m.sources.geometry = createShaderModule(ctx, spirv.at(1));
+    if (r.wireframe == WireframeStyle::GeometryLines) m.sources.lineGeometry = createShaderModule(ctx, spirv.at(10));
     m.sources.fragment = createShaderModule(ctx, spirv.at(2));
     m.sources.partialFragment = createShaderModule(ctx, spirv.at(5));
 }
@@ -329,7 +330,7 @@ const std::vector<std::string>& shaderStageNames() {
     static const std::vector<std::string> names{"model.vert",         "model.geom",      "model.frag",
                                                 "line.vert",          "line.frag",       "model_partial.frag",
                                                 "fullscreen.vert",    "layers_resolve.frag",
-                                                "exact.frag",         "lens.frag"};
+                                                "exact.frag",         "lens.frag",       "model_lines.geom"};
     return names;
 }
 
@@ -460,11 +461,10 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
                         ctx.properties.deviceName);
             std::fflush(stdout);
         }
-        r.filledWireframe = filledWireframe(ctx, options.wireframe);
-        if (r.filledWireframe && options.wireframe == WireframeStyle::Auto) {
-            std::printf("%s: the wireframe is drawn as filled triangles whose fragments away from the edges "
-                        "are discarded (its polygon-mode lines are slow)\n",
-                        ctx.properties.deviceName);
+        r.wireframe = drawnWireframe(ctx, options.wireframe);
+        if (r.wireframe != WireframeStyle::PolygonLines && options.wireframe == WireframeStyle::Auto) {
+            std::printf("%s: the wireframe is drawn as %s (its polygon-mode lines are slow)\n",
+                        ctx.properties.deviceName, wireframeStyleName(r.wireframe));
             std::fflush(stdout);
         }
         r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
@@ -732,7 +732,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     plan.sampler = s.varsUnif.texnumero == TextureNone ? r.whiteSampler
                    : s.anisotropicFiltering            ? r.anisotropicSampler
                                                        : r.sampler;
-    plan.corners = s.wireframe && r.filledWireframe;
+    plan.corners = s.wireframe && r.wireframe == WireframeStyle::FilledEdges;
     const GpuMesh& mesh = modelMesh(r, s, false, plan.corners);
     plan.mesh = &mesh;
     plan.matrices = computeMatrices(s);
@@ -748,6 +748,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     const PassShape passes = passShapeOf(r, s, effects);
     if (!r.warming && r.modelPipelines.shading == Shading::Hybrid)
         noteFrameVariants(r.modelPipelines, variantKeysOf(r, s));
+    // Lines from a geometry stage (render/wireframe.h): the cull mode does not reach them.
+    const bool lines = s.wireframe && r.wireframe == WireframeStyle::GeometryLines;
     auto pipeline = [&](ModelLayer layer) {
         if (!r.warming) ++r.modelPipelines.framePasses;
         return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, passes.lambert, s.wireframe, layer}, &s);
@@ -769,11 +771,19 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.bands = uint32_t(r.layers.bands.size() - 1);
         plan.layersArea = screenRectOf(mesh.bounds, modelView, plan.matrices.projection, s.nearPlane,
                                        {uint32_t(s.width), uint32_t(s.height)});
+        if (lines) {  // culling keeps no line out: the opaque layer's edges all in one pass
+            plan.passes[1] = VK_NULL_HANDLE;
+            plan.culls[0] = VK_CULL_MODE_NONE;
+        }
     } else if (passes.kind == PassShape::Blended) {
         const VkPipeline blended = pipeline(ModelLayer::Blended);
         plan.passes = {blended, blended, VK_NULL_HANDLE};
         plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_NONE};
         plan.passCount = 2;
+        if (lines) {  // culling keeps no line out: every edge once, blended in the mesh's order
+            plan.culls[0] = VK_CULL_MODE_NONE;
+            plan.passCount = 1;
+        }
     } else if (passes.kind == PassShape::Single) {
         plan.passes[0] = pipeline(ModelLayer::All);  // every edge of a wireframe shows, whatever its side
         plan.culls[0] = VK_CULL_MODE_NONE;
@@ -831,6 +841,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 1, 1, &r.layers.set, 0, nullptr);
     const DrawPush model{m.view * m.model, m.projection};
     for (uint32_t i = 0; i < plan.passCount; ++i) {
+        if (!plan.passes[i]) continue;  // a pass left out (the geometry-stage wireframe's)
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
         vkCmdSetCullMode(cmd, plan.culls[i]);

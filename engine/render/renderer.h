@@ -120,7 +120,8 @@ struct Renderer {
     // one only where it fits (tools/window/pacing.h firstDrawNow, render/anticipation.h).
     double warmDrawSeconds = 0.0;
     bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
-    bool filledWireframe = false;  // decided once from the device (render/wireframe.h)
+    // How the wireframe is drawn, decided once from the device (render/wireframe.h): never Auto.
+    WireframeStyle wireframe = WireframeStyle::PolygonLines;
 };
 
 // Everything one frame draws with, resolved by prepareFrame.

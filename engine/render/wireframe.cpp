@@ -2,9 +2,22 @@
 
 namespace tp3 {
 
-bool filledWireframe(const Context& ctx, WireframeStyle style) {
-    if (!ctx.features.fillModeNonSolid || style == WireframeStyle::FilledEdges) return true;
-    return style == WireframeStyle::Auto && ctx.driverId == VK_DRIVER_ID_MESA_LLVMPIPE;
+WireframeStyle drawnWireframe(const Context& ctx, WireframeStyle style) {
+    if (style == WireframeStyle::Auto)
+        style = ctx.driverId == VK_DRIVER_ID_MESA_LLVMPIPE ? WireframeStyle::FilledEdges : WireframeStyle::PolygonLines;
+    if (style == WireframeStyle::GeometryLines && !ctx.features.geometryShader) style = WireframeStyle::PolygonLines;
+    if (style == WireframeStyle::PolygonLines && !ctx.features.fillModeNonSolid) style = WireframeStyle::FilledEdges;
+    return style;
+}
+
+const char* wireframeStyleName(WireframeStyle style) {
+    switch (style) {
+    case WireframeStyle::Auto: return "auto";
+    case WireframeStyle::PolygonLines: return "polygon-mode lines";
+    case WireframeStyle::FilledEdges: return "filled edges";
+    case WireframeStyle::GeometryLines: return "geometry-stage lines";
+    }
+    return "?";
 }
 
 std::vector<Vertex> cornersOf(const Mesh& mesh) {

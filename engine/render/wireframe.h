@@ -14,15 +14,23 @@
 
 namespace tp3 {
 
+//
+// Or (GeometryLines) polygon mode FILL with a geometry stage that emits each triangle's three
+// edges as a line strip (shaders/model_lines.geom): the same lines as LINE's, rasterized by
+// llvmpipe's native line setup. The cull mode has no effect on them: passes that culled one
+// side draw every edge once instead (renderer.cpp).
 enum class WireframeStyle {
-    Auto,          // filled edges on llvmpipe, polygon-mode lines elsewhere
-    PolygonLines,  // polygon mode LINE wherever the device has it (the coverage test's reference)
-    FilledEdges,   // filled edges everywhere
+    Auto,           // on llvmpipe see drawnWireframe; polygon-mode lines elsewhere
+    PolygonLines,   // polygon mode LINE wherever the device has it (the coverage tests' reference)
+    FilledEdges,    // filled edges everywhere
+    GeometryLines,  // lines from a geometry stage wherever the device has one
 };
 
-// Whether the wireframe is drawn as filled edges on this device: asked for, Auto on llvmpipe,
-// or a device without fillModeNonSolid (which cannot draw LINE at all).
-bool filledWireframe(const Context& ctx, WireframeStyle style);
+// How this device draws the asked style: never Auto. A device without fillModeNonSolid cannot
+// draw LINE, one without a geometry shader cannot make lines: each falls back to what it can.
+WireframeStyle drawnWireframe(const Context& ctx, WireframeStyle style);
+
+const char* wireframeStyleName(WireframeStyle style);
 
 // Every triangle's corners one after another: vertex 3k + i is corner i of triangle k.
 std::vector<Vertex> cornersOf(const Mesh& mesh);

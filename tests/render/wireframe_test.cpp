@@ -11,6 +11,7 @@
 // (shaders/model.geom). These tests count the pixels the lines cover: the same edges must show
 // whichever way Lambert's face normal is made, in either wireframe style.
 #include <algorithm>
+#include <cstring>
 #include <vector>
 #include "compare.h"
 #include "gpu_fixture.h"
@@ -168,6 +169,49 @@ TEST_F(Wireframe, FilledEdgesCoverWhatPolygonLinesCover) {
                 ADD_FAILURE() << saveFailedComparison(toImage(lineFrame), toImage(filledFrame), what);
         }
     EXPECT_EQ(lines.messages() + filled.messages(), 0);
+}
+
+// The geometry stage's lines (model_lines.geom) against polygon mode LINE's, as above: the
+// same edges of the same triangles through the same line rasterizer, so the same pixels but
+// where the two ways hand llvmpipe different lines. Measured on llvmpipe at 640x480, every
+// model, Phong and Lambert: identical pixels and colours but one pixel of the second cube's
+// Phong frame (LINE's own Phong and Lambert frames differ by that pixel); the bound, 0.1% of
+// LINE's pixels each way and of the shared ones' colours, leaves room for a line's end pixel
+// decided differently, not for an edge missing (a few hundred pixels on the smallest model).
+constexpr double kMostLinesDiffering = 0.001;
+TEST_F(Wireframe, GeometryLinesCoverWhatPolygonLinesCover) {
+    StyledRenderer lines(Shading::Specialized, WireframeStyle::PolygonLines);
+    StyledRenderer geometry(Shading::Specialized, WireframeStyle::GeometryLines);
+    for (int model = 0; model < ModelCount; ++model)
+        for (bool lambert : {false, true}) {
+            State s = wireframeLambert(model, false);
+            s.width = 640;
+            s.height = 480;
+            if (!lambert) s.varsUnif.typeIllumination = Phong;
+            const FrameRGBA8 lineFrame = renderFrame(lines.h, s), geometryFrame = renderFrame(geometry.h, s);
+            const std::vector<bool> l = covered(lineFrame), g = covered(geometryFrame);
+            const size_t inLines = count(l);
+            size_t onlyLines = 0, onlyGeometry = 0, colour = 0;
+            for (size_t i = 0; i < l.size(); ++i) {
+                onlyLines += l[i] && !g[i];
+                onlyGeometry += g[i] && !l[i];
+                colour += l[i] && g[i] && std::memcmp(&lineFrame.rgba[i * 4], &geometryFrame.rgba[i * 4], 4) != 0;
+            }
+            const std::string what = std::string(modelName(model)) + (lambert ? ", Lambert" : ", Phong");
+            std::printf("%s: LINE %zu px, geometry %zu px; only LINE %zu, only geometry %zu; "
+                        "both but another colour %zu; farther than 1 px: %zu, %zu\n",
+                        what.c_str(), inLines, count(g), onlyLines, onlyGeometry, colour,
+                        farFrom(l, g, s.width, s.height), farFrom(g, l, s.width, s.height));
+            ASSERT_GT(inLines, 1000u) << what;
+            EXPECT_LE(double(onlyLines) / double(inLines), kMostLinesDiffering) << what;
+            EXPECT_LE(double(onlyGeometry) / double(inLines), kMostLinesDiffering) << what;
+            EXPECT_LE(double(colour) / double(inLines), kMostLinesDiffering) << what << ": colours";
+            EXPECT_EQ(farFrom(l, g, s.width, s.height), 0u) << what << ": a LINE pixel with no geometry one near";
+            EXPECT_EQ(farFrom(g, l, s.width, s.height), 0u) << what << ": a geometry pixel with no LINE one near";
+            if (HasFailure())
+                ADD_FAILURE() << saveFailedComparison(toImage(lineFrame), toImage(geometryFrame), what);
+        }
+    EXPECT_EQ(lines.messages() + geometry.messages(), 0);
 }
 
 // The soak's slow frame (seed 1, frame 1,270): the sphere in wireframe, Lambert, the sliding
