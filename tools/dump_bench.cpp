@@ -176,18 +176,21 @@ void wireframeTable(const tp3::ContextOptions& o, int frames) {
                           {"teapot, die, perspective", "m m m t g p"},
                           {"teapot, checkerboard transparent, perspective", "m m m t t o o g p"}};
     std::printf("\nWhat the filled wireframe saves (specialized, steady frame):\n\n");
-    std::printf("| scene | size | polygon-mode lines | filled edges | saved |\n|---|---|---:|---:|---:|\n");
+    std::printf("| scene | size | polygon-mode lines | filled edges | saved | geometry-stage lines |\n"
+                "|---|---|---:|---:|---:|---:|\n");
     for (const Scene& row : rows)
         for (int scale : {1, 2}) {
             tp3::State s = withKeys(row.keys);
             s.width *= scale;
             s.height *= scale;
-            tp3::RendererOptions lines, filled;
+            tp3::RendererOptions lines, filled, geometry;
             lines.wireframe = tp3::WireframeStyle::PolygonLines;
             filled.wireframe = tp3::WireframeStyle::FilledEdges;
-            const double l = time(o, lines, s, frames).steady, f = time(o, filled, s, frames).steady;
-            std::printf("| %s | %dx%d | %.2f ms | %.2f ms | %.0f%% |\n", row.name, s.width, s.height, l, f,
-                        100.0 * (1.0 - f / l));
+            geometry.wireframe = tp3::WireframeStyle::GeometryLines;
+            const double l = time(o, lines, s, frames).steady, f = time(o, filled, s, frames).steady,
+                         g = time(o, geometry, s, frames).steady;
+            std::printf("| %s | %dx%d | %.2f ms | %.2f ms | %.0f%% | %.2f ms |\n", row.name, s.width, s.height, l,
+                        f, 100.0 * (1.0 - f / l), g);
             std::fflush(stdout);
         }
 }

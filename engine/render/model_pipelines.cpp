@@ -14,7 +14,7 @@ std::string describe(const PipelineKey& k) {
     for (size_t i = 0; i < k.constants.size(); ++i) d += (i ? "," : "") + std::to_string(k.constants[i]);
     d += "]";
     if (k.lambert) d += "+geometry";
-    if (k.wireframe) d += "+wireframe";
+    if (k.wireframe) d += std::string("+wireframe (") + wireframeStyleName(k.wireframeStyle) + ")";
     if (k.layer == ModelLayer::Opaque) d += "+opaque layer";
     if (k.layer == ModelLayer::Partial) d += "+partial layer";
     if (k.layer == ModelLayer::Blended) d += "+blend";
@@ -26,11 +26,11 @@ namespace {
 VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key) {
     PipelineDesc d;
     d.vertex = s.vertex;
-    const bool edges = key.wireframe && s.wireframe == WireframeStyle::FilledEdges;
-    const bool lines = key.wireframe && s.wireframe == WireframeStyle::GeometryLines;
+    const bool edges = key.wireframe && key.wireframeStyle == WireframeStyle::FilledEdges;
+    const bool lines = key.wireframe && key.wireframeStyle == WireframeStyle::GeometryLines;
     d.geometry = lines ? s.lineGeometry : key.lambert ? s.geometry : VK_NULL_HANDLE;
     d.fragment = key.layer == ModelLayer::Partial ? s.partialFragment : s.fragment;
-    d.polygonMode = key.wireframe && s.wireframe == WireframeStyle::PolygonLines ? VK_POLYGON_MODE_LINE
+    d.polygonMode = key.wireframe && key.wireframeStyle == WireframeStyle::PolygonLines ? VK_POLYGON_MODE_LINE
                                                                                  : VK_POLYGON_MODE_FILL;
     d.dynamicCull = true;
     d.blend = key.layer == ModelLayer::Blended ? Blend::Straight : Blend::None;

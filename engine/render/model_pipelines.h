@@ -45,6 +45,8 @@ struct PipelineKey {
     bool lambert = false;  // the geometry-shader stage
     bool wireframe = false;
     ModelLayer layer = ModelLayer::All;  // (the cull mode is set per draw)
+    // The wireframe's style (render/wireframe.h: never Auto nor PerModel); only with wireframe.
+    WireframeStyle wireframeStyle = WireframeStyle::PolygonLines;
     auto operator<=>(const PipelineKey&) const = default;
 };
 std::string describe(const PipelineKey& k);
@@ -56,8 +58,6 @@ struct PipelineSources {
                    partialFragment = VK_NULL_HANDLE;  // model_partial.frag
     VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
     bool fillModeNonSolid = false;
-    // How the wireframe is drawn (render/wireframe.h): never Auto.
-    WireframeStyle wireframe = WireframeStyle::PolygonLines;
     // model_lines.geom, for GeometryLines (where the device has a geometry stage).
     VkShaderModule lineGeometry = VK_NULL_HANDLE;
     VkPipelineCache cache = VK_NULL_HANDLE;

@@ -293,7 +293,6 @@ void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_
     m.sources.colourFormat = r.colourFormat;
     m.sources.depthFormat = kDepthFormat;
     m.sources.fillModeNonSolid = ctx.features.fillModeNonSolid;
-    m.sources.wireframe = r.wireframe;
     m.sources.cache = r.pipelineCache.cache;
     m.sources.vertex = createShaderModule(ctx, spirv.at(0));
     // A geometry stage's module needs the feature; without it Lambert uses derivatives.
@@ -310,17 +309,24 @@ std::vector<ModelLayer> transparentLayers(const Renderer& r) {
     return {ModelLayer::Blended};
 }
 
+// The styles the wireframe may be drawn in here.
+std::vector<WireframeStyle> wireframeStyles(const Renderer& r) {
+    if (r.wireframe == WireframeStyle::PerModel) return {WireframeStyle::PolygonLines, WireframeStyle::FilledEdges};
+    return {r.wireframe};
+}
+
 // Every über stage layout (geometry stage, wireframe, each transparency pass): the fallbacks
 // hybrid draws with while a variant is built, so no key makes one on its frame, and what a
 // reload checks links, so a broken geometry or layer variant is found at once.
 void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
-        for (bool wireframe : {false, true}) {
-            pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe});
-            for (ModelLayer layer : transparentLayers(r))
-                pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer});
-        }
+        for (bool wireframe : {false, true})
+            for (WireframeStyle style : wireframe ? wireframeStyles(r) : std::vector{WireframeStyle::PolygonLines}) {
+                pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, ModelLayer::All, style});
+                for (ModelLayer layer : transparentLayers(r))
+                    pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer, style});
+            }
     }
 }
 
@@ -667,6 +673,14 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
     return report;
 }
 
+WireframeStyle wireframeOf(const Renderer& r, const State& s) {
+    if (!s.wireframe) return WireframeStyle::PolygonLines;
+    if (r.wireframe != WireframeStyle::PerModel) return r.wireframe;
+    auto [it, made] = r.triangleCounts.try_emplace({s.model, s.tessellation}, 0);
+    if (made) it->second = makeModelMesh(s.model, s.tessellation).indices.size() / 3;
+    return wireframeFor(r.wireframe, it->second);
+}
+
 namespace {
 
 // How prepareFrame draws the model: which passes, with which pipelines.
@@ -705,7 +719,8 @@ std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
     const State s = asDrawnHere(r, asked);
     const Effects effects = effectsOf(s);
     const PassShape shape = passShapeOf(r, s, effects);
-    PipelineKey key{specializationOf(effects, m.guards), shape.lambert, s.wireframe, ModelLayer::All};
+    PipelineKey key{specializationOf(effects, m.guards), shape.lambert, s.wireframe, ModelLayer::All,
+                    wireframeOf(r, s)};
     std::vector<ModelLayer> layers{ModelLayer::All};
     if (shape.kind == PassShape::Layered) layers = {ModelLayer::Opaque, ModelLayer::Partial};
     if (shape.kind == PassShape::Blended) layers = {ModelLayer::Blended};
@@ -732,7 +747,8 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     plan.sampler = s.varsUnif.texnumero == TextureNone ? r.whiteSampler
                    : s.anisotropicFiltering            ? r.anisotropicSampler
                                                        : r.sampler;
-    plan.corners = s.wireframe && r.wireframe == WireframeStyle::FilledEdges;
+    const WireframeStyle style = wireframeOf(r, s);
+    plan.corners = s.wireframe && style == WireframeStyle::FilledEdges;
     const GpuMesh& mesh = modelMesh(r, s, false, plan.corners);
     plan.mesh = &mesh;
     plan.matrices = computeMatrices(s);
@@ -749,10 +765,11 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     if (!r.warming && r.modelPipelines.shading == Shading::Hybrid)
         noteFrameVariants(r.modelPipelines, variantKeysOf(r, s));
     // Lines from a geometry stage (render/wireframe.h): the cull mode does not reach them.
-    const bool lines = s.wireframe && r.wireframe == WireframeStyle::GeometryLines;
+    const bool lines = s.wireframe && style == WireframeStyle::GeometryLines;
     auto pipeline = [&](ModelLayer layer) {
         if (!r.warming) ++r.modelPipelines.framePasses;
-        return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, passes.lambert, s.wireframe, layer}, &s);
+        return pipelineFor(*r.ctx, r.modelPipelines, effects,
+                           {kUberSpecialization, passes.lambert, s.wireframe, layer, style}, &s);
     };
     if (passes.kind == PassShape::Layered) {
         prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height), r.options.maxLayerNodes);

@@ -120,8 +120,11 @@ struct Renderer {
     // one only where it fits (tools/window/pacing.h firstDrawNow, render/anticipation.h).
     double warmDrawSeconds = 0.0;
     bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
-    // How the wireframe is drawn, decided once from the device (render/wireframe.h): never Auto.
+    // How the wireframe is drawn, decided once from the device (render/wireframe.h): never
+    // Auto; PerModel: wireframeOf decides per frame.
     WireframeStyle wireframe = WireframeStyle::PolygonLines;
+    // The models' triangle counts, as (model, tessellation): PerModel's choice (wireframeOf).
+    mutable std::map<std::pair<int, int>, size_t> triangleCounts;
 };
 
 // Everything one frame draws with, resolved by prepareFrame.
@@ -185,6 +188,10 @@ bool warmLens(Renderer& r, const State& s);
 // The variants (specialized keys) of the pipelines prepareFrame draws s with, one per distinct
 // pass (two for the transparency layers); none for über shading.
 std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& s);
+
+// The style s's wireframe is drawn in (render/wireframe.h): the renderer's, or with PerModel
+// the one for s's model.
+WireframeStyle wireframeOf(const Renderer& r, const State& s);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",

@@ -4,9 +4,10 @@ namespace tp3 {
 
 WireframeStyle drawnWireframe(const Context& ctx, WireframeStyle style) {
     if (style == WireframeStyle::Auto)
-        style = ctx.driverId == VK_DRIVER_ID_MESA_LLVMPIPE ? WireframeStyle::FilledEdges : WireframeStyle::PolygonLines;
+        style = ctx.driverId == VK_DRIVER_ID_MESA_LLVMPIPE ? WireframeStyle::PerModel : WireframeStyle::PolygonLines;
     if (style == WireframeStyle::GeometryLines && !ctx.features.geometryShader) style = WireframeStyle::PolygonLines;
-    if (style == WireframeStyle::PolygonLines && !ctx.features.fillModeNonSolid) style = WireframeStyle::FilledEdges;
+    if ((style == WireframeStyle::PolygonLines || style == WireframeStyle::PerModel) && !ctx.features.fillModeNonSolid)
+        style = WireframeStyle::FilledEdges;
     return style;
 }
 
@@ -16,8 +17,14 @@ const char* wireframeStyleName(WireframeStyle style) {
     case WireframeStyle::PolygonLines: return "polygon-mode lines";
     case WireframeStyle::FilledEdges: return "filled edges";
     case WireframeStyle::GeometryLines: return "geometry-stage lines";
+    case WireframeStyle::PerModel: return "filled edges for models of many triangles, polygon-mode lines for the others";
     }
     return "?";
+}
+
+WireframeStyle wireframeFor(WireframeStyle drawn, size_t triangles) {
+    if (drawn != WireframeStyle::PerModel) return drawn;
+    return triangles >= kFilledWireframeTriangles ? WireframeStyle::FilledEdges : WireframeStyle::PolygonLines;
 }
 
 std::vector<Vertex> cornersOf(const Mesh& mesh) {

@@ -24,13 +24,27 @@ enum class WireframeStyle {
     PolygonLines,   // polygon mode LINE wherever the device has it (the coverage tests' reference)
     FilledEdges,    // filled edges everywhere
     GeometryLines,  // lines from a geometry stage wherever the device has one
+    // Auto on llvmpipe: per model, filled edges where its triangles are many (so small on the
+    // screen, and its silhouettes, which lose half their pixels filled, a small share of its
+    // lines), polygon-mode lines elsewhere (wireframeFor).
+    PerModel,
 };
 
-// How this device draws the asked style: never Auto. A device without fillModeNonSolid cannot
+// PerModel's filled edges: models of at least this many triangles. Measured on llvmpipe
+// (tests/render/wireframe_test.cpp, tp3 window frames, the report of commit "Auto wireframe"):
+// the teapot (12,544) is 2-5x faster filled at 900x600 and 1800x1200 and loses 5% of LINE's
+// pixels; the 2,048-triangle models lose 8-10% and are about as fast either way, the cube (12)
+// 3-4x slower filled.
+constexpr size_t kFilledWireframeTriangles = 8192;
+
+// How this device draws the asked style: never Auto (PerModel for Auto on llvmpipe). A device without fillModeNonSolid cannot
 // draw LINE, one without a geometry shader cannot make lines: each falls back to what it can.
 WireframeStyle drawnWireframe(const Context& ctx, WireframeStyle style);
 
 const char* wireframeStyleName(WireframeStyle style);
+
+// The style a model of that many triangles is drawn in: drawn (drawnWireframe's) unless PerModel.
+WireframeStyle wireframeFor(WireframeStyle drawn, size_t triangles);
 
 // Every triangle's corners one after another: vertex 3k + i is corner i of triangle k.
 std::vector<Vertex> cornersOf(const Mesh& mesh);

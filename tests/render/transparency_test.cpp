@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include "compare.h"
 #include "gpu_fixture.h"
 #include "reference/oracle.h"
@@ -98,7 +99,26 @@ const View kWireframeViews[] = {
 };
 
 using WireframeParams = std::tuple<int, bool>;  // view, perspective
-class TransparentWireframe : public GpuTest, public ::testing::WithParamInterface<WireframeParams> {};
+// A renderer drawing the wireframe filled whatever the model (Auto on llvmpipe draws only
+// models of many triangles so), validated as gpu8 is.
+class TransparentWireframe : public GpuTest, public ::testing::WithParamInterface<WireframeParams> {
+protected:
+    static void SetUpTestSuite() {
+        ContextOptions o = contextOptionsFromEnvironment({});
+        o.validate = true;
+        RendererOptions ro;
+        ro.wireframe = WireframeStyle::FilledEdges;
+        filledRenderer = new Headless;
+        createHeadless(*filledRenderer, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    }
+    static void TearDownTestSuite() {
+        destroyHeadless(*filledRenderer);
+        delete filledRenderer;
+        filledRenderer = nullptr;
+    }
+    static Headless& filled() { return *filledRenderer; }
+    static inline Headless* filledRenderer = nullptr;
+};
 
 // The non-edge pixels (background included) more than tolerance units out of the oracle's range.
 size_t outOfRange(const FrameRGBA8& gpu, const OracleImage& o, int tolerance) {
@@ -124,8 +144,9 @@ TEST_P(TransparentWireframe, MatchesTheCompositedOracle) {
     const View& v = kWireframeViews[view];
     State s = transparentScene(v.model, perspective, v.theta, v.phi, v.zoom);
     s.wireframe = true;
-    const FrameRGBA8 gpu = renderFrame(gpu8(), s);
-    const OracleImage oracle = compositedOracleOf(s, gpu8().ctx.properties.limits);
+    const FrameRGBA8 gpu = renderFrame(filled(), s);
+    EXPECT_EQ(filled().ctx.log->errors.load() + filled().ctx.log->warnings.load(), 0);
+    const OracleImage oracle = compositedOracleOf(s, filled().ctx.properties.limits);
     const Comparison c = compareToOracle(gpu, oracle);
     EXPECT_TRUE(oracleMatch(c));
     EXPECT_GT(c.compared, 2000u) << v.name << ": the lines are compared, not skipped as edges";
@@ -149,6 +170,45 @@ std::string wireframeViewName(const ::testing::TestParamInfo<WireframeParams>& i
 INSTANTIATE_TEST_SUITE_P(Views, TransparentWireframe,
                          ::testing::Combine(::testing::Range(0, int(std::size(kWireframeViews))), ::testing::Bool()),
                          wireframeViewName);
+
+// The transparent wireframe in geometry-stage lines (render/wireframe.h) against polygon mode
+// LINE's, both through the layers. LINE draws the opaque layer's front faces' edges, then its
+// back faces' (two passes, culled); the lines of a geometry stage are never culled, so the
+// opaque layer's edges are drawn in one pass: where a front and a back triangle share an edge
+// at equal depth, the first in the mesh wins rather than the front one. The oracle does not
+// rasterize lines; this is what checks the lines' transparent frame. Measured on llvmpipe:
+// 0 pixels differ on the cube, 0.05-0.5% of the pixels drawn on the teapot and the sphere,
+// 0.9-1.2% on the torus (its inner ring, where front and back faces meet edge to edge).
+constexpr double kMostTransparentLinesDiffering = 0.02;
+TEST_F(GpuTest, TransparentGeometryLinesMatchPolygonLines) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    Headless lines, geometry;
+    RendererOptions ro;
+    ro.wireframe = WireframeStyle::PolygonLines;
+    createHeadless(lines, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    ro.wireframe = WireframeStyle::GeometryLines;
+    createHeadless(geometry, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    for (const View& v : kWireframeViews)
+        for (bool perspective : {false, true}) {
+            State s = transparentScene(v.model, perspective, v.theta, v.phi, v.zoom);
+            s.wireframe = true;
+            const FrameRGBA8 a = renderFrame(lines, s), b = renderFrame(geometry, s);
+            size_t drawn = 0, differing = 0;
+            for (size_t i = 0; i < a.rgba.size() / 4; ++i) {
+                differing += std::memcmp(&a.rgba[i * 4], &b.rgba[i * 4], 4) != 0;
+                drawn += a.rgba[i * 4] != a.rgba[0] || a.rgba[i * 4 + 1] != a.rgba[1] || a.rgba[i * 4 + 2] != a.rgba[2];
+            }
+            std::printf("%s %s: %zu px not the corner's colour, %zu differ\n", v.name,
+                        perspective ? "perspective" : "orthographic", drawn, differing);
+            EXPECT_GT(drawn, 2000u) << v.name;
+            EXPECT_LE(double(differing), kMostTransparentLinesDiffering * double(drawn)) << v.name;
+        }
+    EXPECT_EQ(lines.ctx.log->errors.load() + lines.ctx.log->warnings.load(), 0);
+    EXPECT_EQ(geometry.ctx.log->errors.load() + geometry.ctx.log->warnings.load(), 0);
+    destroyHeadless(lines);
+    destroyHeadless(geometry);
+}
 
 // The same frame with the index buffer's triangles in the reverse order is identical: no
 // fully transparent fragment hides what is behind it, and the lists sort their fragments.

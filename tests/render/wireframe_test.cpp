@@ -78,12 +78,12 @@ struct StyledRenderer {
 class Wireframe : public GpuTest {};
 
 // Über and specialized, one-sided and two-sided: the edges are the same as without the geometry
-// stage, filled (the default here) and in polygon mode LINE. Before the fix the LINE über frames
+// stage, filled, in polygon mode LINE and in lines from a geometry stage. Before the fix the LINE über frames
 // and the two-sided ones differed by hundreds of pixels on every model (1065 on the default
 // cube at 320x240).
 TEST_F(Wireframe, GeometryStageDrawsTheSameEdges) {
-    for (WireframeStyle style : {WireframeStyle::Auto, WireframeStyle::PolygonLines}) {
-        const char* name = style == WireframeStyle::Auto ? "filled" : "lines";
+    for (WireframeStyle style : {WireframeStyle::FilledEdges, WireframeStyle::PolygonLines, WireframeStyle::GeometryLines}) {
+        const char* name = wireframeStyleName(style);
         StyledRenderer specialized(Shading::Specialized, style), uber(Shading::Uber, style);
         for (int model = 0; model < ModelCount; ++model) {
             const std::vector<bool> expected =
@@ -212,6 +212,32 @@ TEST_F(Wireframe, GeometryLinesCoverWhatPolygonLinesCover) {
                 ADD_FAILURE() << saveFailedComparison(toImage(lineFrame), toImage(geometryFrame), what);
         }
     EXPECT_EQ(lines.messages() + geometry.messages(), 0);
+}
+
+// Auto on llvmpipe (PerModel): the teapot, 12,544 triangles, filled; the models of 2,048
+// triangles and fewer, whose silhouettes filled would lose 8-29% of LINE's pixels, in polygon
+// mode LINE; at 64 segments a side each model but the cubes is past the bound. Frame for frame
+// the Auto renderer's is that style's renderer's.
+TEST_F(Wireframe, AutoDrawsFilledOnlyModelsOfManyTriangles) {
+    if (gpu8().ctx.driverId != VK_DRIVER_ID_MESA_LLVMPIPE) GTEST_SKIP() << "Auto is polygon-mode lines here";
+    StyledRenderer automatic(Shading::Specialized, WireframeStyle::Auto);
+    StyledRenderer lines(Shading::Specialized, WireframeStyle::PolygonLines);
+    StyledRenderer filled(Shading::Specialized, WireframeStyle::FilledEdges);
+    EXPECT_EQ(automatic.h.renderer.wireframe, WireframeStyle::PerModel);
+    for (int model = 0; model < ModelCount; ++model)
+        for (int tessellation : {0, 64}) {
+            State s = wireframeLambert(model, false);
+            s.tessellation = tessellation;
+            const size_t triangles = makeModelMesh(model, tessellation).indices.size() / 3;
+            const bool many = triangles >= kFilledWireframeTriangles;
+            if (tessellation == 0) EXPECT_EQ(many, model == Teapot) << modelName(model) << ", " << triangles << " triangles";
+            EXPECT_EQ(wireframeOf(automatic.h.renderer, s), many ? WireframeStyle::FilledEdges : WireframeStyle::PolygonLines);
+            const FrameRGBA8 a = renderFrame(automatic.h, s), expected = renderFrame(many ? filled.h : lines.h, s),
+                             other = renderFrame(many ? lines.h : filled.h, s);
+            EXPECT_TRUE(a.rgba == expected.rgba) << modelName(model) << ", tessellation " << tessellation;
+            EXPECT_FALSE(a.rgba == other.rgba) << modelName(model) << ": the two styles draw apart";
+        }
+    EXPECT_EQ(automatic.messages() + lines.messages() + filled.messages(), 0);
 }
 
 // The soak's slow frame (seed 1, frame 1,270): the sphere in wireframe, Lambert, the sliding
