@@ -18,7 +18,11 @@ namespace tp3 {
 // Or (GeometryLines) polygon mode FILL with a geometry stage that emits each triangle's three
 // edges as a line strip (shaders/model_lines.geom): the same lines as LINE's, rasterized by
 // llvmpipe's native line setup. The cull mode has no effect on them: passes that culled one
-// side draw every edge once instead (renderer.cpp).
+// side draw every edge once instead (renderer.cpp). On llvmpipe (Mesa 22.3) it is no faster
+// than LINE: the geometry stage also runs in the draw module, per primitive, on the
+// submitting thread; measured 0.6-2.3x LINE's frame time depending on the state (slower at
+// 900x600 on the teapot and the textured transparent torus, faster at 1800x1200), so Auto
+// never picks it; it stays for the comparison (--wireframe geometry).
 enum class WireframeStyle {
     Auto,           // on llvmpipe see drawnWireframe; polygon-mode lines elsewhere
     PolygonLines,   // polygon mode LINE wherever the device has it (the coverage tests' reference)
