@@ -1,7 +1,7 @@
 // How the wireframe (key g) is drawn. Polygon mode LINE is the course's way and fast on a GPU;
 // llvmpipe sends every triangle of it through its draw module's slow path on the submitting
 // thread (../shared/LAVAPIPE.md, "Lines"): 32 ms for the teapot at 1800x1200, once per pass.
-// There the wireframe is filled triangles instead, one ordinary pass over the triangles'
+// There the wireframe of a model of many triangles (PerModel) is filled triangles instead, one ordinary pass over the triangles'
 // corners one after another (no index buffer: the corner is gl_VertexIndex % 3), whose
 // fragments farther than half a pixel from every edge are discarded (shaders/surface.glsl,
 // offTheEdges). The lines are then those of LINE between two triangles; a silhouette edge,
@@ -14,13 +14,12 @@
 
 namespace tp3 {
 
-//
-// Or (GeometryLines) polygon mode FILL with a geometry stage that emits each triangle's three
+// A third way (GeometryLines): polygon mode FILL with a geometry stage that emits each triangle's three
 // edges as a line strip (shaders/model_lines.geom): the same lines as LINE's, rasterized by
 // llvmpipe's native line setup. The cull mode has no effect on them: passes that culled one
 // side draw every edge once instead (renderer.cpp). On llvmpipe (Mesa 22.3) it is no faster
 // than LINE: the geometry stage also runs in the draw module, per primitive, on the
-// submitting thread; measured 0.6-2.3x LINE's frame time depending on the state (slower at
+// submitting thread; measured 0.44-1.5x LINE's frame time depending on the state (slower at
 // 900x600 on the teapot and the textured transparent torus, faster at 1800x1200), so Auto
 // never picks it; it stays for the comparison (--wireframe geometry).
 enum class WireframeStyle {
