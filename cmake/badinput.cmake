@@ -206,11 +206,15 @@ else()
 endif()
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/soak)
 # tp3_soak(name frames seed pipelines tp3-options...)
+# The bound on the model pipelines: 24 über (Lambert or not x opaque, each transparent layer
+# and, on llvmpipe, the wireframe in both styles Auto picks from, render/wireframe.h) and the 12
+# variants kept (render/model_pipelines.h, kDefaultMaxVariants); 28 before the wireframe had two.
+set(TP3_SOAK_MAX_PIPELINES 36)
 function(tp3_soak name frames seed pipelines)
   string(REPLACE ";" "\\;" options "${ARGN}")
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
     "-DCMD=${x};${tp3};--validate;${ARGN};--size;320x240;--soak;${frames};--seed;${seed};--soak-log;${CMAKE_BINARY_DIR}/soak/${name}.log"
-    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DMAX_PIPELINES=28 -DTOLERANCE=5
+    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DMAX_PIPELINES=${TP3_SOAK_MAX_PIPELINES} -DTOLERANCE=5
     -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
   set_tests_properties(${name} PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
                        RESOURCE_LOCK tp3_xvfb TIMEOUT 900)
@@ -232,7 +236,7 @@ set(paced_frames ${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.frames)
 add_test(NAME soak_hybrid_paced COMMAND ${CMAKE_COMMAND}
   "-DCMD=${x};${tp3};--validate;--shading;hybrid;--max-fps;60;--size;320x240;--soak;${TP3_SOAK_PACED_FRAMES};--seed;4;--soak-log;${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.log;--soak-frames;${paced_frames};--soak-fix-textures;${CMAKE_SOURCE_DIR}/textures"
   -DFRAMES=${TP3_SOAK_PACED_FRAMES} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=ON -DSAME_PIPELINES=OFF
-  -DMAX_PIPELINES=28 -DTOLERANCE=30 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
+  -DMAX_PIPELINES=${TP3_SOAK_MAX_PIPELINES} -DTOLERANCE=30 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
   -DCOMPARE=$<TARGET_FILE:tp3_png_compare> "-DREFUSED=de.png: cannot decode.*the texture stays as it was"
   -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
 set_tests_properties(soak_hybrid_paced PROPERTIES LABELS soak RESOURCE_LOCK tp3_xvfb TIMEOUT 900

@@ -119,8 +119,9 @@ std::vector<std::pair<std::string, tp3::WireframeStyle>> wireframeChoices() {
 }
 
 const char* const kWireframeHelp =
-    "how key g draws: auto (default: filled on llvmpipe, whose\n"
-    "polygon-mode lines are slow; lines elsewhere), lines (polygon\n"
+    "how key g draws: auto (default: on llvmpipe, whose polygon-mode\n"
+    "lines are slow, filled for models of many triangles such as the\n"
+    "teapot, lines for the others; lines elsewhere), lines (polygon\n"
     "mode LINE, as the course), filled (triangles whose fragments\n"
     "off the edges are discarded), geometry (each triangle's edges\n"
     "as lines from a geometry stage)";

@@ -1,6 +1,7 @@
-// The wireframe (key g). On llvmpipe it is drawn as filled triangles whose fragments away from
-// the edges are discarded (render/wireframe.h): these tests compare its lines with polygon mode
-// LINE's, the course's way, which a RendererOptions field still forces.
+// The wireframe (key g). On llvmpipe a model of many triangles is drawn as filled triangles
+// whose fragments away from the edges are discarded, or on request as lines from a geometry
+// stage (render/wireframe.h): these tests compare their lines with polygon mode LINE's, the
+// course's way, which a RendererOptions field still forces.
 //
 // Wireframe with the geometry-shader Lambert (found by the soak: a frame that took seconds). On Mesa 22.3's
 // llvmpipe, a pipeline with a geometry stage, polygon mode LINE and a fragment shader that reads
