@@ -87,6 +87,7 @@ int run(const Options& o) {
         App app;
         tp3::RendererOptions ro;
         ro.shading = o.shading;
+        ro.wireframe = o.wireframe;
         ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
         ro.uberAtCreation = false;  // the first frame first (window/main_loop.cpp)
         if (o.maxVariants) ro.maxVariants = size_t(*o.maxVariants);

@@ -18,6 +18,7 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
+#include "render/wireframe.h"
 #include "render/effects.h"
 #include "render/idle_priority.h"
 #include "scene/state.h"
@@ -44,6 +45,8 @@ struct PipelineKey {
     bool lambert = false;  // the geometry-shader stage
     bool wireframe = false;
     ModelLayer layer = ModelLayer::All;  // (the cull mode is set per draw)
+    // The wireframe's style (render/wireframe.h: never Auto nor PerModel); only with wireframe.
+    WireframeStyle wireframeStyle = WireframeStyle::PolygonLines;
     auto operator<=>(const PipelineKey&) const = default;
 };
 std::string describe(const PipelineKey& k);
@@ -55,6 +58,8 @@ struct PipelineSources {
                    partialFragment = VK_NULL_HANDLE;  // model_partial.frag
     VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
     bool fillModeNonSolid = false;
+    // model_lines.geom, for GeometryLines (where the device has a geometry stage).
+    VkShaderModule lineGeometry = VK_NULL_HANDLE;
     VkPipelineCache cache = VK_NULL_HANDLE;
 };
 

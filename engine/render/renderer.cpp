@@ -106,23 +106,36 @@ void writeUniforms(Renderer& r, const FrameSlot& slot, const UniformBlocks& u) {
     std::memcpy(base + r.blockOffsets[3], &u.varsUnif, sizeof u.varsUnif);
 }
 
-// keep: one of warmUp's meshes, never released. The others are (render/mesh_cache.h), once no
-// frame in flight can draw them: the plan's mesh pointer is recorded before the next prepareFrame.
-const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false) {
-    // The cube's coordinates depend on the texture (die atlas or 0..3); other models ignore it.
-    const int tex = (s.model == Cube || s.model == SecondCube) ? s.varsUnif.texnumero : 0;
-    auto key = std::make_tuple(s.model, s.tessellation, tex);
-    const bool made = !r.meshes.count(key);
-    if (!made) {
-        useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, false);
-        return r.meshes.at(key);
-    }
+// The model's mesh as the renderer makes it (the test seam's triangle order included).
+Mesh modelMeshData(const Renderer& r, const State& s, int tex) {
     Mesh mesh = makeModelMesh(s.model, s.tessellation, tex);
     if (r.options.reverseTriangles)
         for (size_t i = 0, j = mesh.indices.size() - 3; i < j; i += 3, j -= 3)
             std::swap_ranges(mesh.indices.begin() + i, mesh.indices.begin() + i + 3, mesh.indices.begin() + j);
-    GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh.vertices, &mesh.indices);
-    m.bounds = boundsOf(mesh);
+    return mesh;
+}
+
+// keep: one of warmUp's meshes, never released. The others are (render/mesh_cache.h), once no
+// frame in flight can draw them: the plan's mesh pointer is recorded before the next prepareFrame.
+// corners: the filled wireframe draws it, so its corners are made if they are not yet.
+const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false, bool corners = false) {
+    // The cube's coordinates depend on the texture (die atlas or 0..3); other models ignore it.
+    const int tex = (s.model == Cube || s.model == SecondCube) ? s.varsUnif.texnumero : 0;
+    auto key = std::make_tuple(s.model, s.tessellation, tex);
+    const bool made = !r.meshes.count(key);
+    std::optional<Mesh> mesh;
+    if (made) {
+        mesh = modelMeshData(r, s, tex);
+        GpuMesh& m = r.meshes[key] = uploadMesh(*r.ctx, mesh->vertices, &mesh->indices);
+        m.bounds = boundsOf(*mesh);
+    }
+    GpuMesh& m = r.meshes.at(key);
+    if (corners && !m.corners.buffer) {
+        if (!mesh) mesh = modelMeshData(r, s, tex);
+        const std::vector<Vertex> c = cornersOf(*mesh);
+        m.corners = createBufferWithData(*r.ctx, c.data(), c.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        m.cornerCount = uint32_t(c.size());
+    }
     useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, made);
     return m;
 }
@@ -130,14 +143,18 @@ const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false) {
 // A layered plan's passes: the opaque layer's front faces, its back faces, the partial layer.
 constexpr uint32_t kPartialPass = 2;
 
-void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push) {
+// corners: the mesh's corners one after another (the filled wireframe), not its index buffer.
+void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m, const DrawPush& push,
+                 bool corners = false) {
     vkCmdPushConstants(cmd, layout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT |
                            VK_SHADER_STAGE_FRAGMENT_BIT,
                        0, sizeof push, &push);
     VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &zero);
-    if (m.indices.buffer) {
+    vkCmdBindVertexBuffers(cmd, 0, 1, corners ? &m.corners.buffer : &m.vertices.buffer, &zero);
+    if (corners) {
+        vkCmdDraw(cmd, m.cornerCount, 1, 0, 0);
+    } else if (m.indices.buffer) {
         vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, 0);
     } else {
@@ -280,6 +297,7 @@ void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_
     m.sources.vertex = createShaderModule(ctx, spirv.at(0));
     // A geometry stage's module needs the feature; without it Lambert uses derivatives.
     if (ctx.features.geometryShader) m.sources.geometry = createShaderModule(ctx, spirv.at(1));
+    if (r.wireframe == WireframeStyle::GeometryLines) m.sources.lineGeometry = createShaderModule(ctx, spirv.at(10));
     m.sources.fragment = createShaderModule(ctx, spirv.at(2));
     m.sources.partialFragment = createShaderModule(ctx, spirv.at(5));
 }
@@ -291,18 +309,24 @@ std::vector<ModelLayer> transparentLayers(const Renderer& r) {
     return {ModelLayer::Blended};
 }
 
+// The styles the wireframe may be drawn in here.
+std::vector<WireframeStyle> wireframeStyles(const Renderer& r) {
+    if (r.wireframe == WireframeStyle::PerModel) return {WireframeStyle::PolygonLines, WireframeStyle::FilledEdges};
+    return {r.wireframe};
+}
+
 // Every über stage layout (geometry stage, wireframe, each transparency pass): the fallbacks
 // hybrid draws with while a variant is built, so no key makes one on its frame, and what a
 // reload checks links, so a broken geometry or layer variant is found at once.
 void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
     for (bool lambert : {false, true}) {
         if (lambert && !r.ctx->features.geometryShader) continue;
-        for (bool wireframe : {false, true}) {
-            if (wireframe && !r.ctx->features.fillModeNonSolid) continue;
-            pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe});
-            for (ModelLayer layer : transparentLayers(r))
-                pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer});
-        }
+        for (bool wireframe : {false, true})
+            for (WireframeStyle style : wireframe ? wireframeStyles(r) : std::vector{WireframeStyle::PolygonLines}) {
+                pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, ModelLayer::All, style});
+                for (ModelLayer layer : transparentLayers(r))
+                    pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer, style});
+            }
     }
 }
 
@@ -312,7 +336,7 @@ const std::vector<std::string>& shaderStageNames() {
     static const std::vector<std::string> names{"model.vert",         "model.geom",      "model.frag",
                                                 "line.vert",          "line.frag",       "model_partial.frag",
                                                 "fullscreen.vert",    "layers_resolve.frag",
-                                                "exact.frag",         "lens.frag"};
+                                                "exact.frag",         "lens.frag",       "model_lines.geom"};
     return names;
 }
 
@@ -441,6 +465,12 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         if (!ctx.features.geometryShader) {
             std::printf("%s has no geometry shader: Lambert's face normal comes from derivatives\n",
                         ctx.properties.deviceName);
+            std::fflush(stdout);
+        }
+        r.wireframe = drawnWireframe(ctx, options.wireframe);
+        if (r.wireframe != WireframeStyle::PolygonLines && options.wireframe == WireframeStyle::Auto) {
+            std::printf("%s: the wireframe is drawn as %s (its polygon-mode lines are slow)\n",
+                        ctx.properties.deviceName, wireframeStyleName(r.wireframe));
             std::fflush(stdout);
         }
         r.pipelineCache = openPipelineCache(ctx, options.pipelineCachePath);
@@ -643,6 +673,14 @@ WarmUpReport warmUp(Renderer& r, const State& like) {
     return report;
 }
 
+WireframeStyle wireframeOf(const Renderer& r, const State& s) {
+    if (!s.wireframe) return WireframeStyle::PolygonLines;
+    if (r.wireframe != WireframeStyle::PerModel) return r.wireframe;
+    auto [it, made] = r.triangleCounts.try_emplace({s.model, s.tessellation}, 0);
+    if (made) it->second = makeModelMesh(s.model, s.tessellation).indices.size() / 3;
+    return wireframeFor(r.wireframe, it->second);
+}
+
 namespace {
 
 // How prepareFrame draws the model: which passes, with which pipelines.
@@ -692,7 +730,8 @@ std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
     const State s = asDrawnHere(r, asked);
     const Effects effects = effectsOf(s);
     const PassShape shape = passShapeOf(r, s, effects);
-    PipelineKey key{specializationOf(effects, m.guards), shape.lambert, s.wireframe, ModelLayer::All};
+    PipelineKey key{specializationOf(effects, m.guards), shape.lambert, s.wireframe, ModelLayer::All,
+                    wireframeOf(r, s)};
     std::vector<ModelLayer> layers{ModelLayer::All};
     if (shape.kind == PassShape::Layered) layers = {ModelLayer::Opaque, ModelLayer::Partial};
     if (shape.kind == PassShape::Blended) layers = {ModelLayer::Blended};
@@ -719,7 +758,9 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     plan.sampler = s.varsUnif.texnumero == TextureNone ? r.whiteSampler
                    : s.anisotropicFiltering            ? r.anisotropicSampler
                                                        : r.sampler;
-    const GpuMesh& mesh = modelMesh(r, s);
+    const WireframeStyle style = wireframeOf(r, s);
+    plan.corners = s.wireframe && style == WireframeStyle::FilledEdges;
+    const GpuMesh& mesh = modelMesh(r, s, false, plan.corners);
     plan.mesh = &mesh;
     plan.matrices = computeMatrices(s);
     const glm::mat4 modelView = plan.matrices.view * plan.matrices.model;
@@ -734,9 +775,12 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     const PassShape passes = passShapeOf(r, s, effects);
     if (!r.warming && r.modelPipelines.shading == Shading::Hybrid)
         noteFrameVariants(r.modelPipelines, variantKeysOf(r, s));
+    // Lines from a geometry stage (render/wireframe.h): the cull mode does not reach them.
+    const bool lines = s.wireframe && style == WireframeStyle::GeometryLines;
     auto pipeline = [&](ModelLayer layer) {
         if (!r.warming) ++r.modelPipelines.framePasses;
-        return pipelineFor(*r.ctx, r.modelPipelines, effects, {kUberSpecialization, passes.lambert, s.wireframe, layer}, &s);
+        return pipelineFor(*r.ctx, r.modelPipelines, effects,
+                           {kUberSpecialization, passes.lambert, s.wireframe, layer, style}, &s);
     };
     if (passes.kind == PassShape::Layered) {
         prepareLayers(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height), r.options.maxLayerNodes);
@@ -755,11 +799,19 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         plan.bands = uint32_t(r.layers.bands.size() - 1);
         plan.layersArea = screenRectOf(mesh.bounds, modelView, plan.matrices.projection, s.nearPlane,
                                        {uint32_t(s.width), uint32_t(s.height)});
+        if (lines) {  // culling keeps no line out: the opaque layer's edges all in one pass
+            plan.passes[1] = VK_NULL_HANDLE;
+            plan.culls[0] = VK_CULL_MODE_NONE;
+        }
     } else if (passes.kind == PassShape::Blended) {
         const VkPipeline blended = pipeline(ModelLayer::Blended);
         plan.passes = {blended, blended, VK_NULL_HANDLE};
         plan.culls = {VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_NONE};
         plan.passCount = 2;
+        if (lines) {  // culling keeps no line out: every edge once, blended in the mesh's order
+            plan.culls[0] = VK_CULL_MODE_NONE;
+            plan.passCount = 1;
+        }
     } else if (passes.kind == PassShape::Single) {
         plan.passes[0] = pipeline(ModelLayer::All);  // every edge of a wireframe shows, whatever its side
         plan.culls[0] = VK_CULL_MODE_NONE;
@@ -817,6 +869,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 1, 1, &r.layers.set, 0, nullptr);
     const DrawPush model{m.view * m.model, m.projection};
     for (uint32_t i = 0; i < plan.passCount; ++i) {
+        if (!plan.passes[i]) continue;  // a pass left out (the geometry-stage wireframe's)
         if (i == 0 || plan.passes[i] != plan.passes[i - 1])
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[i]);
         vkCmdSetCullMode(cmd, plan.culls[i]);
@@ -824,7 +877,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
             const VkRect2D band = layersBandRect(r.layers, 0);
             vkCmdSetScissor(cmd, 0, 1, &band);
         }
-        bindAndDraw(cmd, r.layout, *plan.mesh, model);
+        bindAndDraw(cmd, r.layout, *plan.mesh, model, plan.corners);
     }
     vkCmdEndRendering(cmd);
     if (!plan.layered) return;
@@ -836,7 +889,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 2, sets, 0, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, plan.passes[kPartialPass]);
         vkCmdSetCullMode(cmd, plan.culls[kPartialPass]);
-        bindAndDraw(cmd, r.layout, *plan.mesh, model);
+        bindAndDraw(cmd, r.layout, *plan.mesh, model, plan.corners);
         vkCmdEndRendering(cmd);
         recordLayersResolve(cmd, r.layers, r.layersResolve, r.layout, target, plan.layersArea, slotIndex, b);
     }

@@ -23,6 +23,7 @@
 #include "render/lens.h"
 #include "render/mesh_cache.h"
 #include "render/model_pipelines.h"
+#include "render/wireframe.h"
 #include "scene/mesh_bounds.h"
 #include "scene/state.h"
 
@@ -63,6 +64,9 @@ struct RendererOptions {
     // Hybrid: the variants kept at most (the least recently drawn go first; über pipelines are
     // always kept); 0: no bound. What one costs: model_pipelines.h, kDefaultMaxVariants.
     size_t maxVariants = kDefaultMaxVariants;
+    // How the wireframe is drawn (render/wireframe.h); PolygonLines: the course's LINE even on
+    // llvmpipe, for the test that compares the two and for the benchmark.
+    WireframeStyle wireframe = WireframeStyle::Auto;
     // Hybrid: the über pipelines (the fallbacks) are built by createRenderer. The window says
     // false: it shows its first frame first (building only that frame's über pipeline, on
     // demand), then calls warmUp, which builds the others (340 ms of a 0.6 s start on lavapipe).
@@ -116,6 +120,11 @@ struct Renderer {
     // one only where it fits (tools/window/pacing.h firstDrawNow, render/anticipation.h).
     double warmDrawSeconds = 0.0;
     bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
+    // How the wireframe is drawn, decided once from the device (render/wireframe.h): never
+    // Auto; PerModel: wireframeOf decides per frame.
+    WireframeStyle wireframe = WireframeStyle::PolygonLines;
+    // The models' triangle counts, as (model, tessellation): PerModel's choice (wireframeOf).
+    mutable std::map<std::pair<int, int>, size_t> triangleCounts;
 };
 
 // Everything one frame draws with, resolved by prepareFrame.
@@ -123,6 +132,7 @@ struct FramePlan {
     FrameMatrices matrices;
     UniformBlocks uniforms;
     const GpuMesh* mesh = nullptr;
+    bool corners = false;  // the filled wireframe: mesh's corners drawn, not its index buffer
     VkImageView textureView = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
     std::array<VkPipeline, 3> passes{};  // the model's, in order
@@ -178,6 +188,10 @@ bool warmLens(Renderer& r, const State& s);
 // The variants (specialized keys) of the pipelines prepareFrame draws s with, one per distinct
 // pass (two for the transparency layers); none for über shading.
 std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& s);
+
+// The style s's wireframe is drawn in (render/wireframe.h): the renderer's, or with PerModel
+// the one for s's model.
+WireframeStyle wireframeOf(const Renderer& r, const State& s);
 // What the renderer built so far, one line per model pipeline, in order.
 std::vector<std::string> builtPipelines(const Renderer& r);
 // The stages the renderer uses, by file name ("model.vert", "model.geom", "model.frag",
