@@ -24,7 +24,9 @@ const char* wireframeStyleName(WireframeStyle style) {
 
 WireframeStyle wireframeFor(WireframeStyle drawn, size_t triangles) {
     if (drawn != WireframeStyle::PerModel) return drawn;
-    return triangles >= kFilledWireframeTriangles ? WireframeStyle::FilledEdges : WireframeStyle::PolygonLines;
+    return triangles >= kFilledWireframeTriangles && triangles <= kFilledWireframeMaxTriangles
+               ? WireframeStyle::FilledEdges
+               : WireframeStyle::PolygonLines;
 }
 
 std::vector<Vertex> cornersOf(const Mesh& mesh) {

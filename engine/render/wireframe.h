@@ -39,6 +39,12 @@ enum class WireframeStyle {
 // pixels; the 2,048-triangle models lose 8-10% and are about as fast either way, the cube (12)
 // 3-4x slower filled.
 constexpr size_t kFilledWireframeTriangles = 8192;
+// ... and at most this many: the de-indexed copy takes three vertices a triangle (the teapot at
+// 64 segments, 262,144 triangles: 25 MB), made and uploaded on the frame that first needs it,
+// which cost that frame a quarter of a second more than polygon-mode lines (the paced hybrid
+// soak's frame 2,939 then stalled past 1 s). The teapot at its default and at 32 segments is
+// within; a sphere, torus, cylinder or cone at 64 segments (8,192) too.
+constexpr size_t kFilledWireframeMaxTriangles = 65536;
 
 // How this device draws the asked style: never Auto (PerModel for Auto on llvmpipe). A device without fillModeNonSolid cannot
 // draw LINE, one without a geometry shader cannot make lines: each falls back to what it can.

@@ -165,7 +165,8 @@ TEST_F(SpecializedVsUber, OnlyTheNeededPipelinesAreBuilt) {
     renderFrame(h, s);
     s = withKeys(s, "i x");  // back to Phong: already built
     renderFrame(h, s);
-    s = withKeys(s, "t o o");  // transparent dice
+    // Transparent dice on the torus (the cube, convex, would blend them in two passes).
+    s = withKeys(s, "m t o o");
     renderFrame(h, s);
     const std::vector<std::string> built = builtPipelines(h.renderer);
     destroyHeadless(h);
@@ -479,7 +480,7 @@ TEST_F(SpecializedVsUber, HybridReloadKeepsTheCurrentFramesVariants) {
     Headless h;
     createBoundedHybrid(h, kDefaultMaxVariants);
     ModelPipelines& m = h.renderer.modelPipelines;
-    State s = withKeys(smallGouraud(), "t o o");  // transparent texels: two variants
+    State s = withKeys(smallGouraud(), "m t o o");  // transparent texels on the torus: two variants
     drawUntilSwitched(h, s);
     drawUntilSwitched(h, withKeys(s, "r"));
     const ShaderSetRecipe recipe = shaderSetRecipe(h.renderer, &s);

@@ -256,7 +256,7 @@ TEST(IdleWork, ABoundBelowOneFramesNeedDoesNotRebuildForEver) {
     Headless h;
     createBoundedHybrid(h, 1);
     ModelPipelines& m = h.renderer.modelPipelines;
-    const State s = withKeys(smallGouraud(), "t o o");
+    const State s = withKeys(smallGouraud(), "m t o o");  // the torus: lists (a convex model blends)
     ASSERT_EQ(variantKeysOf(h.renderer, s).size(), 2u);
     for (int i = 0; i < 3; ++i) drawUntilSwitched(h, s);
     const size_t built = m.built.size(), warmed = m.warmed.size();

@@ -226,11 +226,11 @@ TEST_F(Wireframe, AutoDrawsFilledOnlyModelsOfManyTriangles) {
     StyledRenderer filled(Shading::Specialized, WireframeStyle::FilledEdges);
     EXPECT_EQ(automatic.h.renderer.wireframe, WireframeStyle::PerModel);
     for (int model = 0; model < ModelCount; ++model)
-        for (int tessellation : {0, 64}) {
+        for (int tessellation : {0, 32, 64}) {
             State s = wireframeLambert(model, false);
             s.tessellation = tessellation;
             const size_t triangles = makeModelMesh(model, tessellation).indices.size() / 3;
-            const bool many = triangles >= kFilledWireframeTriangles;
+            const bool many = triangles >= kFilledWireframeTriangles && triangles <= kFilledWireframeMaxTriangles;
             if (tessellation == 0) {
                 EXPECT_EQ(many, model == Teapot) << modelName(model) << ", " << triangles << " triangles";
             }
