@@ -1,6 +1,7 @@
 // One run of the key table in a process of its own (tp3 --bench): a fresh Mesa, LLVM and
 // driver state, so that nothing a run left in memory makes the next "cold" run warm.
 #pragma once
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,16 @@ ChildResult runChild(const std::vector<std::string>& argv,
 
 // "exit 0", "exit 3", "killed by signal 11 (Segmentation fault)", "timed out after 60 s (killed)".
 std::string describeChild(const ChildResult& r);
+
+// A folder of its own under $TMPDIR (or /tmp), named prefix-XXXXXX, removed with everything in
+// it however the bench ends. Throws std::runtime_error when it cannot be made.
+struct TempFolder {
+    std::filesystem::path path;
+    explicit TempFolder(const std::string& prefix);
+    ~TempFolder();
+    TempFolder(const TempFolder&) = delete;
+    TempFolder& operator=(const TempFolder&) = delete;
+};
 
 // The last `lines` lines of a text file ("" if it cannot be read).
 std::string tailOfFile(const std::string& path, int lines);

@@ -158,17 +158,7 @@ int runKeyTable(const Options& o, const BenchOptions& b, const std::string& xSer
     if (shadings.empty()) shadings = {tp3::Shading::Hybrid, tp3::Shading::Uber, tp3::Shading::Specialized};
     const bool cold = b.cold || !b.warm, warm = b.warm || !b.cold;
 
-    // A folder of its own under $TMPDIR (or /tmp), removed however the bench ends.
-    const char* tmp = std::getenv("TMPDIR");
-    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/tp3-keys-XXXXXX";
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp " + pattern + " failed");
-    struct Remove {
-        fs::path p;
-        ~Remove() {
-            std::error_code ec;
-            fs::remove_all(p, ec);
-        }
-    } remove{pattern};
+    const TempFolder folder("tp3-keys");
 
     std::printf("\nkey sequence (%zu keys): %s\n", keySequence().size(), keySequenceLine().c_str());
     std::fflush(stdout);
@@ -181,7 +171,7 @@ int runKeyTable(const Options& o, const BenchOptions& b, const std::string& xSer
         for (const auto& size : b.sizes) {
             Scenario coldRuns{&model, size, true, {}}, warmRuns{&model, size, false, {}};
             for (tp3::Shading sh : shadings) {
-                const fs::path dir = remove.p / (std::to_string(++number) + "-" + model.name + "-" +
+                const fs::path dir = folder.path / (std::to_string(++number) + "-" + model.name + "-" +
                                                  sizeName(size) + "-" + tp3::shadingName(sh));
                 // A fresh folder: cold. The warm run reuses it once a cold run filled it (a
                 // cold run is made for that even when only warm is asked for).

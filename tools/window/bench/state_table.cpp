@@ -82,16 +82,7 @@ std::string num(double v) {
 int runStateTable(const Options& o, const BenchOptions& b, const std::string& xServer) {
     std::vector<BenchState> states = benchStates(b.models);
     if (b.stateLimit > 0 && size_t(b.stateLimit) < states.size()) states.resize(size_t(b.stateLimit));
-    const char* tmp = std::getenv("TMPDIR");
-    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/tp3-states-XXXXXX";
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp " + pattern + " failed");
-    struct Remove {
-        fs::path p;
-        ~Remove() {
-            std::error_code ec;
-            fs::remove_all(p, ec);
-        }
-    } remove{pattern};
+    const TempFolder folder("tp3-states");
 
     bool failed = false, validation = false;
     int number = 0;
@@ -104,7 +95,7 @@ int runStateTable(const Options& o, const BenchOptions& b, const std::string& xS
         const std::string size = std::to_string(w) + "x" + std::to_string(h);
         std::vector<std::pair<const BenchState*, Measured>> rows;
         for (const BenchState& st : states) {
-            Measured m = measure(o, b, st, size, remove.p, ++number);
+            Measured m = measure(o, b, st, size, folder.path, ++number);
             std::fprintf(stderr, "bench: states: %s, %s: %s\n", size.c_str(), st.name.c_str(),
                          m.ok ? (num(m.medianMs) + " ms median, " + num(m.p95Ms) + " ms p95").c_str()
                               : ("FAILED: " + m.failure).c_str());
