@@ -1,6 +1,7 @@
 #include "scene/mesh_bounds.h"
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <vector>
@@ -11,19 +12,40 @@ namespace {
 using Point = std::array<float, 3>;
 Point pointOf(const glm::vec3& p) { return {p.x, p.y, p.z}; }
 
+// Each vertex's position as a number: equal for equal positions (the cube's faces have vertices
+// of their own at each corner).
+std::vector<uint32_t> positionIds(const Mesh& mesh) {
+    std::vector<uint32_t> order(mesh.vertices.size());
+    std::iota(order.begin(), order.end(), uint32_t(0));
+    auto at = [&](uint32_t i) { return pointOf(mesh.vertices[i].position); };
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return at(a) < at(b); });
+    std::vector<uint32_t> id(order.size());
+    uint32_t next = 0;
+    for (size_t i = 0; i < order.size(); ++i) {
+        if (i > 0 && at(order[i - 1]) < at(order[i])) ++next;
+        id[order[i]] = next;
+    }
+    return id;
+}
+
+// Sorted directed edges (packed position ids), not a map of them: every mesh the renderer
+// uploads is checked, and the teapot at 64 segments has 786,432 edges (a map of them took
+// 0.3 s of the key that reaches it).
 bool isClosed(const Mesh& mesh) {
     if (mesh.indices.empty() || mesh.indices.size() % 3) return false;
-    // Directed edges by position (the cube's faces have vertices of their own at each corner).
-    std::map<std::pair<Point, Point>, int> edges;
+    const std::vector<uint32_t> id = positionIds(mesh);
+    std::vector<uint64_t> edges;
+    edges.reserve(mesh.indices.size());
     for (size_t t = 0; t < mesh.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            const Point a = pointOf(mesh.vertices[mesh.indices[t + k]].position);
-            const Point b = pointOf(mesh.vertices[mesh.indices[t + (k + 1) % 3]].position);
+        for (size_t k = 0; k < 3; ++k) {
+            const uint64_t a = id[mesh.indices[t + k]], b = id[mesh.indices[t + (k + 1) % 3]];
             if (a == b) return false;  // a degenerate triangle: not a surface we can reason about
-            if (++edges[{a, b}] > 1) return false;
+            edges.push_back(a << 32 | b);
         }
-    for (const auto& [edge, count] : edges)
-        if (!edges.count({edge.second, edge.first})) return false;
+    std::sort(edges.begin(), edges.end());
+    if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;  // an edge used twice one way
+    for (const uint64_t e : edges)
+        if (!std::binary_search(edges.begin(), edges.end(), e << 32 | e >> 32)) return false;
     return true;
 }
 
