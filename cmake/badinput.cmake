@@ -184,12 +184,18 @@ tp3_bad_input(badinput_display_lost_swapchain EXPECT 0 LABEL window
 # resizes, after two warm-up tours (tools/window/bench/soak.cpp). Each frame's time and inputs go to
 # build/soak/<test>.log; after the warm-up (frame 1,000) a frame over the larger of 1 s and 50
 # times the median stops the run (window/bench/frame_times.h); the median and worst frame are printed.
-# The resident memory after the last frame must be within 5% of the memory at frame 1,000.
+# The memory is read at a reference frame and after the last, each after 10 frames of the same
+# scene (soak.cpp): frame 2,000 in the 10,000-frame soaks (lavapipe compiles code for the
+# combinations the random keys meet first until then), else frame 1,000. The heap in use at the
+# end (malloc's, a leak's measure) must be within 5% of the reference's, the resident memory
+# within 15% (the heap's fragmentation alone moves it by up to 5% between runs of one seed).
 #   soak            --shading uber, lavapipe's default present path (shm), 10,000 frames
 #   soak_hybrid     hybrid (the default shading), shm, 10,000 frames: the tours reach every
 #                   variant (152), of which the cache keeps the 12 most recently drawn
-#                   (kDefaultMaxVariants) beside the 16 über pipelines: 28 model pipelines at
-#                   frame 1,000 and at the end
+#                   (kDefaultMaxVariants) beside the 24 über pipelines: 36 model pipelines at
+#                   the reference and at the end; both readings are taken with only the frame's
+#                   own variants (the others retired: which dozen are kept depends on the keys
+#                   before, and one costs 2-4 MB)
 #   soak_swapchain  --shading uber on the swapchain path, 3,000 frames (its resize path)
 # Under the sanitizers the memory check is off (their allocator holds freed memory back on
 # purpose) and the runs shorter (each frame is several times slower).
@@ -214,7 +220,7 @@ function(tp3_soak name frames seed pipelines)
   string(REPLACE ";" "\\;" options "${ARGN}")
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
     "-DCMD=${x};${tp3};--validate;${ARGN};--size;320x240;--soak;${frames};--seed;${seed};--soak-log;${CMAKE_BINARY_DIR}/soak/${name}.log"
-    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DMAX_PIPELINES=${TP3_SOAK_MAX_PIPELINES} -DTOLERANCE=5
+    -DFRAMES=${frames} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=${pipelines} -DMAX_PIPELINES=${TP3_SOAK_MAX_PIPELINES} -DTOLERANCE=5 -DRSS_TOLERANCE=15
     -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
   set_tests_properties(${name} PROPERTIES LABELS soak ENVIRONMENT "${TP3_TEST_ENV}"
                        RESOURCE_LOCK tp3_xvfb TIMEOUT 900)
@@ -228,15 +234,15 @@ tp3_soak(soak_swapchain ${TP3_SOAK_SWAPCHAIN_FRAMES} 3 OFF --present swapchain -
 # truncated die (key t refuses) and gets the usable files at frame 600. Every pipeline kept
 # is counted at the readings (ready, and made but waiting for a first draw), and the frames written at 1000,
 # 1250, ... and the last are each tp3-dump's for their state.
-# Its memory at the end may be at most 30% above frame 1,000's: paced, what exists then depends
+# Its memory (heap and resident) at the end may be at most 30% above frame 1,000's: paced, what exists then depends
 # on timing (what anticipation had made ahead, which worker threads' heaps were used), measured
 # -3% to +17% over four runs of the same seed; a leak of 0.5 MB per event (about 250 events)
-# would still show as +50%. The unpaced soaks, deterministic, hold the 5% line.
+# would still show as +50%. The unpaced soaks, deterministic, hold the 5% line on the heap.
 set(paced_frames ${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.frames)
 add_test(NAME soak_hybrid_paced COMMAND ${CMAKE_COMMAND}
   "-DCMD=${x};${tp3};--validate;--shading;hybrid;--max-fps;60;--size;320x240;--soak;${TP3_SOAK_PACED_FRAMES};--seed;4;--soak-log;${CMAKE_BINARY_DIR}/soak/soak_hybrid_paced.log;--soak-frames;${paced_frames};--soak-fix-textures;${CMAKE_SOURCE_DIR}/textures"
   -DFRAMES=${TP3_SOAK_PACED_FRAMES} -DCHECK_MEMORY=${check} -DCHECK_PIPELINES=ON -DSAME_PIPELINES=OFF
-  -DMAX_PIPELINES=${TP3_SOAK_MAX_PIPELINES} -DTOLERANCE=30 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
+  -DMAX_PIPELINES=${TP3_SOAK_MAX_PIPELINES} -DTOLERANCE=30 -DRSS_TOLERANCE=30 -DFRAMES_DIR=${paced_frames} -DDUMP=$<TARGET_FILE:tp3-dump> -DDUMP_TEXTURES=${CMAKE_SOURCE_DIR}/textures
   -DCOMPARE=$<TARGET_FILE:tp3_png_compare> "-DREFUSED=de.png: cannot decode.*the texture stays as it was"
   -P ${CMAKE_SOURCE_DIR}/tests/soak/soak_check.cmake)
 set_tests_properties(soak_hybrid_paced PROPERTIES LABELS soak RESOURCE_LOCK tp3_xvfb TIMEOUT 900

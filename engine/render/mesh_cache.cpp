@@ -52,6 +52,20 @@ void useMesh(Context& ctx, std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, con
     }
 }
 
+int retireCornersButTheLatest(std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, uint64_t frame,
+                              uint32_t framesInFlight) {
+    int retired = 0;
+    for (auto& [key, m] : meshes) {
+        if (!m.corners.buffer || key == use.latestCorners) continue;
+        GpuMesh corners;
+        std::swap(corners.corners, m.corners);
+        m.cornerCount = 0;
+        use.retired.push_back({corners, frame + framesInFlight + 1});
+        ++retired;
+    }
+    return retired;
+}
+
 size_t meshesAlive(const std::map<MeshKey, GpuMesh>& meshes, const MeshUse& use) {
     return meshes.size() + use.retired.size();
 }

@@ -321,6 +321,23 @@ void addReadyVariant(ModelPipelines& m, const PipelineKey& key, VkPipeline p) {
     evictBeyondBound(m);
 }
 
+int retireVariantsButTheFrames(ModelPipelines& m) {
+    int retired = 0;
+    for (auto it = m.lastDrawn.begin(); it != m.lastDrawn.end();) {
+        if (m.frameOwn.count(it->first)) {
+            ++it;
+            continue;
+        }
+        auto ready = m.ready.find(it->first);
+        m.retired.push_back({ready->second, it->second + m.framesInFlight + 1});
+        m.ready.erase(ready);
+        m.speculative.erase(it->first);
+        it = m.lastDrawn.erase(it);
+        ++retired;
+    }
+    return retired;
+}
+
 // The key by value: callers pass the created entry's own key, which erase destroys.
 State takeCreated(ModelPipelines& m, PipelineKey key) {
     auto it = m.created.find(key);

@@ -136,6 +136,7 @@ const GpuMesh& modelMesh(Renderer& r, const State& s, bool keep = false, bool co
         m.corners = createBufferWithData(*r.ctx, c.data(), c.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         m.cornerCount = uint32_t(c.size());
     }
+    r.meshUse.latestCorners = corners ? key : MeshKey{-1, -1, -1};
     useMesh(*r.ctx, r.meshes, r.meshUse, key, r.modelPipelines.frame, r.modelPipelines.framesInFlight, keep, made);
     return m;
 }
@@ -597,6 +598,12 @@ FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small) {
         plan.bands = 1;
     }
     return plan;
+}
+
+int retireAllButTheFrames(Renderer& r) {
+    const ModelPipelines& m = r.modelPipelines;
+    return retireVariantsButTheFrames(r.modelPipelines) +
+           retireCornersButTheLatest(r.meshes, r.meshUse, m.frame, m.framesInFlight);
 }
 
 bool warmNextVariant(Renderer& r) {

@@ -444,6 +444,42 @@ TEST_F(SpecializedVsUber, EvictionNeverDestroysAPipelineInFlight) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
+// The soak's memory readings (window/bench/soak.cpp): retiring keeps the frame's own variants
+// and nothing else of the bounded caches (the teapot's filled-wireframe corners, drawn by an
+// earlier state, go too); what was retired is destroyed once no frame can draw it, and the
+// frames before and after are the same.
+TEST_F(SpecializedVsUber, RetiringForAReadingKeepsOnlyTheFramesOwn) {
+    Headless h;
+    createBoundedHybrid(h, 12);
+    ModelPipelines& m = h.renderer.modelPipelines;
+    const State teapot = withKeys(smallGouraud(), "m m m g");
+    ASSERT_EQ(teapot.model, Teapot);
+    drawUntilSwitched(h, teapot);
+    const MeshKey teapotKey{Teapot, teapot.tessellation, 0};
+    ASSERT_TRUE(h.renderer.meshes.count(teapotKey));
+    ASSERT_TRUE(h.renderer.meshes.at(teapotKey).corners.buffer) << "the teapot's wireframe is not drawn filled here";
+    const State other = withKeys(smallGouraud(), "r");
+    drawUntilSwitched(h, other);
+    const FrameRGBA8 before = renderFrame(h, other);
+    size_t variants = 0;
+    for (const auto& [key, p] : m.ready) variants += key.constants != kUberSpecialization;
+    const size_t own = m.frameOwn.size();
+    ASSERT_GT(variants, own) << "no variant besides the frame's to retire";
+
+    EXPECT_EQ(retireAllButTheFrames(h.renderer), int(variants - own + 1));
+    for (const auto& [key, p] : m.ready)
+        EXPECT_TRUE(key.constants == kUberSpecialization || m.frameOwn.count(key)) << describe(key) << " stayed";
+    EXPECT_FALSE(h.renderer.meshes.at(teapotKey).corners.buffer) << "the corners stayed";
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(renderFrame(h, other).rgba, before.rgba) << "frame " << i << " after";
+    EXPECT_TRUE(m.retired.empty()) << "retired pipelines never destroyed";
+    EXPECT_TRUE(h.renderer.meshUse.retired.empty()) << "retired corners never destroyed";
+    EXPECT_EQ(m.evictions, 0) << "the retiring counted as evictions";
+    drawUntilSwitched(h, teapot);  // made again where a frame asks
+    EXPECT_TRUE(h.renderer.meshes.at(teapotKey).corners.buffer);
+    destroyHeadless(h);
+    EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+}
+
 // In hybrid mode a reload builds the über pipelines only, not again every variant of
 // the session (152 in the hybrid soak: the frame of the v took 7 s); the variants come back in
 // the background when frames ask for them, über drawing meanwhile.

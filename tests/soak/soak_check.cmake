@@ -4,9 +4,11 @@
 #     --validate's exit 3 means a validation message) having presented all FRAMES frames, with
 #     no validation or sanitizer message in its output, each press of v having reloaded the
 #     shaders, and printed its median and worst frame;
-#   - when CHECK_MEMORY is on, its resident memory after the last frame is within TOLERANCE
-#     percent of its resident memory at the reference (frame 1000, both printed); in hybrid
-#     (CHECK_PIPELINES) at most TOLERANCE percent above it;
+#   - when CHECK_MEMORY is on, its heap in use (what malloc has handed out: a leak's measure,
+#     whatever the fragmentation) after the last frame is within TOLERANCE percent of the heap
+#     in use at the reference (frame 2000, or 1000 paced; both printed), and its resident memory
+#     within RSS_TOLERANCE percent (what is not malloc's: lavapipe's compiled code, mappings);
+#     in hybrid (CHECK_PIPELINES) at most that much above them;
 #   - when CHECK_PIPELINES is on (hybrid), the model pipelines kept at the end (ready, and made
 #     but waiting for a first draw) are as many as at the reference (unless SAME_PIPELINES is OFF: paced, what
 #     anticipation has made ahead at a reading depends on the idle time), and at most
@@ -79,20 +81,33 @@ if(CHECK_PIPELINES AND (pipelines GREATER MAX_PIPELINES OR CMAKE_MATCH_2 GREATER
   message(FATAL_ERROR "${pipelines} model pipelines at frame ${reference}, ${CMAKE_MATCH_2} at the end: "
                       "more than the bound, ${MAX_PIPELINES}")
 endif()
-math(EXPR growth "${atEnd} - ${atReference}")
-math(EXPR permille "1000 * ${growth} / ${atReference}")
-message("soak: resident memory ${atReference} kB after ${reference} frames, ${atEnd} kB after ${FRAMES} "
-        "(${growth} kB, ${permille} per mille)")
-if(CHECK_MEMORY)
-  math(EXPR limit "${TOLERANCE} * 10")
-  # Hybrid keeps the most recently drawn variants only, so the ones held at the end are not
-  # those of the reference: there the memory may drop (what a variant costs varies), and only a
-  # growth would be a leak.
-  if(permille GREATER limit OR (NOT CHECK_PIPELINES AND permille LESS -${limit}))
-    message(FATAL_ERROR "the resident memory moved by more than ${TOLERANCE}% between frame "
-                        "${reference} and frame ${FRAMES}")
-  endif()
+if(NOT all MATCHES "memory: heap in use after ${reference} frames = ([0-9]+) kB")
+  message(FATAL_ERROR "no heap reading at the reference")
 endif()
+set(heapAtReference ${CMAKE_MATCH_1})
+if(NOT all MATCHES "memory: heap in use after ${FRAMES} frames = ([0-9]+) kB")
+  message(FATAL_ERROR "no heap reading at frame ${FRAMES}")
+endif()
+set(heapAtEnd ${CMAKE_MATCH_1})
+# check_growth(what before after tolerance): fails if after is more than tolerance percent
+# above before, or (über and swapchain soaks, whose pipelines are the same at both) below it.
+# Hybrid retires every variant but the frame's before both readings (soak.cpp), so what they
+# hold is the same; a drop there is still no leak.
+function(check_growth what before after tolerance)
+  math(EXPR growth "${after} - ${before}")
+  math(EXPR permille "1000 * ${growth} / ${before}")
+  message("soak: ${what} ${before} kB after ${reference} frames, ${after} kB after ${FRAMES} "
+          "(${growth} kB, ${permille} per mille)")
+  if(CHECK_MEMORY)
+    math(EXPR limit "${tolerance} * 10")
+    if(permille GREATER limit OR (NOT CHECK_PIPELINES AND permille LESS -${limit}))
+      message(FATAL_ERROR "the ${what} moved by more than ${tolerance}% between frame "
+                          "${reference} and frame ${FRAMES}")
+    endif()
+  endif()
+endfunction()
+check_growth("heap in use" ${heapAtReference} ${heapAtEnd} ${TOLERANCE})
+check_growth("resident memory" ${atReference} ${atEnd} ${RSS_TOLERANCE})
 
 if(REFUSED AND NOT all MATCHES "${REFUSED}")
   message(FATAL_ERROR "no key was refused for an unusable texture (${REFUSED}): the run did not test it")

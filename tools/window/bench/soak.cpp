@@ -41,9 +41,20 @@ void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& o) {
 
 namespace {
 
-// The reference point: pipelines (every reachable variant, in hybrid mode), meshes, textures
-// all made, after the two warm-up tours.
-constexpr int kMemoryFrame = 1000;
+// The end of the warm-up: pipelines (every reachable variant, in hybrid mode), meshes, textures
+// all made by the two tours. From it frames are checked for stalls and captured, and the
+// paced soak (shorter) reads its memory reference there.
+constexpr int kWarmUpEnd = 1000;
+// The unpaced soaks' memory reference, later: lavapipe compiles its own shader code lazily, per
+// pipeline and the state it is drawn with, and keeps it with the pipeline; the über pipelines
+// (kept for good) meet combinations the tours do not make (a transparent torus, the teapot's
+// filled wireframe, each under its own keys) in the first thousand random frames. Measured
+// (seed 2, heaptrack): 6 MB more held at frame 2,400 than at 1,100, all allocated on lavapipe's
+// queue thread; from frame 2,000 to 10,000 the heap in use then grows by 2%, and flat to 25,000.
+// Read there by the unpaced soaks that run at least kLateCompared frames past it (the
+// 10,000-frame ones); the shorter (and the paced soak) read at kWarmUpEnd.
+constexpr int kLateReference = 2000;
+constexpr int kLateCompared = 6000;
 constexpr int kEarlyMemoryFrame = 500;  // also printed, within the second tour
 // The resizes stay within a small range (the soak test opens 320x240): each one recreates the
 // swapchain, which is the path under test, not the cost of large frames.
@@ -56,12 +67,16 @@ constexpr int kMemoryEvery = 1000;  // --report-memory also prints every this ma
 // the memory reference (an upload after it would read as growth).
 constexpr int kPacedGap = 12;
 constexpr int kFixTexturesFrame = 600;
-constexpr int kCaptureEvery = 250;  // --soak-frames: from kMemoryFrame on
+constexpr int kCaptureEvery = 250;  // --soak-frames: from kWarmUpEnd on
 constexpr int kMaxSoakTessellation = 64;  // paced: key 2 only below (the teapot at 256: ~1 s, 120 MB)
 // The frames before each of the two readings with no input: the second starts from the state
 // and window size the first had. What the driver holds depends on the scene drawn (e.g.
 // llvmpipe's geometry-shader output for the teapot in Lambert: ~10 MB, measured), so only
 // readings of the same scene compare; the difference between them is then what leaked.
+// Halfway through them, the variants and wireframe corners but the frame's are retired
+// (retireAllButTheFrames): the dozen variants the bound keeps depend on the keys before, one
+// costs 2-4 MB, and the teapot's corners (6 MB, kept with its mesh) exist once its wireframe has
+// been drawn; together they moved the end's reading by +4% to +12% of frame 1,000's.
 constexpr int kStill = 10;
 // Key v (recompile the GLSL, swap the pipelines) costs about a second on lavapipe, so it is
 // pressed on fixed frames rather than drawn at random, each press followed by the warm-up tour
@@ -98,7 +113,7 @@ constexpr int combinations(const Dial (&dials)[N]) {
 constexpr int kDrawStates = combinations(kDrawStateDials);          // 432
 constexpr int kTourFrames = kDrawStates + combinations(kMeshDials);  // 453, after the frame of the v
 constexpr int kReloads[] = {1, 1 + kTourFrames + 1};
-static_assert(kReloads[1] + kTourFrames < kMemoryFrame - kStill, "the warm-up ends before the memory reference");
+static_assert(kReloads[1] + kTourFrames < kWarmUpEnd - kStill, "the warm-up ends before the memory reference");
 // Paced, after the second tour: the keys only the paced soak presses, so that what they make
 // for the first time (the lens's pipelines per shape and llvmpipe's variants of them, the
 // meshes of each tessellation) is made before the memory reference: the lens on each model
@@ -107,9 +122,9 @@ constexpr Dial kLensDials[] = {{"l", 3}, {"m", 7}};
 constexpr const char* kTessellationRound[] = {"2", "1", "1", "1", "2", "2"};
 constexpr int kTessellationSteps = int(std::size(kTessellationRound));
 constexpr int kPacedTourFrames = combinations(kLensDials) + kTessellationSteps * 7;
-static_assert(kReloads[1] + kTourFrames + kPacedTourFrames < kMemoryFrame - kStill,
+static_assert(kReloads[1] + kTourFrames + kPacedTourFrames < kWarmUpEnd - kStill,
               "the paced tour ends before the memory reference");
-// The frames after kMemoryFrame are timed against the stall limits (window/bench/frame_times.h): the
+// The frames after kWarmUpEnd are timed against the stall limits (window/bench/frame_times.h): the
 // two first tours compile every pipeline and driver variant for the first time, which is the
 // start-up's cost, not a stall. The later tours (after each v) are checked.
 
@@ -170,6 +185,12 @@ const std::vector<std::string>& pacedSoakKeys() {
 
 std::string kib(long v) { return v < 0 ? std::string("unknown") : std::to_string(v) + " kB"; }
 
+std::string percentFrom(long now, long then, int frame) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (%+.2f%% from frame %d)", 100.0 * double(now - then) / double(then), frame);
+    return buf;
+}
+
 }  // namespace
 
 long residentKiB() {
@@ -186,8 +207,18 @@ long residentKiB() {
     return -1;
 }
 
+long heapInUseKiB() {
+#ifdef __GLIBC__
+    const struct mallinfo2 m = mallinfo2();
+    return long((m.uordblks + m.hblkhd) / 1024);
+#else
+    return -1;
+#endif
+}
+
 Soak::Soak(const SoakOptions& options, int frames, bool paced)
-    : options_(options), frames_(frames), paced_(paced), rng_(options.seed) {
+    : options_(options), frames_(frames), paced_(paced), memoryFrame_(!paced && frames - kLateReference >= kLateCompared ? kLateReference : kWarmUpEnd),
+      rng_(options.seed) {
     if (options_.frames == 0) return;
     times_ = std::make_unique<FrameTimes>(options_.log);
     say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed) +
@@ -197,7 +228,7 @@ Soak::Soak(const SoakOptions& options, int frames, bool paced)
 
 bool Soak::wantsCapture(int frame) const {
     if (options_.frames == 0 || options_.framesDir.empty()) return false;
-    return frame == frames_ || (frame >= kMemoryFrame && (frame - kMemoryFrame) % kCaptureEvery == 0);
+    return frame == frames_ || (frame >= kWarmUpEnd && (frame - kWarmUpEnd) % kCaptureEvery == 0);
 }
 
 void Soak::captured(int frame, const tp3::State& s, const Capture& c) const {
@@ -235,12 +266,12 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     // the one that applied the v waits for the reload (that frame is checked against the
     // reload's own limit).
     if (presented + 1 == reloadFrame_) finishShaderReload(app, s);
-    if (presented == kMemoryFrame - kStill) {
+    if (presented == memoryFrame_ - kStill) {
         reference_ = s;
         glfwGetWindowSize(app.window, &referenceWidth_, &referenceHeight_);
     }
-    const bool finalStill = frames_ > kMemoryFrame && presented >= frames_ - kStill;
-    if (presented == kMemoryFrame - kStill || (finalStill && presented == frames_ - kStill)) {
+    const bool finalStill = frames_ > memoryFrame_ && presented >= frames_ - kStill;
+    if (presented == memoryFrame_ - kStill || (finalStill && presented == frames_ - kStill)) {
         // Hybrid: the variants the tour asked for are built on a worker; both readings wait for
         // them, so that each sees every variant made (this frame is slow, and not checked).
         finishShaderReload(app, s);  // a key v's pipelines, swapped in
@@ -250,19 +281,29 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
         pipelines_ = tp3::pipelinesAlive(app.renderer.modelPipelines);
         times_->restartFrame();
     }
+    if (presented == memoryFrame_ - kStill / 2 || (finalStill && presented == frames_ - kStill / 2)) {
+        // Halfway through the still frames (the reference state's variants made and drawn):
+        // only the frame's own variants and wireframe corners stay, so that both readings
+        // hold the same; the others are destroyed before the reading, once no frame in
+        // flight draws with them.
+        tp3::finishBuilding(app.ctx, app.renderer.modelPipelines);
+        while (tp3::warmNextVariant(app.renderer)) {}
+        retiredForReading_ = tp3::retireAllButTheFrames(app.renderer);
+        times_->restartFrame();
+    }
     if (finalStill && presented == frames_ - kStill) {
         s = reference_;
         glfwSetWindowSize(app.window, referenceWidth_, referenceHeight_);
-        times_->input("state-of-frame-" + std::to_string(kMemoryFrame - kStill) + " resize " +
+        times_->input("state-of-frame-" + std::to_string(memoryFrame_ - kStill) + " resize " +
                       std::to_string(referenceWidth_) + "x" + std::to_string(referenceHeight_));
     }
     if (!options_.fixTextures.empty() && presented == kFixTexturesFrame) {
         setenv("TP3_TEXTURE_DIR", options_.fixTextures.c_str(), 1);
         say("soak: usable textures from " + options_.fixTextures + " (TP3_TEXTURE_DIR)");
     }
-    if (finalStill || (presented >= kMemoryFrame - kStill && presented < kMemoryFrame)) return;
+    if (finalStill || (presented >= memoryFrame_ - kStill && presented < memoryFrame_)) return;
     if (presented == kReloads[0] || presented == kReloads[1] ||
-        (presented > kMemoryFrame && presented % kReloadEvery == 0)) {
+        (presented > kWarmUpEnd && presented % kReloadEvery == 0)) {
         press(app, "v");
         reloadFrame_ = presented + 2;  // frame presented + 1 applies the v, the next one waits
         ++reloads_;
@@ -317,7 +358,7 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
 void Soak::afterFrame(int presented, const tp3::State& s) {
     endFrame_ = presented;
     if (times_) {
-        const FrameTimes::Check check = presented <= kMemoryFrame    ? FrameTimes::Check::None
+        const FrameTimes::Check check = presented <= kWarmUpEnd      ? FrameTimes::Check::None
                                         : presented == reloadFrame_ ? FrameTimes::Check::Reload
                                                                     : FrameTimes::Check::Frame;
         if (const auto stall = times_->presented(presented, s, check)) {
@@ -335,31 +376,44 @@ void Soak::afterFrame(int presented, const tp3::State& s) {
         }
     }
     if (!options_.reportMemory) return;
-    if (presented == kMemoryFrame) {
+    if (presented == memoryFrame_) {
         rssAtReference_ = residentKiB();
         say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAtReference_) +
             " (the reference: " + std::to_string(pipelines_) + " model pipelines)");
+        sayRetired();
     } else if (presented == kEarlyMemoryFrame) {
         say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(residentKiB()) +
             " (in the second warm-up tour)");
     } else if (presented % kMemoryEvery == 0 && presented != frames_) {
         say("memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(residentKiB()));
     }
+    if (presented == memoryFrame_) {
+        heapAtReference_ = heapInUseKiB();
+        say("memory: heap in use after " + std::to_string(presented) + " frames = " + kib(heapAtReference_));
+    }
+    if (presented == frames_) {
+        const long heap = heapInUseKiB();
+        std::string line = "memory: heap in use after " + std::to_string(presented) + " frames = " + kib(heap);
+        if (heapAtReference_ > 0 && heap > 0) line += percentFrom(heap, heapAtReference_, memoryFrame_);
+        say(line);
+    }
     if (presented == frames_) {
         rssAtEnd_ = residentKiB();
         std::string line =
             "memory: VmRSS after " + std::to_string(presented) + " frames = " + kib(rssAtEnd_);
-        if (rssAtReference_ > 0 && rssAtEnd_ > 0) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, " (%+.2f%% from frame %d)",
-                          100.0 * double(rssAtEnd_ - rssAtReference_) / double(rssAtReference_), kMemoryFrame);
-            line += buf;
-        }
-        if (frames_ > kMemoryFrame) {
+        if (rssAtReference_ > 0 && rssAtEnd_ > 0) line += percentFrom(rssAtEnd_, rssAtReference_, memoryFrame_);
+        if (frames_ > memoryFrame_) {
             line += "; " + std::to_string(pipelines_) + " model pipelines";
         }
         say(line);
+        sayRetired();
     }
+}
+
+void Soak::sayRetired() const {
+    if (retiredForReading_ > 0)
+        say("memory: read with the frame's own variants and corners, " + std::to_string(retiredForReading_) +
+            " others retired 5 frames before");
 }
 
 }  // namespace tp3w
