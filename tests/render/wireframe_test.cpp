@@ -120,6 +120,23 @@ size_t farFrom(const std::vector<bool>& a, const std::vector<bool>& b, int w, in
     return n;
 }
 
+// Every model, Phong and Lambert, at 640x480, drawn by a and by b: check(state, its name, a's
+// frame, b's frame); a failed check saves both frames.
+template <typename Check>
+void forEachModelFrame(StyledRenderer& a, StyledRenderer& b, Check check) {
+    for (int model = 0; model < ModelCount; ++model)
+        for (bool lambert : {false, true}) {
+            State s = wireframeLambert(model, false);
+            s.width = 640;
+            s.height = 480;
+            if (!lambert) s.varsUnif.typeIllumination = Phong;
+            const std::string what = std::string(modelName(model)) + (lambert ? ", Lambert" : ", Phong");
+            const FrameRGBA8 fa = renderFrame(a.h, s), fb = renderFrame(b.h, s);
+            check(s, what, fa, fb);
+            if (::testing::Test::HasFailure()) ADD_FAILURE() << saveFailedComparison(toImage(fa), toImage(fb), what);
+        }
+}
+
 // The filled wireframe's lines against polygon mode LINE's, every model, turned so that front
 // and back faces show, Phong and the geometry stage's Lambert, at 640x480. Between two
 // triangles a filled edge covers the samples within half a pixel of it along its minor axis,
@@ -140,35 +157,27 @@ constexpr double kMostFar = 0.15;
 TEST_F(Wireframe, FilledEdgesCoverWhatPolygonLinesCover) {
     StyledRenderer lines(Shading::Specialized, WireframeStyle::PolygonLines);
     StyledRenderer filled(Shading::Specialized, WireframeStyle::FilledEdges);
-    for (int model = 0; model < ModelCount; ++model)
-        for (bool lambert : {false, true}) {
-            State s = wireframeLambert(model, false);
-            s.width = 640;
-            s.height = 480;
-            if (!lambert) s.varsUnif.typeIllumination = Phong;
-            const FrameRGBA8 lineFrame = renderFrame(lines.h, s), filledFrame = renderFrame(filled.h, s);
-            const std::vector<bool> l = covered(lineFrame), f = covered(filledFrame);
-            const size_t inLines = count(l);
-            size_t onlyLines = 0, onlyFilled = 0;
-            for (size_t i = 0; i < l.size(); ++i) {
-                onlyLines += l[i] && !f[i];
-                onlyFilled += f[i] && !l[i];
-            }
-            const double lost = double(onlyLines) / double(inLines), added = double(onlyFilled) / double(inLines);
-            const std::string what = std::string(modelName(model)) + (lambert ? ", Lambert" : ", Phong");
-            std::printf("%s: LINE %zu px, filled %zu px; only LINE %zu (%.1f%%), only filled %zu (%.1f%%); "
-                        "farther than 1 px: %zu, %zu\n",
-                        what.c_str(), inLines, count(f), onlyLines, 100 * lost, onlyFilled, 100 * added,
-                        farFrom(l, f, s.width, s.height), farFrom(f, l, s.width, s.height));
-            ASSERT_GT(inLines, 1000u) << what;
-            EXPECT_LE(lost, kMostLost) << what;
-            EXPECT_LE(added, kMostAdded) << what;
-            EXPECT_LE(double(farFrom(l, f, s.width, s.height)) / double(inLines), kMostFar)
-                << what << ": LINE pixels with no filled one near";
-            EXPECT_EQ(farFrom(f, l, s.width, s.height), 0u) << what << ": a filled pixel with no LINE one near";
-            if (HasFailure())
-                ADD_FAILURE() << saveFailedComparison(toImage(lineFrame), toImage(filledFrame), what);
+    forEachModelFrame(lines, filled, [](const State& s, const std::string& what, const FrameRGBA8& lineFrame,
+                                    const FrameRGBA8& filledFrame) {
+        const std::vector<bool> l = covered(lineFrame), f = covered(filledFrame);
+        const size_t inLines = count(l);
+        size_t onlyLines = 0, onlyFilled = 0;
+        for (size_t i = 0; i < l.size(); ++i) {
+            onlyLines += l[i] && !f[i];
+            onlyFilled += f[i] && !l[i];
         }
+        const double lost = double(onlyLines) / double(inLines), added = double(onlyFilled) / double(inLines);
+        std::printf("%s: LINE %zu px, filled %zu px; only LINE %zu (%.1f%%), only filled %zu (%.1f%%); "
+                    "farther than 1 px: %zu, %zu\n",
+                    what.c_str(), inLines, count(f), onlyLines, 100 * lost, onlyFilled, 100 * added,
+                    farFrom(l, f, s.width, s.height), farFrom(f, l, s.width, s.height));
+        ASSERT_GT(inLines, 1000u) << what;
+        EXPECT_LE(lost, kMostLost) << what;
+        EXPECT_LE(added, kMostAdded) << what;
+        EXPECT_LE(double(farFrom(l, f, s.width, s.height)) / double(inLines), kMostFar)
+            << what << ": LINE pixels with no filled one near";
+        EXPECT_EQ(farFrom(f, l, s.width, s.height), 0u) << what << ": a filled pixel with no LINE one near";
+    });
     EXPECT_EQ(lines.messages() + filled.messages(), 0);
 }
 
@@ -183,35 +192,27 @@ constexpr double kMostLinesDiffering = 0.001;
 TEST_F(Wireframe, GeometryLinesCoverWhatPolygonLinesCover) {
     StyledRenderer lines(Shading::Specialized, WireframeStyle::PolygonLines);
     StyledRenderer geometry(Shading::Specialized, WireframeStyle::GeometryLines);
-    for (int model = 0; model < ModelCount; ++model)
-        for (bool lambert : {false, true}) {
-            State s = wireframeLambert(model, false);
-            s.width = 640;
-            s.height = 480;
-            if (!lambert) s.varsUnif.typeIllumination = Phong;
-            const FrameRGBA8 lineFrame = renderFrame(lines.h, s), geometryFrame = renderFrame(geometry.h, s);
-            const std::vector<bool> l = covered(lineFrame), g = covered(geometryFrame);
-            const size_t inLines = count(l);
-            size_t onlyLines = 0, onlyGeometry = 0, colour = 0;
-            for (size_t i = 0; i < l.size(); ++i) {
-                onlyLines += l[i] && !g[i];
-                onlyGeometry += g[i] && !l[i];
-                colour += l[i] && g[i] && std::memcmp(&lineFrame.rgba[i * 4], &geometryFrame.rgba[i * 4], 4) != 0;
-            }
-            const std::string what = std::string(modelName(model)) + (lambert ? ", Lambert" : ", Phong");
-            std::printf("%s: LINE %zu px, geometry %zu px; only LINE %zu, only geometry %zu; "
-                        "both but another colour %zu; farther than 1 px: %zu, %zu\n",
-                        what.c_str(), inLines, count(g), onlyLines, onlyGeometry, colour,
-                        farFrom(l, g, s.width, s.height), farFrom(g, l, s.width, s.height));
-            ASSERT_GT(inLines, 1000u) << what;
-            EXPECT_LE(double(onlyLines) / double(inLines), kMostLinesDiffering) << what;
-            EXPECT_LE(double(onlyGeometry) / double(inLines), kMostLinesDiffering) << what;
-            EXPECT_LE(double(colour) / double(inLines), kMostLinesDiffering) << what << ": colours";
-            EXPECT_EQ(farFrom(l, g, s.width, s.height), 0u) << what << ": a LINE pixel with no geometry one near";
-            EXPECT_EQ(farFrom(g, l, s.width, s.height), 0u) << what << ": a geometry pixel with no LINE one near";
-            if (HasFailure())
-                ADD_FAILURE() << saveFailedComparison(toImage(lineFrame), toImage(geometryFrame), what);
+    forEachModelFrame(lines, geometry, [](const State& s, const std::string& what, const FrameRGBA8& lineFrame,
+                                      const FrameRGBA8& geometryFrame) {
+        const std::vector<bool> l = covered(lineFrame), g = covered(geometryFrame);
+        const size_t inLines = count(l);
+        size_t onlyLines = 0, onlyGeometry = 0, colour = 0;
+        for (size_t i = 0; i < l.size(); ++i) {
+            onlyLines += l[i] && !g[i];
+            onlyGeometry += g[i] && !l[i];
+            colour += l[i] && g[i] && std::memcmp(&lineFrame.rgba[i * 4], &geometryFrame.rgba[i * 4], 4) != 0;
         }
+        std::printf("%s: LINE %zu px, geometry %zu px; only LINE %zu, only geometry %zu; "
+                    "both but another colour %zu; farther than 1 px: %zu, %zu\n",
+                    what.c_str(), inLines, count(g), onlyLines, onlyGeometry, colour,
+                    farFrom(l, g, s.width, s.height), farFrom(g, l, s.width, s.height));
+        ASSERT_GT(inLines, 1000u) << what;
+        EXPECT_LE(double(onlyLines) / double(inLines), kMostLinesDiffering) << what;
+        EXPECT_LE(double(onlyGeometry) / double(inLines), kMostLinesDiffering) << what;
+        EXPECT_LE(double(colour) / double(inLines), kMostLinesDiffering) << what << ": colours";
+        EXPECT_EQ(farFrom(l, g, s.width, s.height), 0u) << what << ": a LINE pixel with no geometry one near";
+        EXPECT_EQ(farFrom(g, l, s.width, s.height), 0u) << what << ": a geometry pixel with no LINE one near";
+    });
     EXPECT_EQ(lines.messages() + geometry.messages(), 0);
 }
 
@@ -220,7 +221,7 @@ TEST_F(Wireframe, GeometryLinesCoverWhatPolygonLinesCover) {
 // mode LINE; at 64 segments a side each model but the cubes is past the bound. Frame for frame
 // the Auto renderer's is that style's renderer's.
 TEST_F(Wireframe, AutoDrawsFilledOnlyModelsOfManyTriangles) {
-    if (gpu8().ctx.driverId != VK_DRIVER_ID_MESA_LLVMPIPE) GTEST_SKIP() << "Auto is polygon-mode lines here";
+    ASSERT_EQ(gpu8().ctx.driverId, VK_DRIVER_ID_MESA_LLVMPIPE) << "the suite runs on lavapipe (elsewhere Auto is polygon-mode lines)";
     StyledRenderer automatic(Shading::Specialized, WireframeStyle::Auto);
     StyledRenderer lines(Shading::Specialized, WireframeStyle::PolygonLines);
     StyledRenderer filled(Shading::Specialized, WireframeStyle::FilledEdges);
