@@ -707,19 +707,18 @@ State asDrawnHere(const Renderer& r, const State& asked) {
 // front faces over them) composite its transparent texels exactly, for a third of the lists'
 // cost on lavapipe (no partial pass, no resolve: docs/transparency.md). Not a wireframe: its
 // lines meet, two of one side at a corner's pixels.
-bool twoLayersAtMost(const State& s) {
-    if (!modelIsConvex(s.model) || s.wireframe) return false;
-    const FrameMatrices m = computeMatrices(s);
-    return glm::determinant(glm::mat3(m.view * m.model)) > 0.0f;
+bool twoLayersAtMost(const State& s, const glm::mat4& modelView) {
+    return modelIsConvex(s.model) && !s.wireframe && glm::determinant(glm::mat3(modelView)) > 0.0f;
 }
 
-PassShape passShapeOf(const Renderer& r, const State& s, const Effects& effects) {
+// modelView: the frame's (computeMatrices), which the caller has.
+PassShape passShapeOf(const Renderer& r, const State& s, const Effects& effects, const glm::mat4& modelView) {
     PassShape shape;
     shape.lambert = effects.illumination == Lambert && !effects.lambertDerivatives;
     // From the effect set, not the raw state: normals as colours fetch no texel and have alpha
     // 1, so their frame is opaque and takes no list pass.
     const bool transparent = effects.textured && effects.blackTexel == BlackTexelTransparent;
-    if (transparent && r.options.transparencyLists && !twoLayersAtMost(s) &&
+    if (transparent && r.options.transparencyLists && !twoLayersAtMost(s, modelView) &&
         layersFit(*r.ctx, r.layers, uint32_t(s.width), uint32_t(s.height)))
         shape.kind = PassShape::Layered;
     else if (transparent)
@@ -729,14 +728,11 @@ PassShape passShapeOf(const Renderer& r, const State& s, const Effects& effects)
     return shape;
 }
 
-}  // namespace
-
-std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
+// s as drawn here (asDrawnHere), its effects and pass shape.
+std::vector<PipelineKey> variantKeysFor(const Renderer& r, const State& s, const Effects& effects,
+                                        const PassShape& shape) {
     const ModelPipelines& m = r.modelPipelines;
     if (m.shading == Shading::Uber) return {};
-    const State s = asDrawnHere(r, asked);
-    const Effects effects = effectsOf(s);
-    const PassShape shape = passShapeOf(r, s, effects);
     PipelineKey key{specializationOf(effects, m.guards), shape.lambert, s.wireframe, ModelLayer::All,
                     wireframeOf(r, s)};
     std::vector<ModelLayer> layers{ModelLayer::All};
@@ -748,6 +744,15 @@ std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
         keys.push_back(key);
     }
     return keys;
+}
+
+}  // namespace
+
+std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
+    const State s = asDrawnHere(r, asked);
+    const Effects effects = effectsOf(s);
+    const FrameMatrices matrices = computeMatrices(s);
+    return variantKeysFor(r, s, effects, passShapeOf(r, s, effects, matrices.view * matrices.model));
 }
 
 FramePlan prepareFrame(Renderer& r, const State& asked) {
@@ -779,9 +784,9 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
     // front faces first, then the back faces where one may show (llvmpipe's early depth test
     // then rejects most of their fragments unshaded).
     const Effects effects = effectsOf(s);
-    const PassShape passes = passShapeOf(r, s, effects);
+    const PassShape passes = passShapeOf(r, s, effects, modelView);
     if (!r.warming && r.modelPipelines.shading == Shading::Hybrid)
-        noteFrameVariants(r.modelPipelines, variantKeysOf(r, s));
+        noteFrameVariants(r.modelPipelines, variantKeysFor(r, s, effects, passes));
     // Lines from a geometry stage (render/wireframe.h): the cull mode does not reach them.
     const bool lines = s.wireframe && style == WireframeStyle::GeometryLines;
     auto pipeline = [&](ModelLayer layer) {
