@@ -148,7 +148,7 @@ if(NOT TP3_XVFB_RUN OR NOT TP3_XVFB)
   message(STATUS "xvfb-run or Xvfb not found: the display-loss and soak tests are left out")
   return()
 endif()
-set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset")  # -noreset: cmake/window.cmake
 
 # ---- tp3 in a window ----
 # Key t pressed (by the soak's input sequence, through the controls table) while the texture file

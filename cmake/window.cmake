@@ -127,9 +127,13 @@ if(TP3_BUILD_TESTS)
   endif()
 endif()
 
-# The rendering tests run the real window on an X server of their own (Xvfb).
+# The rendering tests run the real window on an X server of their own (Xvfb). -noreset: when
+# its last client leaves, Xvfb would reset and signal xvfb-run (SIGUSR1) again; arriving during
+# xvfb-run's clean-up, its rm found the directory already gone: "problem while cleaning up
+# temporary directory", exit 5 instead of tp3's (7 of 12 runs of tp3 exiting on a failed present
+# with both cores busy, 3 of 10 of window_swapchain_present_fails_in_screenshot; none with it).
 if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
-  set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  set(x ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset")
   set(keys "i m p LMB:30,-10 MMB:5,5 RMB:-20,10 WHEEL:3 a d j SPACE")
 
   # tp3 --frame-log with scripted inputs: the file's format (tests/window/frame_log_check.cmake).
@@ -225,7 +229,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
 
   # The shared-memory path refused: the X server has no MIT-SHM. auto falls back to the
   # swapchain in its one "present:" line and draws the same frame; an explicit shm exits 2.
-  set(noshm ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24 -extension MIT-SHM")
+  set(noshm ${TP3_XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset -extension MIT-SHM")
   tp3_window_test(window_present_auto_without_mit_shm
     PATTERN "present: swapchain[^\n]*; no shm: the X server :[0-9]+ has no MIT-SHM extension.*wrote"
     WINDOW ${noshm} ${tp3} --validate --frames 2 --screenshot ${w}/noshm.png

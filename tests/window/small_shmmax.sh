@@ -20,7 +20,7 @@ fi
 echo $limit > /proc/sys/kernel/shmmax || exit 1
 echo "kernel.shmmax in this IPC namespace: $(cat /proc/sys/kernel/shmmax)"
 rm -f "$dir/small_shmmax.png" "$dir/small_shmmax_dump.png"
-out=$(xvfb-run -a -s "-screen 0 1920x1280x24" "$tp3" --validate --resize-at 2:1800x1200 --frames 4 \
+out=$(xvfb-run -a -s "-screen 0 1920x1280x24 -noreset" "$tp3" --validate --resize-at 2:1800x1200 --frames 4 \
       --screenshot "$dir/small_shmmax.png" 2>&1)
 rc=$?
 echo "$out"
