@@ -26,6 +26,7 @@ void destroyMesh(Context& ctx, GpuMesh& m) {
 
 void useMesh(Context& ctx, std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, const MeshKey& key, uint64_t frame,
              uint32_t framesInFlight, bool keep, bool made) {
+    use.latest = key;
     if (keep) {
         use.kept.insert(key);
         use.lastDrawn.erase(key);
@@ -52,9 +53,17 @@ void useMesh(Context& ctx, std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, con
     }
 }
 
-int retireCornersButTheLatest(std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, uint64_t frame,
-                              uint32_t framesInFlight) {
+int retireAllButTheLatest(std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, uint64_t frame,
+                          uint32_t framesInFlight) {
     int retired = 0;
+    for (auto it = use.lastDrawn.begin(); it != use.lastDrawn.end();) {
+        auto next = std::next(it);
+        if (it->first != use.latest) {
+            retire(meshes, use, it, framesInFlight);
+            ++retired;
+        }
+        it = next;
+    }
     for (auto& [key, m] : meshes) {
         if (!m.corners.buffer || key == use.latestCorners) continue;
         GpuMesh corners;

@@ -45,6 +45,7 @@ struct MeshUse {
     };
     std::vector<Retired> retired;
     int released = 0;  // meshes retired so far
+    MeshKey latest{-1, -1, -1};         // the mesh the latest draw used
     MeshKey latestCorners{-1, -1, -1};  // the mesh whose corners the latest draw used (or none)
 };
 
@@ -55,10 +56,11 @@ struct MeshUse {
 // be in flight until framesInFlight more have been prepared.
 void useMesh(Context& ctx, std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, const MeshKey& key, uint64_t frame,
              uint32_t framesInFlight, bool keep, bool made);
-// Every mesh's corners but latestCorners' are retired (the soak's memory readings: a kept mesh
-// keeps its corners once made, so what exists depends on the keys before); returns how many.
-int retireCornersButTheLatest(std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, uint64_t frame,
-                              uint32_t framesInFlight);
+// The soak's memory readings: the meshes besides warmUp's but the latest draw's are retired,
+// and every mesh's corners but latestCorners' (a kept mesh keeps its corners once made), so
+// that what exists does not depend on the keys before. Returns how many were retired.
+int retireAllButTheLatest(std::map<MeshKey, GpuMesh>& meshes, MeshUse& use, uint64_t frame,
+                          uint32_t framesInFlight);
 // Meshes holding memory: in the map, or retired and waiting for their frames to finish.
 size_t meshesAlive(const std::map<MeshKey, GpuMesh>& meshes, const MeshUse& use);
 void destroyRetiredMeshes(Context& ctx, MeshUse& use);

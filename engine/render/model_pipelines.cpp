@@ -335,6 +335,16 @@ int retireVariantsButTheFrames(ModelPipelines& m) {
         it = m.lastDrawn.erase(it);
         ++retired;
     }
+    for (auto it = m.created.begin(); it != m.created.end();) {  // made ahead, never drawn
+        if (m.frameOwn.count(it->first)) {
+            ++it;
+            continue;
+        }
+        m.retired.push_back({it->second.pipeline, m.frame + 1});
+        m.speculative.erase(it->first);
+        it = m.created.erase(it);
+        ++retired;
+    }
     return retired;
 }
 

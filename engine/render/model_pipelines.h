@@ -166,10 +166,11 @@ void noteFrameVariants(ModelPipelines& m, const std::vector<PipelineKey>& keys);
 // Anticipation: the made-ahead variants that are not pinned (no longer one key away, nor the
 // frame's) and were never drawn are destroyed (no frame can use them); returns how many.
 int dropStaleAnticipated(Context& ctx, ModelPipelines& m);
-// Every ready variant but the latest frame's own (frameOwn) is retired, destroyed once no frame
-// in flight can use it; returns how many. For the soak's memory readings (window/bench/soak.h):
-// which dozen variants the bound keeps depends on the keys just before, and one costs 2-4 MB, so
-// both readings hold the über pipelines and the same frame's variants only.
+// Every variant but the latest frame's own (frameOwn), ready or made and waiting for its first
+// draw, is retired, destroyed once no frame in flight can use it; returns how many. For the
+// soak's memory readings (window/bench/soak.h): which dozen variants the bound keeps depends on
+// the keys just before, and one costs 2-4 MB, so both readings hold the über pipelines and the
+// same frame's variants only.
 int retireVariantsButTheFrames(ModelPipelines& m);
 // The longest a frame has waited so far for a variant it asked for (0 when none waits).
 double longestWaitSeconds(const ModelPipelines& m);

@@ -603,7 +603,7 @@ FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small) {
 int retireAllButTheFrames(Renderer& r) {
     const ModelPipelines& m = r.modelPipelines;
     return retireVariantsButTheFrames(r.modelPipelines) +
-           retireCornersButTheLatest(r.meshes, r.meshUse, m.frame, m.framesInFlight);
+           retireAllButTheLatest(r.meshes, r.meshUse, m.frame, m.framesInFlight);
 }
 
 bool warmNextVariant(Renderer& r) {

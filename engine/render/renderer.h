@@ -171,8 +171,9 @@ std::vector<State> warmUpStates(const Renderer& r, const State& like);
 // two unpaced frames.
 bool warmNextVariant(Renderer& r);
 // The soak's memory readings: what the bounded caches hold beyond the latest frame's own (the
-// hybrid variants, other meshes' filled-wireframe corners) is retired, destroyed once no frame
-// in flight can use it, so that two readings of one scene hold the same. Returns how many.
+// hybrid variants, ready or made ahead; the meshes of other tessellations; other meshes'
+// filled-wireframe corners) is retired, destroyed once no frame in flight can use it, so that
+// two readings of one scene hold the same. Returns how many.
 int retireAllButTheFrames(Renderer& r);
 // Draws s once into the small off-screen target with the pipelines prepareFrame picks.
 void warmFrame(Renderer& r, const State& s);

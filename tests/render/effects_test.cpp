@@ -445,36 +445,48 @@ TEST_F(SpecializedVsUber, EvictionNeverDestroysAPipelineInFlight) {
 }
 
 // The soak's memory readings (window/bench/soak.cpp): retiring keeps the frame's own variants
-// and nothing else of the bounded caches (the teapot's filled-wireframe corners, drawn by an
-// earlier state, go too); what was retired is destroyed once no frame can draw it, and the
-// frames before and after are the same.
+// and mesh and nothing else of the bounded caches (the teapot's filled-wireframe corners, drawn
+// by an earlier state, go too); what was retired is destroyed once no frame can draw it, and
+// the frames before and after are the same.
 TEST_F(SpecializedVsUber, RetiringForAReadingKeepsOnlyTheFramesOwn) {
     Headless h;
     createBoundedHybrid(h, 12);
     ModelPipelines& m = h.renderer.modelPipelines;
     const State teapot = withKeys(smallGouraud(), "m m m g");
     ASSERT_EQ(teapot.model, Teapot);
+    warmUp(h.renderer, teapot);  // every model's mesh at this tessellation kept for good
     drawUntilSwitched(h, teapot);
+    renderFrame(h, withKeys(smallGouraud(), "2"));  // a mesh of another tessellation
     const MeshKey teapotKey{Teapot, teapot.tessellation, 0};
     ASSERT_TRUE(h.renderer.meshes.count(teapotKey));
     ASSERT_TRUE(h.renderer.meshes.at(teapotKey).corners.buffer) << "the teapot's wireframe is not drawn filled here";
     const State other = withKeys(smallGouraud(), "r");
     drawUntilSwitched(h, other);
     const FrameRGBA8 before = renderFrame(h, other);
-    size_t variants = 0;
+    size_t variants = m.created.size();
     for (const auto& [key, p] : m.ready) variants += key.constants != kUberSpecialization;
     const size_t own = m.frameOwn.size();
     ASSERT_GT(variants, own) << "no variant besides the frame's to retire";
+    const MeshUse& use = h.renderer.meshUse;
+    ASSERT_TRUE(use.kept.count(teapotKey));
+    ASSERT_NE(use.latest, teapotKey);
+    const size_t otherMeshes = use.lastDrawn.size() - use.lastDrawn.count(use.latest);
+    ASSERT_GE(otherMeshes, 1u);
 
-    EXPECT_EQ(retireAllButTheFrames(h.renderer), int(variants - own + 1));
+    EXPECT_EQ(retireAllButTheFrames(h.renderer), int(variants - own + otherMeshes + 1));  // + the corners
     for (const auto& [key, p] : m.ready)
         EXPECT_TRUE(key.constants == kUberSpecialization || m.frameOwn.count(key)) << describe(key) << " stayed";
-    EXPECT_FALSE(h.renderer.meshes.at(teapotKey).corners.buffer) << "the corners stayed";
+    EXPECT_TRUE(m.created.empty()) << "a variant made ahead stayed";
+    for (const auto& [key, mesh] : h.renderer.meshes) {
+        EXPECT_TRUE(use.kept.count(key) || key == use.latest) << "a mesh of another state stayed";
+        EXPECT_TRUE(!mesh.corners.buffer || key == use.latestCorners) << "another mesh's corners stayed";
+    }
     for (int i = 0; i < 4; ++i) EXPECT_EQ(renderFrame(h, other).rgba, before.rgba) << "frame " << i << " after";
     EXPECT_TRUE(m.retired.empty()) << "retired pipelines never destroyed";
     EXPECT_TRUE(h.renderer.meshUse.retired.empty()) << "retired corners never destroyed";
     EXPECT_EQ(m.evictions, 0) << "the retiring counted as evictions";
     drawUntilSwitched(h, teapot);  // made again where a frame asks
+    ASSERT_TRUE(h.renderer.meshes.count(teapotKey));
     EXPECT_TRUE(h.renderer.meshes.at(teapotKey).corners.buffer);
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);

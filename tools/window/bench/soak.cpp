@@ -283,9 +283,9 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     }
     if (presented == memoryFrame_ - kStill / 2 || (finalStill && presented == frames_ - kStill / 2)) {
         // Halfway through the still frames (the reference state's variants made and drawn):
-        // only the frame's own variants and wireframe corners stay, so that both readings
-        // hold the same; the others are destroyed before the reading, once no frame in
-        // flight draws with them.
+        // only the frame's own variants, mesh and wireframe corners stay, so that both
+        // readings hold the same; the others are destroyed before the reading, once no frame
+        // in flight draws with them.
         tp3::finishBuilding(app.ctx, app.renderer.modelPipelines);
         while (tp3::warmNextVariant(app.renderer)) {}
         retiredForReading_ = tp3::retireAllButTheFrames(app.renderer);
@@ -412,7 +412,7 @@ void Soak::afterFrame(int presented, const tp3::State& s) {
 
 void Soak::sayRetired() const {
     if (retiredForReading_ > 0)
-        say("memory: read with the frame's own variants and corners, " + std::to_string(retiredForReading_) +
+        say("memory: read with the frame's own variants and meshes, " + std::to_string(retiredForReading_) +
             " others retired 5 frames before");
 }
 
