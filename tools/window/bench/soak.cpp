@@ -73,10 +73,11 @@ constexpr int kMaxSoakTessellation = 64;  // paced: key 2 only below (the teapot
 // and window size the first had. What the driver holds depends on the scene drawn (e.g.
 // llvmpipe's geometry-shader output for the teapot in Lambert: ~10 MB, measured), so only
 // readings of the same scene compare; the difference between them is then what leaked.
-// Halfway through them, the variants and wireframe corners but the frame's are retired
-// (retireAllButTheFrames): the dozen variants the bound keeps depend on the keys before, one
-// costs 2-4 MB, and the teapot's corners (6 MB, kept with its mesh) exist once its wireframe has
-// been drawn; together they moved the end's reading by +4% to +12% of frame 1,000's.
+// Halfway through them, what the renderer's bounded caches hold beyond the frame's own is
+// retired (retireAllButTheFrames): the dozen variants the bound keeps depend on the keys before
+// and one costs 2-4 MB, the paced soak's meshes of other tessellations (up to 3) and made-ahead
+// variants likewise, and the teapot's corners (1.2 MB, kept with its mesh) exist once its
+// wireframe has been drawn; without it the end's reading moved by +4% to +12% of the reference's.
 constexpr int kStill = 10;
 // Key v (recompile the GLSL, swap the pipelines) costs about a second on lavapipe, so it is
 // pressed on fixed frames rather than drawn at random, each press followed by the warm-up tour
