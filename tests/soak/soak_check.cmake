@@ -81,14 +81,6 @@ if(CHECK_PIPELINES AND (pipelines GREATER MAX_PIPELINES OR CMAKE_MATCH_2 GREATER
   message(FATAL_ERROR "${pipelines} model pipelines at frame ${reference}, ${CMAKE_MATCH_2} at the end: "
                       "more than the bound, ${MAX_PIPELINES}")
 endif()
-if(NOT all MATCHES "memory: heap in use after ${reference} frames = ([0-9]+) kB")
-  message(FATAL_ERROR "no heap reading at the reference")
-endif()
-set(heapAtReference ${CMAKE_MATCH_1})
-if(NOT all MATCHES "memory: heap in use after ${FRAMES} frames = ([0-9]+) kB")
-  message(FATAL_ERROR "no heap reading at frame ${FRAMES}")
-endif()
-set(heapAtEnd ${CMAKE_MATCH_1})
 # check_growth(what before after tolerance): fails if after is more than tolerance percent
 # above before, or (über and swapchain soaks, whose pipelines are the same at both) below it.
 # Hybrid retires every variant but the frame's before both readings (soak.cpp), so what they
@@ -106,8 +98,19 @@ function(check_growth what before after tolerance)
     endif()
   endif()
 endfunction()
-check_growth("heap in use" ${heapAtReference} ${heapAtEnd} ${TOLERANCE})
 check_growth("resident memory" ${atReference} ${atEnd} ${RSS_TOLERANCE})
+# The heap reading is glibc's: under the sanitizers (CHECK_MEMORY off) their allocator's is
+# "unknown".
+if(CHECK_MEMORY)
+  if(NOT all MATCHES "memory: heap in use after ${reference} frames = ([0-9]+) kB")
+    message(FATAL_ERROR "no heap reading at the reference")
+  endif()
+  set(heapAtReference ${CMAKE_MATCH_1})
+  if(NOT all MATCHES "memory: heap in use after ${FRAMES} frames = ([0-9]+) kB")
+    message(FATAL_ERROR "no heap reading at frame ${FRAMES}")
+  endif()
+  check_growth("heap in use" ${heapAtReference} ${CMAKE_MATCH_1} ${TOLERANCE})
+endif()
 
 if(REFUSED AND NOT all MATCHES "${REFUSED}")
   message(FATAL_ERROR "no key was refused for an unusable texture (${REFUSED}): the run did not test it")

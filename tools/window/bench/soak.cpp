@@ -211,7 +211,8 @@ long residentKiB() {
 long heapInUseKiB() {
 #ifdef __GLIBC__
     const struct mallinfo2 m = mallinfo2();
-    return long((m.uordblks + m.hblkhd) / 1024);
+    const size_t bytes = m.uordblks + m.hblkhd;
+    return bytes > 0 ? long(bytes / 1024) : -1;  // 0: another allocator (a sanitizer's) answers malloc
 #else
     return -1;
 #endif

@@ -59,7 +59,8 @@ void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& options);
 // The resident set size of this process, in kB, from /proc/self/status (-1 if unreadable),
 // after malloc_trim (glibc) has handed the allocator's free pages back.
 long residentKiB();
-// The bytes malloc has handed out and not had back, in kB (glibc's mallinfo2; -1 elsewhere):
+// The bytes malloc has handed out and not had back, in kB (glibc's mallinfo2; -1 elsewhere,
+// and under a sanitizer, whose allocator glibc's mallinfo2 does not see):
 // what a leak grows, whatever the heap's fragmentation (which moves the resident set by a few
 // per cent from one run of the same seed to the next: pages of freed blocks that still hold
 // a live one stay resident).
