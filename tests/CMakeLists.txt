@@ -4,7 +4,8 @@ include(GoogleTest)
 # TP3_TEST_ENV (top level): lavapipe pinned, validation on, the pipeline cache in the build tree.
 
 file(GLOB TP3_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(tp3_unit_tests ${TP3_UNIT_TESTS})
+# texture_art: the drawing of the two textures (tools/, tp3-make-textures), checked against the PNGs.
+add_executable(tp3_unit_tests ${TP3_UNIT_TESTS} ${CMAKE_SOURCE_DIR}/tools/texture_art.cpp)
 target_compile_options(tp3_unit_tests PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3_unit_tests PRIVATE tp3_engine tp3_cli GTest::gtest_main)
 gtest_discover_tests(tp3_unit_tests PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <set>
-#include "scene/image_io.h"
+#include "io/image_io.h"
 
 #ifndef TP3_TEST_ARTIFACT_DIR
 #error "TP3_TEST_ARTIFACT_DIR comes from cmake/artifacts.cmake"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-#include "scene/image.h"
+#include "io/image.h"
 
 namespace tp3::test {
 

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <string>
 #include "artifacts.h"
+#include "io/image_io.h"
+#include "io/texture_io.h"
 #include "render/compare.h"
-#include "scene/image_io.h"
-#include "scene/texture_io.h"
 
 namespace tp3::test {
 namespace {

@@ -5,9 +5,9 @@
 #include <limits>
 #include <sstream>
 #include <string_view>
-#include "scene/controls.h"
-#include "scene/state_json.h"
-#include "scene/texture_io.h"
+#include "controls/controls.h"
+#include "io/state_json.h"
+#include "io/texture_io.h"
 
 namespace tp3cli {
 

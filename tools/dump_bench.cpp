@@ -4,8 +4,9 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+#include "controls/controls.h"
+#include "render/first_draws.h"
 #include "render/headless.h"
-#include "scene/controls.h"
 
 namespace tp3cli {
 namespace {

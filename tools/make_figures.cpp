@@ -18,8 +18,8 @@
 #include <stb_image_resize.h>
 #include "cli_args.h"
 #include "gpu/heap_reuse.h"
-#include "scene/image_io.h"
-#include "scene/texture_io.h"
+#include "io/image_io.h"
+#include "io/texture_io.h"
 
 // stb_easy_font is header-only with static functions; not all of them are used here.
 #pragma GCC diagnostic push

@@ -1,4 +1,4 @@
-// tp3-make-textures: draws the die atlas and the checkerboard (engine/scene/texture_art.cpp)
+// tp3-make-textures: draws the die atlas and the checkerboard (tools/texture_art.cpp)
 // and writes them as textures/de.png and textures/echiquier.png. The committed files are this
 // tool's output; running it again rewrites them byte for byte. The build never runs it.
 #include <cstdio>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 #include "cli_args.h"
-#include "scene/image_io.h"
-#include "scene/texture_art.h"
+#include "io/image_io.h"
+#include "texture_art.h"
 
 namespace {
 

@@ -21,9 +21,9 @@
 #include "cli_args.h"
 #include "gpu/check.h"
 #include "gpu/heap_reuse.h"
+#include "io/image_io.h"
 #include "reference/exact.h"
 #include "render/headless.h"
-#include "scene/image_io.h"
 #include "scene/shapes.h"
 
 namespace {

@@ -8,16 +8,17 @@
 #include <stdexcept>
 #include <string>
 #include "cli_args.h"
+#include "controls/controls.h"
 #include "dump_bench.h"
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
 #include "gpu/heap_reuse.h"
+#include "io/image_io.h"
+#include "io/state_json.h"
+#include "io/texture_io.h"
+#include "render/first_draws.h"
 #include "render/headless.h"
-#include "scene/controls.h"
-#include "scene/image_io.h"
 #include "scene/shapes.h"
-#include "scene/state_json.h"
-#include "scene/texture_io.h"
 #ifdef TP3_HAVE_TINYEXR
 #include <tinyexr.h>
 #endif

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 #include <utility>
+#include "controls/controls.h"
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
 #include "gpu/heap_reuse.h"
 #include "gpu/rasterizer_threads.h"
-#include "scene/controls.h"
-#include "scene/state_json.h"
-#include "scene/texture_io.h"
+#include "io/state_json.h"
+#include "io/texture_io.h"
 #include "window/app.h"
 #include "window/bench/bench.h"
 #include "window/bench/key_script.h"

@@ -43,25 +43,45 @@ VkDescriptorSet allocateSceneSet(Context& ctx, VkDescriptorPool pool, VkDescript
 }
 
 void writeSceneSet(Context& ctx, VkDescriptorSet set, const SceneBindings& b) {
-    VkDescriptorBufferInfo buffers[UniformBlockCount];
-    VkWriteDescriptorSet writes[5]{};
-    for (uint32_t i = 0; i < UniformBlockCount; ++i) {
-        buffers[i] = {b.uniformBuffer, b.offsets[i], b.sizes[i]};
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    std::vector<DescriptorItem> items;
+    for (uint32_t i = 0; i < UniformBlockCount; ++i)
+        items.push_back(
+            bufferItem(i, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, b.uniformBuffer, b.offsets[i], b.sizes[i]));
+    items.push_back(imageItem(BindingTexture, b.textureView, b.sampler));
+    writeDescriptors(ctx, set, items);
+}
+
+DescriptorItem bufferItem(uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize offset,
+                          VkDeviceSize size) {
+    DescriptorItem item;
+    item.binding = binding;
+    item.type = type;
+    item.buffer = {buffer, offset, size};
+    return item;
+}
+
+DescriptorItem imageItem(uint32_t binding, VkImageView view, VkSampler sampler) {
+    DescriptorItem item;
+    item.binding = binding;
+    item.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    item.image = {sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    return item;
+}
+
+void writeDescriptors(Context& ctx, VkDescriptorSet set, const std::vector<DescriptorItem>& items) {
+    std::vector<VkWriteDescriptorSet> writes(items.size(), {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+    for (size_t i = 0; i < items.size(); ++i) {
+        const DescriptorItem& item = items[i];
         writes[i].dstSet = set;
-        writes[i].dstBinding = i;
+        writes[i].dstBinding = item.binding;
         writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        writes[i].pBufferInfo = &buffers[i];
+        writes[i].descriptorType = item.type;
+        if (item.type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER)
+            writes[i].pImageInfo = &item.image;
+        else
+            writes[i].pBufferInfo = &item.buffer;
     }
-    VkDescriptorImageInfo image{b.sampler, b.textureView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    writes[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[4].dstSet = set;
-    writes[4].dstBinding = BindingTexture;
-    writes[4].descriptorCount = 1;
-    writes[4].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[4].pImageInfo = &image;
-    vkUpdateDescriptorSets(ctx.device, 5, writes, 0, nullptr);
+    vkUpdateDescriptorSets(ctx.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
 }  // namespace tp3

@@ -1,6 +1,7 @@
 // The one descriptor set layout: bindings 0-3 the uniform blocks LightSource, FrontMaterial,
 // LightModel, varsUnif; binding 4 the combined image sampler.
 #pragma once
+#include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 
@@ -28,5 +29,19 @@ struct SceneBindings {
     VkSampler sampler;
 };
 void writeSceneSet(Context& ctx, VkDescriptorSet set, const SceneBindings& b);
+
+// One binding of a set: a buffer range, or an image with its sampler (read by shaders).
+struct DescriptorItem {
+    uint32_t binding = 0;
+    VkDescriptorType type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    VkDescriptorBufferInfo buffer{};
+    VkDescriptorImageInfo image{};
+};
+DescriptorItem bufferItem(uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize offset = 0,
+                          VkDeviceSize size = VK_WHOLE_SIZE);
+// A combined image sampler, its image in SHADER_READ_ONLY_OPTIMAL.
+DescriptorItem imageItem(uint32_t binding, VkImageView view, VkSampler sampler);
+// Points each item's binding of set at its buffer or image, in one vkUpdateDescriptorSets.
+void writeDescriptors(Context& ctx, VkDescriptorSet set, const std::vector<DescriptorItem>& items);
 
 }  // namespace tp3

@@ -23,6 +23,30 @@ VkDeviceMemory allocate(Context& ctx, VkMemoryRequirements req, VkMemoryProperty
     return mem;
 }
 
+// A barrier struct of synchronization2 with its two sides filled (the rest zeroed).
+template <class Barrier>
+Barrier barrierOf(VkStructureType type, Sync before, Sync after) {
+    Barrier b{type};
+    b.srcStageMask = before.stages;
+    b.srcAccessMask = before.access;
+    b.dstStageMask = after.stages;
+    b.dstAccessMask = after.access;
+    return b;
+}
+
+// The one vkCmdPipelineBarrier2 call: one barrier of whichever kind is given.
+void recordBarrier(VkCommandBuffer cmd, const VkMemoryBarrier2* memory, const VkBufferMemoryBarrier2* buffer,
+                   const VkImageMemoryBarrier2* image) {
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = memory ? 1 : 0;
+    dep.pMemoryBarriers = memory;
+    dep.bufferMemoryBarrierCount = buffer ? 1 : 0;
+    dep.pBufferMemoryBarriers = buffer;
+    dep.imageMemoryBarrierCount = image ? 1 : 0;
+    dep.pImageMemoryBarriers = image;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
 }  // namespace
 
 Buffer createBuffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible) {
@@ -116,54 +140,32 @@ void destroyImage(Context& ctx, Image& img) {
     img = Image{};
 }
 
-void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
-                     VkImageLayout from, VkImageLayout to,
-                     VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, uint32_t mipLevels) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                     VkImageLayout to, Sync before, Sync after, uint32_t mipLevels) {
+    VkImageMemoryBarrier2 b = barrierOf<VkImageMemoryBarrier2>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2, before, after);
     b.oldLayout = from;
     b.newLayout = to;
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image;
     b.subresourceRange = {aspect, 0, mipLevels, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    recordBarrier(cmd, nullptr, nullptr, &b);
 }
 
 void hostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
-    VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-    b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    b.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    b.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkBufferMemoryBarrier2 b = barrierOf<VkBufferMemoryBarrier2>(
+        VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+        {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.buffer = buffer;
     b.size = VK_WHOLE_SIZE;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.bufferMemoryBarrierCount = 1;
-    dep.pBufferMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    recordBarrier(cmd, nullptr, &b, nullptr);
 }
 
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
-    VkDependencyInfo d{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    d.memoryBarrierCount = 1;
-    d.pMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &d);
+void memoryBarrier(VkCommandBuffer cmd, Sync before, Sync after) {
+    const VkMemoryBarrier2 b = barrierOf<VkMemoryBarrier2>(VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, before, after);
+    recordBarrier(cmd, &b, nullptr, nullptr);
 }
 
 }  // namespace tp3

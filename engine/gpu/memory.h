@@ -30,16 +30,18 @@ Image createImage(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsage
                   VkImageAspectFlags aspect, uint32_t mipLevels = 1);
 void destroyImage(Context& ctx, Image& img);
 
-// A synchronization2 layout transition of the whole image.
-void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
-                     VkImageLayout from, VkImageLayout to,
-                     VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
-                     uint32_t mipLevels = 1);
+// One side of a synchronization2 barrier: the stages, and the accesses in them, that it orders.
+struct Sync {
+    VkPipelineStageFlags2 stages = 0;
+    VkAccessFlags2 access = 0;
+};
 
-// A synchronization2 global memory barrier (buffers written by one pass and read by the next).
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+// A layout transition of the whole image: what before did is done and visible to after.
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                     VkImageLayout to, Sync before, Sync after, uint32_t mipLevels = 1);
+
+// A global memory barrier (buffers written by one pass and read by the next).
+void memoryBarrier(VkCommandBuffer cmd, Sync before, Sync after);
 
 // Makes a transfer's writes to the buffer visible to the host (before mapping it to read).
 void hostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);

@@ -4,7 +4,7 @@
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 #include "gpu/memory.h"
-#include "scene/image.h"
+#include "io/image.h"
 
 namespace tp3 {
 

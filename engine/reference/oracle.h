@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <vector>
 #include <glm/glm.hpp>
+#include "io/image.h"
+#include "scene/camera.h"
 #include "scene/mesh.h"
 #include "scene/state.h"
-#include "scene/camera.h"
-#include "scene/image.h"
 
 namespace tp3 {
 

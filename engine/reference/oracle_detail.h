@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 #include <glm/glm.hpp>
-#include "scene/image.h"
+#include "io/image.h"
 #include "scene/state.h"
 
 namespace tp3::oracle_detail {

@@ -1,7 +1,10 @@
 #include "render/anticipation.h"
 #include <algorithm>
-#include "scene/controls.h"
-#include "scene/texture_io.h"
+#include "controls/controls.h"
+#include "io/texture_io.h"
+#include "render/first_draws.h"
+#include "render/pass_shape.h"
+#include "render/scene_resources.h"
 
 namespace tp3 {
 namespace {
@@ -55,10 +58,12 @@ std::vector<Neighbour> neighbourStates(const Renderer& r, const State& current, 
 
 bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool still) {
     ModelPipelines& m = r.modelPipelines;
-    if (m.shading != Shading::Hybrid || !m.warmFirst || !warmDrawsOn(r)) return false;
+    if (m.settings.shading != Shading::Hybrid || !m.settings.warmFirst || !warmDrawsOn(r)) return false;
     collectBuilt(m);
     const std::vector<PipelineKey> own = variantKeysOf(r, current);
-    const size_t room = m.maxVariants == 0 ? SIZE_MAX : m.maxVariants - std::min(m.maxVariants, own.size());
+    const size_t room = m.settings.maxVariants == 0
+                            ? SIZE_MAX
+                            : m.settings.maxVariants - std::min(m.settings.maxVariants, own.size());
     const std::vector<Neighbour> neighbours = neighbourStates(r, current, room);
     m.pinned = {own.begin(), own.end()};
     for (const Neighbour& n : neighbours) m.pinned.insert(n.keys.begin(), n.keys.end());

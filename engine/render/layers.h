@@ -38,6 +38,13 @@ struct Layers {
 struct LayersResolve {
     VkShaderModule vertex = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
     VkPipeline pipeline = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;  // the scene's, set 1 the lists' (not owned)
+};
+
+// A frame's layered passes, as prepareFrame resolves them (FramePlan::layers).
+struct LayersPass {
+    VkRect2D area{};     // the pixels the model can cover (the resolve's only work)
+    uint32_t bands = 1;  // the bands the partial layer and the resolve run in
 };
 
 // The set layout (always: the pipeline layout names it), and the rest where supported.
@@ -68,11 +75,10 @@ void recordLayersClear(VkCommandBuffer cmd, const Layers& l);
 // colour and depth written so far are visible to the next band's rendering.
 void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l);
 // After the rendering that drew band's layers has ended: composites them over the colour
-// target within area (the pixels that can have a list: no list is read elsewhere) and the
+// target within pass.area (the pixels that can have a list: no list is read elsewhere) and the
 // band's rows, and records the band's count in slot.
-void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve,
-                         VkPipelineLayout layout, const RenderTarget& target, VkRect2D area, uint32_t slot,
-                         uint32_t band);
+void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve, const LayersPass& pass,
+                         const RenderTarget& target, uint32_t slot, uint32_t band);
 // The rows of band, as a scissor over the target.
 VkRect2D layersBandRect(const Layers& l, uint32_t band);
 

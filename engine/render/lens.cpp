@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include "gpu/check.h"
+#include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
 #include "gpu/shaders.h"
 #include "gpu/textures.h"
@@ -23,39 +24,28 @@ struct LensPush {
 };
 
 void writeSet(Context& ctx, const Lens& l) {
-    const VkDescriptorImageInfo images[2] = {
-        {l.sampler, l.frameColour.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-        {l.sampler, l.exactColour.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
-    const VkDescriptorBufferInfo buffer{l.stats.buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet w[3]{};
-    for (uint32_t i = 0; i < 3; ++i) {
-        w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w[i].dstSet = l.set;
-        w[i].dstBinding = i;
-        w[i].descriptorCount = 1;
-        w[i].descriptorType = i < 2 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        if (i < 2) w[i].pImageInfo = &images[i];
-        else w[i].pBufferInfo = &buffer;
-    }
-    vkUpdateDescriptorSets(ctx.device, 3, w, 0, nullptr);
+    writeDescriptors(ctx, l.set,
+                     {imageItem(0, l.frameColour.view, l.sampler), imageItem(1, l.exactColour.view, l.sampler),
+                      bufferItem(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.stats.buffer)});
 }
 
 // A colour image the lens draws into and then reads.
 void toShaderRead(VkCommandBuffer cmd, const Image& image) {
     transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                    {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
 // Its previous content is not needed; the previous frame's lens pass may still read it.
 void toAttachment(VkCommandBuffer cmd, VkImage image) {
     transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
-                        VK_PIPELINE_STAGE_2_COPY_BIT,
-                    0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+                    {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                         VK_PIPELINE_STAGE_2_COPY_BIT,
+                     0},
+                    {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT});
 }
 
 void beginColourOnly(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent, VkAttachmentLoadOp load,
@@ -321,12 +311,13 @@ void recordLensBegin(VkCommandBuffer cmd, Lens& l, uint32_t slot) {
     // The host read this slot's counts before (its frame is done); the lens pass adds to them.
     // The fill's stage is CLEAR in synchronization2, COPY to the validation layer of Debian 12:
     // both are named, as for the transparency lists.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    memoryBarrier(cmd, {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                  {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
     vkCmdFillBuffer(cmd, l.stats.buffer, kCountsSize * slot, kCountsSize, 0);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    memoryBarrier(cmd,
+                  {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
     if (l.timed) {
         vkCmdResetQueryPool(cmd, l.timestamps, kQueriesPerSlot * slot, kQueriesPerSlot);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, l.timestamps, kQueriesPerSlot * slot);
@@ -334,9 +325,18 @@ void recordLensBegin(VkCommandBuffer cmd, Lens& l, uint32_t slot) {
     l.recorded.at(slot) = true;
 }
 
-void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkPipeline exactPipeline,
-                   VkDescriptorSet sceneSet, const ExactPush& push, VkRect2D exactArea, const State& s,
-                   LensOutput output, const RenderTarget& target, uint32_t slot) {
+LensPass lensPassOf(const State& s, VkPipeline exactPipeline, int shape) {
+    LensPass pass;
+    pass.output = s.lens == LensError ? LensOutput::Error : LensOutput::Exact;
+    pass.exactPipeline = exactPipeline;
+    pass.push = exactPushOf(s);
+    pass.exactArea = exactAreaOf(shape, s);
+    pass.background = s.background;
+    return pass;
+}
+
+void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, const LensPass& pass,
+                   VkDescriptorSet sceneSet, const RenderTarget& target, uint32_t slot) {
     if (l.timed)
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, l.timestamps, kQueriesPerSlot * slot + 1);
     toShaderRead(cmd, l.frameColour);
@@ -344,13 +344,13 @@ void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkP
     // The exact surface; alpha 0 where no ray hits.
     toAttachment(cmd, l.exactColour.image);
     beginColourOnly(cmd, l.exactColour.view, l.exactColour.extent, VK_ATTACHMENT_LOAD_OP_CLEAR,
-                    glm::vec4(glm::vec3(s.background), 0.0f));
-    vkCmdSetScissor(cmd, 0, 1, &exactArea);  // the clear covers the rest
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, exactPipeline);
+                    glm::vec4(glm::vec3(pass.background), 0.0f));
+    vkCmdSetScissor(cmd, 0, 1, &pass.exactArea);  // the clear covers the rest
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.exactPipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shaders.sceneLayout, 0, 1, &sceneSet, 0, nullptr);
     vkCmdPushConstants(cmd, shaders.sceneLayout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof push, &push);
+                       sizeof pass.push, &pass.push);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
     if (l.timed)
@@ -363,12 +363,12 @@ void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkP
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shaders.lensPipeline);
     const VkDescriptorSet sets[2] = {sceneSet, l.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, l.layout, 0, 2, sets, 0, nullptr);
-    const LensPush lp{s.background, int32_t(output), slot};
+    const LensPush lp{pass.background, int32_t(pass.output), slot};
     vkCmdPushConstants(cmd, l.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof lp, &lp);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    memoryBarrier(cmd, {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                  {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
 }
 
 std::optional<LensStats> readLensStats(Context& ctx, const Lens& l, uint32_t slot) {

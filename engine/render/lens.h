@@ -30,6 +30,16 @@ struct ExactPush {
 };
 static_assert(sizeof(ExactPush) == 128);
 
+// A frame's lens passes, as prepareFrame resolves them (FramePlan::lens).
+struct LensPass {
+    LensOutput output = LensOutput::Exact;  // what the lens pass writes into the target
+    VkPipeline exactPipeline = VK_NULL_HANDLE;
+    ExactPush push{};
+    VkRect2D exactArea{};  // the pixels the exact pass shades
+    glm::vec4 background{0.0f};  // the scene's clear colour
+};
+LensPass lensPassOf(const State& s, VkPipeline exactPipeline, int shape);
+
 // The modules and pipelines, remade with the shaders (key v).
 struct LensShaders {
     VkShaderModule vertex = VK_NULL_HANDLE, exact = VK_NULL_HANDLE, lens = VK_NULL_HANDLE;
@@ -110,9 +120,8 @@ RenderTarget lensFrameTarget(const Lens& l);
 void recordLensBegin(VkCommandBuffer cmd, Lens& l, uint32_t slot);
 // After the frame: the exact surface (scene set bound at set 0 of sceneLayout), then the lens
 // pass into target. target's colour ends in COLOR_ATTACHMENT_OPTIMAL.
-void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, VkPipeline exactPipeline,
-                   VkDescriptorSet sceneSet, const ExactPush& push, VkRect2D exactArea, const State& s,
-                   LensOutput output, const RenderTarget& target, uint32_t slot);
+void recordLensEnd(VkCommandBuffer cmd, Lens& l, const LensShaders& shaders, const LensPass& pass,
+                   VkDescriptorSet sceneSet, const RenderTarget& target, uint32_t slot);
 // Slot's numbers, once its frame has finished; nullopt if no lens frame was recorded into it.
 std::optional<LensStats> readLensStats(Context& ctx, const Lens& l, uint32_t slot);
 

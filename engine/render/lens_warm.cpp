@@ -1,8 +1,8 @@
-// warmLens (declared in render/renderer.h): the lens's pipelines made and first drawn before
+// warmLens (declared in render/first_draws.h): the lens's pipelines made and first drawn before
 // the frame that turns the lens on, so that frame pays neither (llvmpipe compiles at the first
 // draw, on the queue's thread).
 #include "gpu/check.h"
-#include "render/renderer.h"
+#include "render/first_draws.h"
 
 namespace tp3 {
 namespace {
@@ -37,7 +37,6 @@ bool warmLens(Renderer& r, const State& asked) {
     State small = asked;
     small.width = int(width);
     small.height = int(height);
-    const LensOutput output = asked.lens == LensError ? LensOutput::Error : LensOutput::Exact;
 
     Lens warm = createWarmLens(ctx, r.lens, width, height, r.colourFormat);
     Image out;
@@ -50,8 +49,8 @@ bool warmLens(Renderer& r, const State& asked) {
         VkCommandBuffer cmd = beginFrameCommands(r.warmCommands);
         recordLensBegin(cmd, warm, 0);
         recordFrame(r, cmd, w, plan, lensFrameTarget(warm), r.warmSlot);
-        recordLensEnd(cmd, warm, r.lensShaders, exact, r.slots.at(r.warmSlot).set, exactPushOf(small),
-                      exactAreaOf(shape, small), asked, output, target, 0);
+        recordLensEnd(cmd, warm, r.lensShaders, lensPassOf(small, exact, shape), r.slots.at(r.warmSlot).set,
+                      target, 0);
         submitAndWait(ctx, r.warmCommands);
     } catch (...) {
         destroyImage(ctx, out);

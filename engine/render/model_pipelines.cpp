@@ -80,16 +80,16 @@ std::map<PipelineKey, uint64_t>::iterator leastRecentlyDrawn(ModelPipelines& m) 
 // them (a quick run of keys), the ready ones their own states draw with (the other layer of a
 // transparent frame), which their first draws would then ask for again, for ever.
 void evictBeyondBound(ModelPipelines& m) {
-    if (m.maxVariants == 0) return;
+    if (m.settings.maxVariants == 0) return;
     size_t variants = m.lastDrawn.size();
     for (const auto& [key, c] : m.created) variants += m.speculative.count(key);
-    while (variants > m.maxVariants) {
+    while (variants > m.settings.maxVariants) {
         const auto oldest = leastRecentlyDrawn(m);
         if (oldest == m.lastDrawn.end()) return;  // only the frame's own are left: they stay
         auto ready = m.ready.find(oldest->first);
         // A frame prepared as late as frame F may be in flight until framesInFlight more have
         // been prepared (each waits for its slot's previous frame after its preparation).
-        m.retired.push_back({ready->second, oldest->second + m.framesInFlight + 1});
+        m.retired.push_back({ready->second, oldest->second + m.settings.framesInFlight + 1});
         m.ready.erase(ready);
         m.speculative.erase(oldest->first);
         m.lastDrawn.erase(oldest);
@@ -111,7 +111,7 @@ void collect(ModelPipelines& m, bool wait) {
         it = m.building.erase(it);
         auto asked = m.askedBy.find(key);
         State askedBy = asked != m.askedBy.end() ? asked->second : State{};
-        const bool toWarm = m.warmFirst && asked != m.askedBy.end();
+        const bool toWarm = m.settings.warmFirst && asked != m.askedBy.end();
         if (asked != m.askedBy.end()) m.askedBy.erase(asked);
         try {
             VkPipeline p = result.get();
@@ -148,10 +148,10 @@ VkPipeline pipelineFor(Context& ctx, ModelPipelines& m, const Effects& effects, 
                        const State* state, bool* fallback) {
     if (fallback) *fallback = false;
     pass.constants = kUberSpecialization;
-    if (m.shading == Shading::Uber || m.uberOnly) return pipelineForKey(ctx, m, pass);
+    if (m.settings.shading == Shading::Uber || m.uberOnly) return pipelineForKey(ctx, m, pass);
     PipelineKey variant = pass;
-    variant.constants = specializationOf(effects, m.guards);
-    if (m.shading == Shading::Specialized) return pipelineForKey(ctx, m, variant);
+    variant.constants = specializationOf(effects, m.settings.guards);
+    if (m.settings.shading == Shading::Specialized) return pipelineForKey(ctx, m, variant);
 
     collect(m, false);
     if (auto it = m.ready.find(variant); it != m.ready.end()) {
@@ -189,7 +189,7 @@ bool startVariantBuild(Context& ctx, ModelPipelines& m, const PipelineKey& varia
     if (idle) m.idleThreads.push_back(idle);
     // By value: the worker owns its copies (the renderer may replace its own meanwhile).
     m.building[variant] = std::async(std::launch::async, [&ctx, sources = m.sources, variant,
-                                                          before = m.beforeBuild, idle] {
+                                                          before = m.settings.beforeBuild, idle] {
         if (!idle) {
             if (before) before(variant);
             return build(ctx, sources, variant);
@@ -329,7 +329,7 @@ int retireVariantsButTheFrames(ModelPipelines& m) {
             continue;
         }
         auto ready = m.ready.find(it->first);
-        m.retired.push_back({ready->second, it->second + m.framesInFlight + 1});
+        m.retired.push_back({ready->second, it->second + m.settings.framesInFlight + 1});
         m.ready.erase(ready);
         m.speculative.erase(it->first);
         it = m.lastDrawn.erase(it);

@@ -18,9 +18,9 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
-#include "render/wireframe.h"
 #include "render/effects.h"
 #include "render/idle_priority.h"
+#include "render/wireframe.h"
 #include "scene/state.h"
 
 namespace tp3 {
@@ -63,9 +63,25 @@ struct PipelineSources {
     VkPipelineCache cache = VK_NULL_HANDLE;
 };
 
-struct ModelPipelines {
+// How the model pipelines are made, set once at creation (createRenderer, from RendererOptions)
+// and handed whole to a reload's set (ShaderSetRecipe): the one place these are stored.
+struct PipelineSettings {
     Shading shading = Shading::Specialized;
-    bool guards = true;       // false: the numerical guards compiled out (benchmark only)
+    bool guards = true;  // false: the numerical guards compiled out (benchmark only)
+    // Hybrid on a CPU device: a created variant waits in `created` for its off-screen first draw.
+    bool warmFirst = false;
+    // Hybrid: at most maxVariants variants are kept (0: no bound; the über pipelines are not
+    // counted and always kept); past it the least recently drawn one is retired, and destroyed
+    // once no frame in flight can use it: framesInFlight frames after the last that drew it.
+    // Drawn again, it is built again by a worker like any new variant.
+    size_t maxVariants = 0;
+    uint32_t framesInFlight = 1;
+    // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
+    std::function<void(const PipelineKey&)> beforeBuild;
+};
+
+struct ModelPipelines {
+    PipelineSettings settings;
     PipelineSources sources;  // its three shader modules are owned here
     std::map<PipelineKey, VkPipeline> ready;
     std::map<PipelineKey, std::future<VkPipeline>> building;  // hybrid only
@@ -77,7 +93,6 @@ struct ModelPipelines {
     };
     std::map<PipelineKey, Created> created;
     std::map<PipelineKey, State> askedBy;  // for the variants being built
-    bool warmFirst = false;
     std::set<PipelineKey> failed;    // hybrid: variants whose build failed; über draws them
     std::vector<PipelineKey> built;  // every pipeline made, in order (for reports and tests)
     std::vector<PipelineKey> warmed; // every variant first drawn off-screen, in order
@@ -86,12 +101,6 @@ struct ModelPipelines {
     int mainThreadBuilds = 0;        // pipelines created on the calling (main) thread
     // Start-up warm draws: every pass draws with its über pipeline, whatever the shading.
     bool uberOnly = false;
-    // Hybrid: at most maxVariants variants are kept (0: no bound; the über pipelines are not
-    // counted and always kept); past it the least recently drawn one is retired, and destroyed
-    // once no frame in flight can use it: framesInFlight frames after the last that drew it.
-    // Drawn again, it is built again by a worker like any new variant.
-    size_t maxVariants = 0;
-    uint32_t framesInFlight = 1;
     uint64_t frame = 0;                         // prepareFrame calls so far
     std::map<PipelineKey, uint64_t> lastDrawn;  // variants in ready: the frame that last drew each
     struct Retired {
@@ -131,8 +140,6 @@ struct ModelPipelines {
     std::vector<Leftover> leftovers;
     // The idle-priority workers started so far that may still run (pruned as they end).
     std::vector<std::shared_ptr<IdleThread>> idleThreads;
-    // Test seam: called on the worker before a hybrid variant is built; a throw fails it.
-    std::function<void(const PipelineKey&)> beforeBuild;
 };
 
 // The pipeline for the frame's effects and pass; never blocks in hybrid mode once the über

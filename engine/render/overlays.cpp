@@ -1,5 +1,8 @@
 #include "render/overlays.h"
 #include <cmath>
+#include "gpu/pipelines.h"
+#include "gpu/shaders.h"
+#include "gpu/targets.h"
 
 namespace tp3 {
 
@@ -25,6 +28,37 @@ std::vector<ColouredVertex> makeMarkerSphere(float radius, glm::vec3 colour) {
             v.insert(v.end(), {a, b, c, a, c, d});
         }
     return v;
+}
+
+OverlayPipelines buildOverlays(Context& ctx, VkPipelineLayout layout, VkFormat colourFormat,
+                               const std::vector<uint32_t>& vertex, const std::vector<uint32_t>& fragment) {
+    OverlayPipelines o;
+    try {
+        o.vertex = createShaderModule(ctx, vertex);
+        o.fragment = createShaderModule(ctx, fragment);
+        PipelineDesc d;
+        d.vertex = o.vertex;
+        d.fragment = o.fragment;
+        d.vertexLayout = VertexLayout::Coloured;
+        d.colourFormat = colourFormat;
+        d.depthFormat = kDepthFormat;
+        d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+        o.lines = createGraphicsPipeline(ctx, layout, d);
+        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        o.triangles = createGraphicsPipeline(ctx, layout, d);
+    } catch (...) {
+        destroyOverlays(ctx, o);
+        throw;
+    }
+    return o;
+}
+
+void destroyOverlays(Context& ctx, OverlayPipelines& o) {
+    for (VkPipeline p : {o.lines, o.triangles})
+        if (p) vkDestroyPipeline(ctx.device, p, nullptr);
+    for (VkShaderModule s : {o.vertex, o.fragment})
+        if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
+    o = OverlayPipelines{};
 }
 
 }  // namespace tp3

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 #include "artifacts.h"
-#include "scene/texture_io.h"
+#include "io/texture_io.h"
 
 namespace {
 

@@ -2,8 +2,8 @@
 # build uses g++. cmake/fuzz.cmake builds it (ExternalProject, clang++) into <build>/fuzz/ and
 # runs each target a few seconds in ctest (label fuzz); tests/fuzz/README.md runs them longer.
 #
-# The scene library (engine/scene/*.cpp, which holds the state-file and texture loaders and what
-# they call) is compiled here with coverage, ASan and UBSan; any UBSan report is fatal so
+# The scene and file libraries (engine/scene/*.cpp and engine/io/*.cpp: the state-file and
+# texture loaders and what they call) is compiled here with coverage, ASan and UBSan; any UBSan report is fatal so
 # libFuzzer records it like a crash. libspng, which decodes the textures, is Debian's shared
 # library, uninstrumented: the fuzzer steers by our side of it (the limits, the error paths, the
 # row-by-row decoding, the mip chain); libspng itself is fuzzed upstream (OSS-Fuzz).
@@ -28,7 +28,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 set(TP3_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-file(GLOB TP3_SCENE_SOURCES CONFIGURE_DEPENDS ${TP3_SOURCE_DIR}/engine/scene/*.cpp)
+file(GLOB TP3_SCENE_SOURCES CONFIGURE_DEPENDS ${TP3_SOURCE_DIR}/engine/scene/*.cpp ${TP3_SOURCE_DIR}/engine/io/*.cpp)
 add_library(tp3_fuzz_scene STATIC ${TP3_SCENE_SOURCES})
 target_include_directories(tp3_fuzz_scene PUBLIC ${TP3_SOURCE_DIR}/engine)
 target_compile_definitions(tp3_fuzz_scene PUBLIC TP3_SOURCE_DIR="${TP3_SOURCE_DIR}" GLM_FORCE_RADIANS)

@@ -18,7 +18,7 @@
 #include <string>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
-#include "scene/state_json.h"
+#include "io/state_json.h"
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include <cstring>
 #include <string>
 #include <unistd.h>
-#include "scene/texture_io.h"
+#include "io/texture_io.h"
 
 namespace {
 

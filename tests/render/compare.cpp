@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 #include "artifacts.h"
+#include "io/texture_io.h"
 #include "scene/shapes.h"
-#include "scene/texture_io.h"
 
 namespace tp3::test {
 

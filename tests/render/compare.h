@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
+#include "io/image.h"
 #include "reference/oracle.h"
 #include "render/headless.h"
-#include "scene/image.h"
 
 namespace tp3::test {
 

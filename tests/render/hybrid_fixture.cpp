@@ -1,5 +1,6 @@
 #include "hybrid_fixture.h"
 #include "render/anticipation.h"
+#include "render/first_draws.h"
 
 namespace tp3::test {
 

@@ -1,10 +1,14 @@
 // Hybrid renderers for the tests of variants, anticipation and eviction (effects_test.cpp,
-// idle_work_test.cpp): made, drawn and anticipated step by step.
+// hybrid_cache_test.cpp, idle_work_test.cpp): made, drawn and anticipated step by step.
 #pragma once
+#include "gpu_fixture.h"
 #include "render/headless.h"
 #include "scene/state.h"
 
 namespace tp3::test {
+
+// The specialized and hybrid pipelines against über (effects_test.cpp, hybrid_cache_test.cpp).
+class SpecializedVsUber : public GpuTest {};
 
 // A hybrid renderer (no off-screen first draws, no bound); returns its context options.
 ContextOptions createHybrid(Headless& h);

@@ -10,11 +10,15 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include "controls/controls.h"
 #include "gpu_fixture.h"
 #include "hybrid_fixture.h"
+#include "io/texture_io.h"
 #include "render/anticipation.h"
-#include "scene/controls.h"
-#include "scene/texture_io.h"
+#include "render/first_draws.h"
+#include "render/pass_shape.h"
+#include "render/scene_resources.h"
+#include "render/shader_sets.h"
 
 namespace tp3::test {
 namespace {
@@ -79,7 +83,7 @@ struct StarvedIdleWorkers {
     std::atomic<bool> released{false}, blockedOne{false}, timedOut{false};
     std::atomic<int> policyAfter{-1};
     void install(ModelPipelines& m) {
-        m.beforeBuild = [this](const PipelineKey&) {
+        m.settings.beforeBuild = [this](const PipelineKey&) {
             if (sched_getscheduler(0) != SCHED_IDLE) return;
             blockedOne = true;
             // Bounded, so that a regression fails instead of hanging the suite.

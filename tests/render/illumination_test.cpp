@@ -5,8 +5,8 @@
 #include <map>
 #include <mutex>
 #include "compare.h"
+#include "controls/controls.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
 #include "scene/shapes.h"
 
 namespace tp3::test {

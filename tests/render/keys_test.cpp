@@ -2,8 +2,8 @@
 // visibly does what the course says.
 #include <algorithm>
 #include "compare.h"
+#include "controls/controls.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
 #include "scene/shapes.h"
 
 namespace tp3::test {

@@ -1,8 +1,9 @@
 // The lens's lifetime: warmLens makes and first-draws its pipelines so that the frame that turns
 // the lens on builds none, without making the lens's own images; the images go once the lens
 // has not drawn for kLensIdleFrames frames, and come back, right, when it is on again.
+#include "controls/controls.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
+#include "render/first_draws.h"
 
 namespace tp3::test {
 namespace {

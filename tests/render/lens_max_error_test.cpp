@@ -4,8 +4,8 @@
 // (left out), those of its ring where both cover are small; and the maximum left is on the OpenGL spot's hard edge, where the frame's flat triangles and the true
 // surface put the cone's boundary a pixel apart (the Direct3D spot, smooth, has no such edge).
 #include <cstdlib>
+#include "controls/controls.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
 
 namespace tp3::test {
 namespace {

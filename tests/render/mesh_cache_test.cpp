@@ -2,8 +2,9 @@
 // recently drawn others, releases the rest once no frame in flight can draw them, and draws
 // the same frames as a renderer that never released anything.
 #include <set>
+#include "controls/controls.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
+#include "render/first_draws.h"
 
 namespace tp3::test {
 namespace {

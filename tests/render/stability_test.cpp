@@ -13,11 +13,12 @@
 #include <map>
 #include <sstream>
 #include "compare.h"
+#include "float_compare.h"
+#include "controls/controls.h"
 #include "gpu/memory.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
+#include "io/state_json.h"
 #include "scene/shapes.h"
-#include "scene/state_json.h"
 #include "stability_cases.h"
 
 namespace tp3::test {
@@ -155,101 +156,7 @@ std::string describe(const State& s) {
            (s.perspective ? "/persp" : "/ortho");
 }
 
-// ---- the float frame against the oracle
-
-constexpr double kTolerance = 3.0 / 255;
-constexpr double kJump = 8.0 / 255;  // an oracle discontinuity: float rounding picks a side
-
-struct FloatComparison {
-    size_t nonFinite = 0, outOfRange = 0;  // over every pixel and channel
-    size_t oracleNonFinite = 0;            // the oracle's own guards failed
-    size_t compared = 0, edges = 0, jumps = 0, beyond = 0;
-    double maxDiff = 0;  // on compared pixels off the oracle's discontinuities
-    int worstX = -1, worstY = -1;
-    glm::dvec4 gpuAtWorst{0}, oracleAtWorst{0};
-    int firstBadX = -1, firstBadY = -1;
-    glm::dvec4 firstBad{0};
-
-    bool ok(size_t minCompared) const {
-        return nonFinite == 0 && outOfRange == 0 && oracleNonFinite == 0 &&
-               compared >= minCompared && maxDiff <= kTolerance;
-    }
-    std::string summary() const {
-        std::ostringstream s;
-        s << nonFinite << " non-finite and " << outOfRange << " out-of-range values";
-        if (oracleNonFinite) s << ", " << oracleNonFinite << " non-finite oracle pixels";
-        if (firstBadX >= 0)
-            s << " (first at " << firstBadX << "," << firstBadY << ": " << firstBad.r << " "
-              << firstBad.g << " " << firstBad.b << " " << firstBad.a << ")";
-        s << "; compared " << compared << " px (" << edges << " edge, " << jumps
-          << " at oracle jumps excluded), " << beyond << " beyond 3/255, max " << maxDiff * 255
-          << "/255";
-        if (worstX >= 0)
-            s << " at " << worstX << "," << worstY << " gpu (" << gpuAtWorst.r << " "
-              << gpuAtWorst.g << " " << gpuAtWorst.b << " " << gpuAtWorst.a << ") oracle ("
-              << oracleAtWorst.r << " " << oracleAtWorst.g << " " << oracleAtWorst.b << " "
-              << oracleAtWorst.a << ")";
-        return s.str();
-    }
-};
-
-// Non-finite or out-of-range values anywhere in a frame.
-void scanValues(const FrameRGBA32F& f, FloatComparison& c) {
-    for (size_t i = 0; i < f.rgba.size(); i += 4) {
-        bool bad = false;
-        for (int k = 0; k < 4; ++k) {
-            const float v = f.rgba[i + k];
-            const bool finite = std::isfinite(v), inRange = v >= 0.0f && v <= 1.0f;
-            c.nonFinite += !finite;
-            c.outOfRange += finite && !inRange;
-            bad = bad || !finite || !inRange;
-        }
-        if (bad && c.firstBadX < 0) {
-            c.firstBadX = int(i / 4 % size_t(f.width));
-            c.firstBadY = int(i / 4 / size_t(f.width));
-            c.firstBad = glm::dvec4(f.rgba[i], f.rgba[i + 1], f.rgba[i + 2], f.rgba[i + 3]);
-        }
-    }
-}
-
-FloatComparison compareFloat(const FrameRGBA32F& gpu, const OracleImage& o) {
-    FloatComparison c;
-    scanValues(gpu, c);
-    if (gpu.width != o.width || gpu.height != o.height) return c;
-    for (int y = 0; y < o.height; ++y)
-        for (int x = 0; x < o.width; ++x) {
-            const size_t i = size_t(y) * o.width + x;
-            if (o.edge[i]) {
-                ++c.edges;
-                continue;
-            }
-            ++c.compared;
-            const glm::dvec4& want = o.color[i];
-            if (!std::isfinite(want.r + want.g + want.b + want.a)) {
-                ++c.oracleNonFinite;
-                continue;
-            }
-            const glm::dvec4 g(gpu.rgba[i * 4], gpu.rgba[i * 4 + 1], gpu.rgba[i * 4 + 2],
-                               gpu.rgba[i * 4 + 3]);
-            double diff = 0;
-            for (int k = 0; k < 4; ++k)
-                diff = std::isfinite(g[k]) ? std::max(diff, std::abs(g[k] - o.color[i][k]))
-                                           : std::numeric_limits<double>::infinity();
-            if (diff > kTolerance) ++c.beyond;
-            if (std::isfinite(diff) && oracleJump(o, x, y, 4) > kJump) {
-                ++c.jumps;
-                continue;
-            }
-            if (diff > c.maxDiff) {
-                c.maxDiff = diff;
-                c.worstX = x;
-                c.worstY = y;
-                c.gpuAtWorst = g;
-                c.oracleAtWorst = o.color[i];
-            }
-        }
-    return c;
-}
+// ---- the float frame against the oracle: float_compare.h
 
 // ---- the catalogue
 
@@ -565,61 +472,7 @@ TEST_P(Continuity, BoundedStepsNoFlash) {
 INSTANTIATE_TEST_SUITE_P(Sweeps, Continuity, kPaths,
                          [](const auto& info) { return pathName(info.param); });
 
-// ---- the state loader and the controls (no rendering but the last test)
-
-// Every number of a state file, NaN or infinite, is refused with an error naming its field.
-TEST(StabilityLoader, EveryNumberRefusesNonFinite) {
-    const nlohmann::json good = stateToJson(State{});
-    int tried = 0;
-    for (const auto& [group, fields] : good.items()) {
-        if (group == "matrices") continue;
-        for (const auto& [field, value] : fields.items()) {
-            std::vector<std::string> paths;
-            if (value.is_number()) paths.push_back("");
-            if (value.is_array())
-                for (size_t k = 0; k < value.size(); ++k)
-                    paths.push_back("[" + std::to_string(k) + "]");
-            for (const std::string& suffix : paths)
-                for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL, 1e39}) {
-                    nlohmann::json j = good;
-                    nlohmann::json& leaf =
-                        suffix.empty() ? j[group][field] : j[group][field][suffix[1] - '0'];
-                    leaf = bad;
-                    const std::string path = group + "." + field + suffix;
-                    ++tried;
-                    try {
-                        stateFromJson(j);
-                        ADD_FAILURE() << path << " = " << bad << " was accepted";
-                    } catch (const StateError& e) {
-                        const std::string what = e.what();
-                        EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
-                        // Floats: "non-finite" or "beyond float range"; ints: "expected an
-                        // integer...".
-                        const bool named = what.find(std::isfinite(bad) ? "1e+39" : "non-finite") !=
-                                           std::string::npos;
-                        EXPECT_TRUE(named) << what;
-                    }
-                }
-        }
-    }
-    EXPECT_GT(tried, 100);
-}
-
-// A State made in code with a non-finite value fails validation, naming the field.
-TEST(StabilityLoader, ValidateRefusesNonFinite) {
-    State s;
-    s.FrontMaterial.shininess = std::numeric_limits<float>::quiet_NaN();
-    EXPECT_THROW(
-        try { validateState(s); } catch (const StateError& e) {
-            EXPECT_NE(std::string(e.what()).find("FrontMaterial.shininess"), std::string::npos)
-                << e.what();
-            throw;
-        },
-        StateError);
-    s = State{};
-    s.LightSource.position.y = std::numeric_limits<float>::infinity();
-    EXPECT_THROW(validateState(s), StateError);
-}
+// ---- the controls (the state loader's refusals: tests/unit/stability_loader_test.cpp)
 
 // The controls clamp: held keys and big wheel turns stay in range, and what they reach renders
 // finite and in [0,1].

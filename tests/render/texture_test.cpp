@@ -4,11 +4,11 @@
 #include <array>
 #include <cmath>
 #include "compare.h"
+#include "controls/controls.h"
 #include "gpu/driver_quirks.h"
 #include "gpu_fixture.h"
-#include "scene/controls.h"
+#include "io/texture_io.h"
 #include "scene/shapes.h"
-#include "scene/texture_io.h"
 
 namespace tp3::test {
 namespace {

@@ -16,8 +16,9 @@
 #include <vector>
 #include "compare.h"
 #include "gpu_fixture.h"
-#include "scene/state.h"
+#include "render/pass_shape.h"
 #include "scene/shapes.h"
+#include "scene/state.h"
 
 namespace tp3::test {
 namespace {

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <set>
-#include "scene/controls.h"
-#include "scene/state_json.h"
+#include "controls/controls.h"
+#include "io/state_json.h"
 
 namespace tp3 {
 namespace {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 #include <vector>
-#include "scene/texture_io.h"
+#include "io/texture_io.h"
 
 namespace tp3 {
 namespace {

@@ -10,8 +10,8 @@
 #include <iterator>
 #include <string>
 #include <nlohmann/json.hpp>
-#include "scene/state_json.h"
-#include "scene/texture_io.h"
+#include "io/state_json.h"
+#include "io/texture_io.h"
 
 namespace tp3 {
 namespace {

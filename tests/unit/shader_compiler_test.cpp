@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include "gpu/shader_compiler.h"
 #include "render/renderer.h"
+#include "render/shader_sets.h"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include "io/state_json.h"
 #include "scene/camera.h"
-#include "scene/state_json.h"
 
 namespace tp3 {
 namespace {

@@ -10,10 +10,10 @@
 #include <iterator>
 #include <map>
 #include <set>
-#include "scene/image_io.h"
+#include "io/image_io.h"
+#include "io/texture_io.h"
 #include "scene/shapes.h"
-#include "scene/texture_art.h"
-#include "scene/texture_io.h"
+#include "texture_art.h"
 
 namespace tp3 {
 namespace {

@@ -2,8 +2,8 @@
 // produced from GLFW events, and what is produced means the same as the --keys token.
 #include <gtest/gtest.h>
 #include <GLFW/glfw3.h>
-#include "scene/controls.h"
-#include "scene/state_json.h"
+#include "controls/controls.h"
+#include "io/state_json.h"
 #include "window/input.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // How often the window draws (tools/window/pacing.h): the rule, not the clock.
 #include <gtest/gtest.h>
-#include "scene/controls.h"
+#include "controls/controls.h"
 #include "window/pacing.h"
 
 namespace {

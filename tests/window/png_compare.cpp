@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include "artifacts.h"
-#include "scene/texture_io.h"
+#include "io/texture_io.h"
 
 namespace {
 

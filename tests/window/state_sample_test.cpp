@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <set>
 #include <string>
-#include "scene/controls.h"
+#include "controls/controls.h"
 #include "window/bench/state_sample.h"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 #include <xcb/xcb.h>
-#include "scene/image_io.h"
+#include "io/image_io.h"
 
 namespace {
 

@@ -7,6 +7,7 @@
 #include "gpu/check.h"
 #include "gpu/shader_compiler.h"
 #include "gpu/swapchain.h"
+#include "render/shader_sets.h"
 #include "window/fallback_presenter.h"
 #include "window/faults.h"
 #include "window/shm_presenter.h"

@@ -8,6 +8,7 @@
 #include <vulkan/vulkan.h>
 #include "gpu/context.h"
 #include "render/renderer.h"
+#include "render/shader_sets.h"
 #include "window/input.h"
 #include "window/presenter.h"
 

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <GLFW/glfw3.h>
-#include "scene/controls.h"
+#include "controls/controls.h"
 
 namespace tp3w {
 namespace {

@@ -3,13 +3,15 @@
 #include <string>
 #include <vector>
 #include <GLFW/glfw3.h>
+#include "controls/controls.h"
+#include "io/image_io.h"
+#include "io/texture_io.h"
 #include "render/anticipation.h"
-#include "scene/controls.h"
-#include "scene/image_io.h"
-#include "scene/texture_io.h"
+#include "render/first_draws.h"
+#include "render/scene_resources.h"
+#include "window/bench/soak.h"
 #include "window/frame_log.h"
 #include "window/pacing.h"
-#include "window/bench/soak.h"
 #include "window/title.h"
 
 namespace tp3w {

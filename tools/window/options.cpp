@@ -1,7 +1,7 @@
 #include "window/options.h"
 #include <string>
 #include <tuple>
-#include "scene/controls.h"
+#include "controls/controls.h"
 
 namespace tp3w {
 

@@ -1,7 +1,7 @@
 #include "window/pacing.h"
 #include <algorithm>
 #include <GLFW/glfw3.h>
-#include "scene/controls.h"
+#include "controls/controls.h"
 
 namespace tp3w {
 

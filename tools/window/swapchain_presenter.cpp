@@ -10,28 +10,26 @@ namespace {
 using tp3::Buffer;
 
 void toPresent(VkCommandBuffer cmd, VkImage image) {
-    tp3::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    tp3::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                         {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                         {VK_PIPELINE_STAGE_2_NONE, 0});
 }
 
 // The presented image, copied to a host buffer on its way to PRESENT_SRC.
 void recordCapture(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, const Buffer& readback) {
-    tp3::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+    tp3::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_READ_BIT);
+                         {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                         {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent.width, extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1,
                            &region);
-    tp3::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                         VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_NONE, 0);
+    tp3::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, {VK_PIPELINE_STAGE_2_COPY_BIT, 0},
+                         {VK_PIPELINE_STAGE_2_NONE, 0});
     tp3::hostReadBarrier(cmd, readback.buffer);
 }
 
@@ -185,11 +183,12 @@ FrameResult SwapchainPresenter::drawFrame(tp3::Renderer& r, const tp3::State& s,
             VK_CHECK(vkEndCommandBuffer(cmd));
             const VkSemaphore wait = submitted ? VK_NULL_HANDLE : f.acquired;  // waited on once
             submitted = true;  // from here the fence and the semaphore belong to the submit
-            submit(cmd, f.commands.done, wait, p.layered ? VK_NULL_HANDLE : sc.renderFinished[image]);
-            if (p.layered) VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
+            submit(cmd, f.commands.done, wait, p.layers ? VK_NULL_HANDLE : sc.renderFinished[image]);
+            if (p.layers)
+                VK_CHECK(vkWaitForFences(ctx.device, 1, &f.commands.done, VK_TRUE, UINT64_MAX));
             else readback.submittedWith = f.commands.done;  // the copy may still be running
         });
-        if (drawn.layered) submit(VK_NULL_HANDLE, f.commands.done, VK_NULL_HANDLE, sc.renderFinished[image]);
+        if (drawn.layers) submit(VK_NULL_HANDLE, f.commands.done, VK_NULL_HANDLE, sc.renderFinished[image]);
     } catch (...) {
         if (submitted) {  // a redraw failed: the image acquired is never presented
             vkDeviceWaitIdle(ctx.device);

@@ -8,16 +8,16 @@
 #include <memory>
 #include <vector>
 #include "cli_args.h"
+#include "controls/controls.h"
 #include "gpu/context.h"
 #include "render/headless.h"
-#include "scene/controls.h"
 #include "window/app.h"
-#include "window/main_loop.h"
-#include "window/options.h"
 #include "window/bench/key_table.h"
 #include "window/bench/models.h"
 #include "window/bench/state_table.h"
 #include "window/bench/x_server.h"
+#include "window/main_loop.h"
+#include "window/options.h"
 
 namespace tp3w {
 namespace {

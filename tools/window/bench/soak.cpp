@@ -9,9 +9,10 @@
 #include <vector>
 #include <GLFW/glfw3.h>
 #include "cli_args.h"
-#include "scene/controls.h"
-#include "scene/image_io.h"
-#include "scene/state_json.h"
+#include "controls/controls.h"
+#include "io/image_io.h"
+#include "io/state_json.h"
+#include "render/first_draws.h"
 #include "render/model_pipelines.h"
 #include "window/app.h"
 #include "window/input.h"

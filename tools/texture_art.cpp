@@ -1,4 +1,4 @@
-#include "scene/texture_art.h"
+#include "texture_art.h"
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "scene/texture_io.h"
+#include "io/texture_io.h"
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>

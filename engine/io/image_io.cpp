@@ -1,4 +1,4 @@
-#include "scene/image_io.h"
+#include "io/image_io.h"
 #include <cerrno>
 #include <cstdio>
 #include <cstring>

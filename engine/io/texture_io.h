@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include "scene/image.h"
+#include "io/image.h"
 
 namespace tp3 {
 

@@ -1,11 +1,11 @@
-#include "scene/controls.h"
+#include "controls/controls.h"
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdio>
-#include "scene/state_json.h"
+#include "io/state_json.h"
 
 namespace tp3 {
 namespace {

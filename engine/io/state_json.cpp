@@ -1,4 +1,4 @@
-#include "scene/state_json.h"
+#include "io/state_json.h"
 #include <charconv>
 #include <climits>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The two textures of TP3, drawn in code so the repository's PNGs can be regenerated exactly
 // (tools/make_textures.cpp writes them; REFERENCE.md, section Textures, gives the layouts).
 #pragma once
-#include "scene/image.h"
+#include "io/image.h"
 
 namespace tp3 {
 
