@@ -6,6 +6,7 @@
 #include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
+#include "gpu/rendering.h"
 #include "gpu/shaders.h"
 
 namespace tp3 {
@@ -237,17 +238,8 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
                        VK_PIPELINE_STAGE_2_COPY_BIT,
                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT});
-    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    colour.imageView = target.colourView;
-    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colour.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, target.extent};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &colour;
-    vkCmdBeginRendering(cmd, &info);
+    beginRendering(cmd, {{0, 0}, target.extent},
+                   colourAttachment(target.colourView, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE));
     const VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
     // The full-screen triangle cut to the area and the band: llvmpipe then bins and shades
     // only their tiles.

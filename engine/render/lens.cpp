@@ -5,6 +5,7 @@
 #include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
+#include "gpu/rendering.h"
 #include "gpu/shaders.h"
 #include "gpu/textures.h"
 #include "render/visibility.h"
@@ -50,18 +51,8 @@ void toAttachment(VkCommandBuffer cmd, VkImage image) {
 
 void beginColourOnly(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent, VkAttachmentLoadOp load,
                      const glm::vec4& clear) {
-    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    colour.imageView = view;
-    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colour.loadOp = load;
-    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    colour.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, extent};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &colour;
-    vkCmdBeginRendering(cmd, &info);
+    beginRendering(cmd, {{0, 0}, extent},
+                   colourAttachment(view, load, VK_ATTACHMENT_STORE_OP_STORE, {{clear.r, clear.g, clear.b, clear.a}}));
     const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);

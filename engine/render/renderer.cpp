@@ -4,6 +4,7 @@
 #include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
+#include "gpu/rendering.h"
 #include "render/first_draws.h"
 #include "render/pass_shape.h"
 #include "render/scene_resources.h"
@@ -210,7 +211,7 @@ void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m,
 }
 
 // keepDepth: a later rendering (the next band of the lists) loads the depth.
-void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, bool keepDepth) {
+void beginSceneRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, bool keepDepth) {
     transitionImage(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                     {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0},
@@ -224,25 +225,12 @@ void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, 
                     {depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT});
 
-    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    colour.imageView = t.colourView;
-    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    colour.clearValue.color = {{s.background.r, s.background.g, s.background.b, s.background.a}};
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = t.depthView;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = keepDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, t.extent};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &colour;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
+    const VkRenderingAttachmentInfo colour = colourAttachment(
+        t.colourView, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE,
+        {{s.background.r, s.background.g, s.background.b, s.background.a}});
+    const VkRenderingAttachmentInfo depth = depthAttachment(
+        t.depthView, VK_ATTACHMENT_LOAD_OP_CLEAR, keepDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE);
+    beginRendering(cmd, {{0, 0}, t.extent}, colour, &depth);
 
     // Negative height: NDC y = +1 at the top row, as in OpenGL, so CCW stays front-facing.
     VkViewport viewport{0, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
@@ -254,23 +242,12 @@ void beginRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, 
 // A later band of the lists: what the first rendering drew, loaded, the partial layer's
 // fragments cut to the band's rows.
 void beginBandRendering(VkCommandBuffer cmd, const RenderTarget& t, VkRect2D band) {
-    VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    colour.imageView = t.colourView;
-    colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colour.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = t.depthView;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // the bands after this one load it too
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = band;
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &colour;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
+    const VkRenderingAttachmentInfo colour =
+        colourAttachment(t.colourView, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE);
+    // Stored: the bands after this one load it too.
+    const VkRenderingAttachmentInfo depth =
+        depthAttachment(t.depthView, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE);
+    beginRendering(cmd, band, colour, &depth);
     VkViewport viewport{0, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &band);
@@ -292,7 +269,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     // Lists too long for one buffer: the partial layer and the resolve run band by band.
     const uint32_t bands = plan.layers ? plan.layers->bands : 1;
 
-    beginRendering(cmd, s, target, bands > 1);
+    beginSceneRendering(cmd, s, target, bands > 1);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
                             nullptr);
     if (s.showAxes || s.showLightMarker)
