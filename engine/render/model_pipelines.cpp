@@ -79,6 +79,18 @@ std::map<PipelineKey, uint64_t>::iterator leastRecentlyDrawn(ModelPipelines& m) 
 // their first draw and join the ready ones then; counting them would evict, for a batch of
 // them (a quick run of keys), the ready ones their own states draw with (the other layer of a
 // transparent frame), which their first draws would then ask for again, for ever.
+// A drawn variant leaves ready, its pipeline destroyed once no frame in flight can use it: a
+// frame prepared as late as frame F may be in flight until framesInFlight more have been
+// prepared (each waits for its slot's previous frame after its preparation). Returns the next.
+using DrawnIt = std::map<PipelineKey, uint64_t>::iterator;
+DrawnIt retireDrawn(ModelPipelines& m, DrawnIt it) {
+    auto ready = m.ready.find(it->first);
+    m.retired.push_back({ready->second, it->second + m.settings.framesInFlight + 1});
+    m.ready.erase(ready);
+    m.speculative.erase(it->first);
+    return m.lastDrawn.erase(it);
+}
+
 void evictBeyondBound(ModelPipelines& m) {
     if (m.settings.maxVariants == 0) return;
     size_t variants = m.lastDrawn.size();
@@ -86,13 +98,7 @@ void evictBeyondBound(ModelPipelines& m) {
     while (variants > m.settings.maxVariants) {
         const auto oldest = leastRecentlyDrawn(m);
         if (oldest == m.lastDrawn.end()) return;  // only the frame's own are left: they stay
-        auto ready = m.ready.find(oldest->first);
-        // A frame prepared as late as frame F may be in flight until framesInFlight more have
-        // been prepared (each waits for its slot's previous frame after its preparation).
-        m.retired.push_back({ready->second, oldest->second + m.settings.framesInFlight + 1});
-        m.ready.erase(ready);
-        m.speculative.erase(oldest->first);
-        m.lastDrawn.erase(oldest);
+        retireDrawn(m, oldest);
         ++m.evictions;
         --variants;
     }
@@ -328,11 +334,7 @@ int retireVariantsButTheFrames(ModelPipelines& m) {
             ++it;
             continue;
         }
-        auto ready = m.ready.find(it->first);
-        m.retired.push_back({ready->second, it->second + m.settings.framesInFlight + 1});
-        m.ready.erase(ready);
-        m.speculative.erase(it->first);
-        it = m.lastDrawn.erase(it);
+        it = retireDrawn(m, it);
         ++retired;
     }
     for (auto it = m.created.begin(); it != m.created.end();) {  // made ahead, never drawn
