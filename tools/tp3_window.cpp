@@ -2,7 +2,6 @@
 // only the target differs (a swapchain, or an offscreen image shown through X shared memory).
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +15,7 @@
 #include "scene/texture_io.h"
 #include "window/app.h"
 #include "window/bench/bench.h"
+#include "window/frame_observer.h"
 #include "window/bench/key_script.h"
 #include "window/bench/soak.h"
 #include "window/main_loop.h"
@@ -24,6 +24,8 @@
 namespace {
 
 using tp3w::App;
+using tp3w::Capture;
+using tp3w::FrameObserver;
 using tp3w::Options;
 
 void say(const std::string& line) {
@@ -55,6 +57,37 @@ void endWithoutIdleWork(App& app, tp3::ValidationLog& log, bool validate) {
     std::fflush(nullptr);
     std::_Exit(code);
 }
+
+// The loop's observers, each hook passed on to each in order: the soak, then --bench-inject's
+// keys (a hidden option, which a soak may be given too).
+class Observers final : public FrameObserver {
+public:
+    explicit Observers(std::vector<FrameObserver*> list) : list_(std::move(list)) {}
+    void loopStarts(bool paced) override {
+        for (FrameObserver* o : list_) o->loopStarts(paced);
+    }
+    void beforeFrame(App& app, tp3::State& s, int presented) override {
+        for (FrameObserver* o : list_) o->beforeFrame(app, s, presented);
+    }
+    void afterFrame(App& app, int presented, const tp3::State& s) override {
+        for (FrameObserver* o : list_) o->afterFrame(app, presented, s);
+    }
+    bool wantsCapture(int frame) const override {
+        for (const FrameObserver* o : list_)
+            if (o->wantsCapture(frame)) return true;
+        return false;
+    }
+    void captured(int frame, const tp3::State& s, const Capture& c) override {
+        for (FrameObserver* o : list_)
+            if (o->wantsCapture(frame)) o->captured(frame, s, c);
+    }
+    void loopEnded() override {
+        for (FrameObserver* o : list_) o->loopEnded();
+    }
+
+private:
+    std::vector<FrameObserver*> list_;
+};
 
 int run(const Options& o) {
     if (o.listDevices) {
@@ -97,11 +130,14 @@ int run(const Options& o) {
         say(std::string("device: ") + app.ctx.properties.deviceName);
         say(tp3::anisotropyChoice(app.ctx));
         if (const tp3::RasterizerThreads t = tp3::keepRasterizerThreadsApart(); !t.line.empty()) say(t.line);
-        // A run of --bench's key table: the keys pressed into the window's own input queue.
+        // --soak (or --report-memory alone) drives the window; a run of --bench's key table
+        // presses its keys into the window's own input queue.
+        tp3w::Soak soak(o.soak, o.frames);
         tp3w::KeyScript script(tp3::splitInputs(o.bench.inject), o.bench.keyGapMs / 1000.0);
-        std::function<void(int)> afterFrame;
-        if (!o.bench.inject.empty()) afterFrame = [&](int) { script.afterFrame(app.input); };
-        tp3w::runWindow(app, o, s, afterFrame);
+        std::vector<FrameObserver*> observers = {&soak};
+        if (!o.bench.inject.empty()) observers.push_back(&script);
+        Observers watch(std::move(observers));
+        tp3w::runWindow(app, o, s, &watch);
         if (o.shading == tp3::Shading::Hybrid) say(tp3::hybridSummary(app.renderer.modelPipelines));
         endWithoutIdleWork(app, *log, co.validate);
     }  // everything destroyed here: the layer reports leaks now, before the count is read

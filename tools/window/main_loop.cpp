@@ -8,8 +8,8 @@
 #include "scene/image_io.h"
 #include "scene/texture_io.h"
 #include "window/frame_log.h"
+#include "window/frame_observer.h"
 #include "window/pacing.h"
-#include "window/bench/soak.h"
 #include "window/title.h"
 
 namespace tp3w {
@@ -107,8 +107,7 @@ void saveScreenshot(const Options& o, const Capture& c) {
 
 }  // namespace
 
-void runWindow(App& app, const Options& o, tp3::State s,
-               const std::function<void(int presented)>& afterFrame) {
+void runWindow(App& app, const Options& o, tp3::State s, FrameObserver* observer) {
     FrameLog log(o.frameLog, app.opened);
     tp3::prepareTexture(app.renderer, s.varsUnif.texnumero);
     for (const std::string& token : tp3::splitInputs(o.keys))
@@ -119,7 +118,13 @@ void runWindow(App& app, const Options& o, tp3::State s,
     bool resized = false, minimised = false;
     const int refreshRate = monitorRefreshRate();
     const double interval = frameInterval(o.maxFps, o.frames, refreshRate);
-    Soak soak(o.soak, o.frames, interval > 0.0);
+    FrameObserver none;
+    FrameObserver& watch = observer ? *observer : none;
+    watch.loopStarts(interval > 0.0);
+    struct Ended {  // loopEnded, however the loop ends from here on
+        FrameObserver& watch;
+        ~Ended() { watch.loopEnded(); }
+    } ended{watch};
     say(describePacing(o.maxFps, o.frames, refreshRate));
     double due = glfwGetTime();
     double lastInput = due;
@@ -152,7 +157,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
             while (interval > 0.0 && glfwGetTime() < due && idleStep()) {}
         waitUntil(due);  // handles the events meanwhile; the callbacks queue them
         const FrameLog::Clock::time_point drawStart = FrameLog::Clock::now();
-        soak.beforeFrame(app, s, presented);
+        watch.beforeFrame(app, s, presented);
         const bool hadInput = !app.input.events.empty();
         if (hadInput) lastInput = glfwGetTime();
         const int lensBefore = s.lens;
@@ -183,7 +188,7 @@ void runWindow(App& app, const Options& o, tp3::State s,
         next.width = fw;  // the frame's size is the framebuffer's, in pixels
         next.height = fh;
         const bool screenshot = !o.screenshot.empty() && presented + 1 == o.frames;
-        const bool capture = screenshot || soak.wantsCapture(presented + 1);
+        const bool capture = screenshot || watch.wantsCapture(presented + 1);
         Capture shot;
         const FrameResult result =
             app.presenter->drawFrame(app.renderer, next, {uint32_t(fw), uint32_t(fh)}, capture ? &shot : nullptr);
@@ -196,14 +201,13 @@ void runWindow(App& app, const Options& o, tp3::State s,
         ++presented;
         log.presented(presented, drawStart);
         ++titleFrames;
-        soak.afterFrame(presented, s);
-        if (afterFrame) afterFrame(presented);
+        watch.afterFrame(app, presented, s);
         if (screenshot) saveScreenshot(o, shot);
         // The first frame shows before the warm-up (the über pipelines of every other pass and
         // their first draws: about 0.6 s on lavapipe), which then runs at once, before the
         // second frame; a run of one frame never pays it.
         if (presented == 1 && (o.frames == 0 || presented < o.frames)) warmUpAfterFirstFrame(app, s);
-        if (capture && soak.wantsCapture(presented)) soak.captured(presented, s, shot);
+        if (capture && watch.wantsCapture(presented)) watch.captured(presented, s, shot);
         if (lensLineIn > 0 && --lensLineIn == 0 && app.renderer.lastLensStats)
             say(lensLine(s, *app.renderer.lastLensStats));
         const double now = glfwGetTime();

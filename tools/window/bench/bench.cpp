@@ -12,6 +12,7 @@
 #include "render/headless.h"
 #include "scene/controls.h"
 #include "window/app.h"
+#include "window/frame_observer.h"
 #include "window/main_loop.h"
 #include "window/options.h"
 #include "window/bench/key_table.h"
@@ -34,12 +35,15 @@ double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Reads the wall clock (and the X server's CPU) after frames `first` and `last` of one run.
-struct Stopwatch {
+// Reads the wall clock (and the X server's CPU) after frames `first` and `last` of one run: of
+// the headless renderer, or of the window as its loop's observer (window/frame_observer.h).
+struct Stopwatch final : FrameObserver {
     const BenchOptions& b;
     pid_t server = -1;
     double t0 = 0, t1 = 0, cpu0 = -1, cpu1 = -1;
 
+    Stopwatch(const BenchOptions& options, pid_t xServer = -1) : b(options), server(xServer) {}
+    void afterFrame(App&, int presented, const tp3::State&) override { after(presented); }
     void after(int frame) {
         if (frame != b.first && frame != b.last) return;
         const double t = now(), cpu = server > 0 ? processCpuSeconds(server) : -1;
@@ -89,7 +93,7 @@ Steady windowFrame(const Options& o, const tp3::ContextOptions& co, const tp3::R
     run.frames = o.bench.last;
     run.shaderDir = o.shaderDir;
     Stopwatch clock{o.bench, server};
-    runWindow(app, run, s, [&](int presented) { clock.after(presented); });
+    runWindow(app, run, s, &clock);
     return clock.result();
 }
 

@@ -21,7 +21,8 @@ std::string keySequenceLine() {
 
 KeyScript::KeyScript(std::vector<std::string> keys, double gapS) : keys_(std::move(keys)), gapS_(gapS) {}
 
-void KeyScript::afterFrame(InputQueue& queue) {
+void KeyScript::afterFrame(App& app, int, const tp3::State&) {
+    InputQueue& queue = app.input;
     const Clock::time_point now = Clock::now();
     if (!started_) {
         due_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kFirstKeyS));

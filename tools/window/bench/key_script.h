@@ -6,10 +6,9 @@
 #include <chrono>
 #include <string>
 #include <vector>
+#include "window/frame_observer.h"
 
 namespace tp3w {
-
-struct InputQueue;
 
 // Every key of the controls table that changes what is drawn, each pressed where it does: the
 // illumination models, Blinn, the spot, shininess, axes, projection and the light first; then a
@@ -25,14 +24,15 @@ std::string keySequenceLine();
 constexpr double kFirstKeyS = 1.5;  // after the first frame
 constexpr double kKeyGapS = 0.7;    // between two keys, and from the last key to the end
 
-// Presses `keys` in a window, called after each presented frame: the first key kFirstKeyS
-// after the first frame, each next one gap seconds after the one before (as key_run.sh's
-// sleeps: a slow frame delays the keys after it rather than bunching them, so each key has
-// frames of its own, as the table needs); then, gap seconds after the last, q.
-class KeyScript {
+// Presses `keys` in a window, as the loop's observer (window/frame_observer.h), after each
+// presented frame: the first key kFirstKeyS after the first frame, each next one gap seconds
+// after the one before (as key_run.sh's sleeps: a slow frame delays the keys after it rather
+// than bunching them, so each key has frames of its own, as the table needs); then, gap
+// seconds after the last, q.
+class KeyScript final : public FrameObserver {
 public:
     KeyScript(std::vector<std::string> keys, double gapS);
-    void afterFrame(InputQueue& queue);
+    void afterFrame(App& app, int presented, const tp3::State& s) override;
 
 private:
     using Clock = std::chrono::steady_clock;

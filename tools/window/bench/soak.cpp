@@ -218,9 +218,11 @@ long heapInUseKiB() {
 #endif
 }
 
-Soak::Soak(const SoakOptions& options, int frames, bool paced)
-    : options_(options), frames_(frames), paced_(paced), memoryFrame_(!paced && frames - kLateReference >= kLateCompared ? kLateReference : kWarmUpEnd),
-      rng_(options.seed) {
+Soak::Soak(const SoakOptions& options, int frames) : options_(options), frames_(frames), rng_(options.seed) {}
+
+void Soak::loopStarts(bool paced) {
+    paced_ = paced;
+    memoryFrame_ = !paced && frames_ - kLateReference >= kLateCompared ? kLateReference : kWarmUpEnd;
     if (options_.frames == 0) return;
     times_ = std::make_unique<FrameTimes>(options_.log);
     say("soak: " + std::to_string(frames_) + " frames, seed " + std::to_string(options_.seed) +
@@ -233,13 +235,13 @@ bool Soak::wantsCapture(int frame) const {
     return frame == frames_ || (frame >= kWarmUpEnd && (frame - kWarmUpEnd) % kCaptureEvery == 0);
 }
 
-void Soak::captured(int frame, const tp3::State& s, const Capture& c) const {
+void Soak::captured(int frame, const tp3::State& s, const Capture& c) {
     const std::string base = options_.framesDir + "/" + std::to_string(frame);
     tp3::writePng(base + ".png", c.width, c.height, c.rgba);
     tp3::saveStateFile(base + ".json", s);
 }
 
-Soak::~Soak() {
+void Soak::loopEnded() {
     // --report-memory without --frames: the last reading is where the window closed.
     if (options_.reportMemory && rssAtEnd_ < 0 && endFrame_ > 0)
         say("memory: VmRSS after " + std::to_string(endFrame_) + " frames = " + kib(residentKiB()));
@@ -249,6 +251,7 @@ Soak::~Soak() {
         std::to_string(drags_) + " drags, " + std::to_string(wheels_) + " wheel steps, " +
         std::to_string(resizes_) + " resizes, " + std::to_string(reloads_) + " shader reloads");
     say("soak: " + times_->summary());
+    times_.reset();  // the --soak-log file closed with the loop, not at the program's exit
 }
 
 void Soak::press(App& app, const std::string& token) {
@@ -357,7 +360,7 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
     }
 }
 
-void Soak::afterFrame(int presented, const tp3::State& s) {
+void Soak::afterFrame(App&, int presented, const tp3::State& s) {
     endFrame_ = presented;
     if (times_) {
         const FrameTimes::Check check = presented <= kWarmUpEnd      ? FrameTimes::Check::None

@@ -33,15 +33,13 @@
 #include <string>
 #include "scene/state.h"
 #include "window/bench/frame_times.h"
-#include "window/presenter.h"
+#include "window/frame_observer.h"
 
 namespace tp3cli {
 class OptionReader;
 }
 
 namespace tp3w {
-
-struct App;
 
 struct SoakOptions {
     int frames = 0;            // --soak N: 0 is off
@@ -66,15 +64,17 @@ long residentKiB();
 // a live one stay resident).
 long heapInUseKiB();
 
-class Soak {
+// The window's loop drives it as its observer (window/frame_observer.h). With neither --soak
+// nor --report-memory every hook does nothing.
+class Soak final : public FrameObserver {
 public:
-    // frames: the run's --frames (the last frame, where the final memory is read); paced: the
-    // window waits for its frames' due times.
-    Soak(const SoakOptions& options, int frames, bool paced);
+    // frames: the run's --frames (the last frame, where the final memory is read).
+    Soak(const SoakOptions& options, int frames);
     Soak(const Soak&) = delete;
     Soak& operator=(const Soak&) = delete;
-    ~Soak();  // prints the summary, however the loop ended
 
+    // paced: the window waits for its frames' due times (the paced soak's own inputs).
+    void loopStarts(bool paced) override;
     // Before the window's input is drained, once per loop turn with the frames presented so
     // far: queues this frame's inputs and may resize the window (once per frame number, so a
     // frame that is skipped and retried does not get a second helping). Before the two memory
@@ -83,15 +83,17 @@ public:
     // before the end, puts them back (s), so that both readings see the same scene; at both it
     // waits for the pipelines being built (hybrid), counts them, and 5 frames later retires the
     // variants but the frame's own, so that both readings hold the same pipelines.
-    void beforeFrame(App& app, tp3::State& s, int presented);
+    void beforeFrame(App& app, tp3::State& s, int presented) override;
     // After each presented frame (s: the state it drew): times it, and reads the memory at
     // frame 500, the reference and the last frame. Throws std::runtime_error on a stall, having printed
     // the report and, with --soak-log FILE, written the last frames' states to FILE.<frame>.json.
-    void afterFrame(int presented, const tp3::State& s);
+    void afterFrame(App& app, int presented, const tp3::State& s) override;
     // Whether frame (1 for the first presented) is to be captured for --soak-frames, and the
     // capture of it with the state it drew.
-    bool wantsCapture(int frame) const;
-    void captured(int frame, const tp3::State& s, const Capture& c) const;
+    bool wantsCapture(int frame) const override;
+    void captured(int frame, const tp3::State& s, const Capture& c) override;
+    // Prints the summary, however the loop ended.
+    void loopEnded() override;
 
 private:
     void press(App& app, const std::string& token);
@@ -100,8 +102,8 @@ private:
 
     SoakOptions options_;
     int frames_;
-    bool paced_;
-    int memoryFrame_;  // the memory reference: kWarmUpEnd, or kLateReference in a long unpaced soak (soak.cpp)
+    bool paced_ = false;
+    int memoryFrame_ = 0;  // the memory reference: kWarmUpEnd, or kLateReference in a long unpaced soak (soak.cpp)
     std::mt19937_64 rng_;
     int lastFrame_ = -1;
     int tourStart_ = -1;  // the frame of the last v, which starts a tour
