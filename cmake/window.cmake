@@ -19,9 +19,10 @@ set(TP3_WINDOW_SOURCES
   tools/window/input.cpp tools/window/main_loop.cpp tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
   tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
-  tools/window/bench/bench.cpp tools/window/bench/child_process.cpp tools/window/bench/frame_times.cpp
-  tools/window/bench/key_freezes.cpp tools/window/bench/key_script.cpp tools/window/bench/key_table.cpp
-  tools/window/bench/soak.cpp tools/window/bench/state_sample.cpp tools/window/bench/state_table.cpp tools/window/bench/x_server.cpp)
+  tools/window/bench/bench.cpp tools/window/bench/bench_options.cpp tools/window/bench/child_process.cpp
+  tools/window/bench/frame_times.cpp tools/window/bench/key_freezes.cpp tools/window/bench/key_script.cpp
+  tools/window/bench/key_table.cpp tools/window/bench/soak.cpp tools/window/bench/soak_options.cpp
+  tools/window/bench/state_sample.cpp tools/window/bench/state_table.cpp tools/window/bench/x_server.cpp)
 add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_cli glfw PkgConfig::X11SHM)

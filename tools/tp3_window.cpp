@@ -1,5 +1,7 @@
 // tp3: the TP3 scene in a window. Same State, same controls table, same renderer as tp3-dump;
 // only the target differs (a swapchain, or an offscreen image shown through X shared memory).
+// Here the window (tools/window/) meets what measures it (tools/window/bench/: --bench, the
+// soak, the key table's keys), which it knows only as options and frame observers.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -15,9 +17,11 @@
 #include "scene/texture_io.h"
 #include "window/app.h"
 #include "window/bench/bench.h"
-#include "window/frame_observer.h"
+#include "window/bench/bench_options.h"
 #include "window/bench/key_script.h"
 #include "window/bench/soak.h"
+#include "window/bench/soak_options.h"
+#include "window/frame_observer.h"
 #include "window/main_loop.h"
 #include "window/options.h"
 
@@ -89,12 +93,20 @@ private:
     std::vector<FrameObserver*> list_;
 };
 
-int run(const Options& o) {
+// tp3's command line: the window's options, and beside them the bench's and the soak's.
+struct Command {
+    Options window;
+    tp3w::BenchOptions bench;
+    tp3w::SoakOptions soak;
+};
+
+int run(const Command& command) {
+    const Options& o = command.window;
     if (o.listDevices) {
         for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
         return 0;
     }
-    if (o.bench.on) return tp3w::runBench(o);
+    if (command.bench.on) return tp3w::runBench(o, command.bench);
     tp3::State s;
     if (!o.stateIn.empty()) s = tp3::loadStateFile(o.stateIn);
     if (o.lambertByDerivatives) s.lambertByDerivatives = *o.lambertByDerivatives;
@@ -132,10 +144,10 @@ int run(const Options& o) {
         if (const tp3::RasterizerThreads t = tp3::keepRasterizerThreadsApart(); !t.line.empty()) say(t.line);
         // --soak (or --report-memory alone) drives the window; a run of --bench's key table
         // presses its keys into the window's own input queue.
-        tp3w::Soak soak(o.soak, o.frames);
-        tp3w::KeyScript script(tp3::splitInputs(o.bench.inject), o.bench.keyGapMs / 1000.0);
+        tp3w::Soak soak(command.soak, o.frames);
+        tp3w::KeyScript script(tp3::splitInputs(command.bench.inject), command.bench.keyGapMs / 1000.0);
         std::vector<FrameObserver*> observers = {&soak};
-        if (!o.bench.inject.empty()) observers.push_back(&script);
+        if (!command.bench.inject.empty()) observers.push_back(&script);
         Observers watch(std::move(observers));
         tp3w::runWindow(app, o, s, &watch);
         if (o.shading == tp3::Shading::Hybrid) say(tp3::hybridSummary(app.renderer.modelPipelines));
@@ -147,15 +159,20 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    Options o;
-    const auto cli = tp3w::optionReader(o);
+    Command c;
+    tp3w::MoreOptions more;
+    more.afterPacing = [&c](tp3cli::OptionReader& cli) { tp3w::declareBenchOptions(cli, c.bench); };
+    more.testAids = [&c](tp3cli::OptionReader& cli) { tp3w::declareSoakOptions(cli, c.soak); };
+    more.hidden = [&c](tp3cli::OptionReader& cli) { tp3w::declareHiddenBenchOptions(cli, c.bench); };
+    const auto cli = tp3w::optionReader(c.window, more);
     return tp3cli::runReportingErrors("tp3", cli->usage(), [&] {
         if (!cli->parse(argc, argv)) return 0;
-        tp3w::finishOptions(o);
+        tp3w::finishSoakOptions(c.soak, c.window.frames);  // before the window's: --soak N is --frames N
+        tp3w::finishOptions(c.window);
         // lavapipe frees and refaults megabytes a draw otherwise. Not in a soak with its memory
         // reported: its bound is about leaks, and the slack kept at the top of each thread's
         // arena, which malloc_trim cannot return, would pass for one (+12 MB over 9,000 frames).
-        if (!o.soak.reportMemory) tp3::keepFreedMemoryForReuse();
-        return run(o);
+        if (!c.soak.reportMemory) tp3::keepFreedMemoryForReuse();
+        return run(c);
     });
 }

@@ -23,7 +23,7 @@ ResizeAt parseResizeAt(const std::string& v) {
 
 }  // namespace
 
-std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
+std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o, const MoreOptions& more) {
     auto cli = std::make_unique<tp3cli::OptionReader>(
         "tp3", "Opens the INF2705 TP3 scene in a window (Vulkan, GLFW). Every change prints one line.",
         "Exit status: 0 done, 1 failure (no display, Vulkan error), 2 bad usage or input,\n"
@@ -64,20 +64,19 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o) {
                "draw at most N frames a second; 0: as fast as possible (default:\n"
                "the monitor's refresh rate; unpaced with --frames)",
                [&o](const std::string& v) { o.maxFps = parseCount(v, "--max-fps", 0, 10000); });
-    declareBenchOptions(*cli, o.bench);
+    if (more.afterPacing) more.afterPacing(*cli);
     cli->text("--device", o.device, "INDEX|NAME", "pick the Vulkan device (also TP3_DEVICE); see --list-devices");
     cli->flag("--list-devices", o.listDevices, "list the Vulkan devices and exit");
     cli->section("Test aids", false);
-    declareSoakOptions(*cli, o.soak);
+    if (more.testAids) more.testAids(*cli);
     cli->hidden();
-    declareHiddenBenchOptions(*cli, o.bench);
+    if (more.hidden) more.hidden(*cli);
     cli->value("--resize-at", "FRAME:WxH", "", [&o](const std::string& v) { o.resizeAt = parseResizeAt(v); });
     cli->value("--max-variants", "N", "", [&o](const std::string& v) { o.maxVariants = parseCount(v, "--max-variants", 0, 100000); });
     return cli;
 }
 
 void finishOptions(Options& o) {
-    if (o.soak.frames > 0 && o.frames == 0) o.frames = o.soak.frames;
     if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;
     if (o.shaderDir.empty()) o.shaderDir = std::string(TP3_SOURCE_DIR) + "/shaders";
 }

@@ -1,15 +1,14 @@
 // tp3's command line: what to open, which inputs to apply first, and the test aids (--frames,
 // --screenshot, the hidden --resize-at).
 #pragma once
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include "cli_args.h"
-#include "window/bench/bench.h"
 #include "window/presenter.h"
-#include "window/bench/soak.h"
 
 namespace tp3w {
 
@@ -39,16 +38,24 @@ struct Options {
     // --max-fps N; 0 is unpaced. Unset: the monitor's refresh rate, or unpaced with --frames
     // (window/pacing.h).
     std::optional<int> maxFps;
-    BenchOptions bench;  // --bench and its options (window/bench/bench.h)
     std::optional<ResizeAt> resizeAt;  // hidden: exercises resize handling in tests
     std::optional<int> maxVariants;    // hidden: hybrid's variant bound (measuring what it costs)
-    SoakOptions soak;                  // hidden: --soak, --seed, --report-memory (window/bench/soak.h)
 };
 
-// The command line, each option declared once (tools/cli_args.h): parsing it fills o.
-std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o);
-// After parsing, the defaults that depend on other options: --soak N and --screenshot set the
-// frames when --frames was not given (to N and 1), the shaders are the source tree's.
+// Options that a program built on the window declares beside the window's own, at the places
+// its help shows them (tools/tp3_window.cpp: the bench's and the soak's); each may be empty.
+struct MoreOptions {
+    std::function<void(tp3cli::OptionReader&)> afterPacing;  // after --max-fps, in the usage
+    std::function<void(tp3cli::OptionReader&)> testAids;     // the help's "Test aids"
+    std::function<void(tp3cli::OptionReader&)> hidden;       // neither in the usage nor the help
+};
+
+// The command line, each option declared once (tools/cli_args.h): parsing it fills o (and
+// whatever `more` declares).
+std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o, const MoreOptions& more = {});
+// After parsing, the defaults that depend on other options: --screenshot sets the frames to 1
+// when they are still 0 (no --frames, nor a default the program set before this call), the
+// shaders are the source tree's.
 void finishOptions(Options& o);
 
 }  // namespace tp3w

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "window/bench/bench_options.h"
 #include "window/bench/child_process.h"
 #include "window/bench/key_freezes.h"
 #include "window/bench/key_script.h"

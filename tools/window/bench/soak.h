@@ -33,26 +33,10 @@
 #include <string>
 #include "scene/state.h"
 #include "window/bench/frame_times.h"
+#include "window/bench/soak_options.h"
 #include "window/frame_observer.h"
 
-namespace tp3cli {
-class OptionReader;
-}
-
 namespace tp3w {
-
-struct SoakOptions {
-    int frames = 0;            // --soak N: 0 is off
-    uint64_t seed = 1;         // --seed S
-    bool reportMemory = false;  // --report-memory (implied by --soak)
-    std::string log;            // --soak-log FILE: one line per frame (window/bench/frame_times.h)
-    std::string framesDir;      // --soak-frames DIR: frames presented and their states
-    std::string fixTextures;    // --soak-fix-textures DIR: TP3_TEXTURE_DIR from frame 600
-};
-
-// Declares --soak N (which implies --report-memory), --seed S, --soak-log FILE and
-// --report-memory (a malformed or out-of-range value is a UsageError naming the option).
-void declareSoakOptions(tp3cli::OptionReader& cli, SoakOptions& options);
 
 // The resident set size of this process, in kB, from /proc/self/status (-1 if unreadable),
 // after malloc_trim (glibc) has handed the allocator's free pages back.

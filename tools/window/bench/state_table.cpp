@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include "scene/state.h"
-#include "window/bench/bench.h"
+#include "window/bench/bench_options.h"
 #include "window/bench/child_process.h"
 #include "window/bench/key_freezes.h"
 #include "window/bench/models.h"
