@@ -83,7 +83,7 @@ target_include_directories(tp3_cli PUBLIC ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(tp3_cli PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3_cli PUBLIC tp3_engine PRIVATE CLI11::CLI11)
 
-add_executable(tp3-dump tools/tp3_dump.cpp tools/dump_bench.cpp)
+add_executable(tp3-dump tools/tp3_dump.cpp tools/bench/dump_bench.cpp)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-dump PRIVATE tp3_cli)
 

@@ -181,9 +181,9 @@ tp3_bad_input(badinput_display_lost_swapchain EXPECT 0 LABEL window
 # ---- soak (label soak) ----
 # Three soaks, each its own seed, at 320x240 with validation on: seeded random keys (every key of
 # the table but q and ESC; v after frames 1 and 455 and every 2,500th), drags, wheel steps and
-# resizes, after two warm-up tours (tools/window/bench/soak.cpp). Each frame's time and inputs go to
+# resizes, after two warm-up tours (tools/bench/window/soak.cpp). Each frame's time and inputs go to
 # build/soak/<test>.log; after the warm-up (frame 1,000) a frame over the larger of 1 s and 50
-# times the median stops the run (window/bench/frame_times.h); the median and worst frame are printed.
+# times the median stops the run (bench/window/frame_times.h); the median and worst frame are printed.
 # The memory is read at a reference frame and after the last, each after 10 frames of the same
 # scene (soak.cpp): frame 2,000 in the 10,000-frame soaks (lavapipe compiles code for the
 # combinations the random keys meet first until then), else frame 1,000. The heap in use at the

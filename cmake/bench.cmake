@@ -1,4 +1,4 @@
-# tp3-bench (tools/tp3_bench.cpp, tools/bench/): error against cost of the illumination
+# tp3-bench (tools/tp3_bench.cpp, tools/bench/accuracy/): error against cost of the illumination
 # models, against the exact reference of engine/reference/exact.h. The build does not run it:
 # docs/bench/ is the committed output of one run (regenerate with
 # `build/tp3-bench --out bench-out`, then copy what docs/bench/README.md lists).
@@ -64,7 +64,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
   message(STATUS "${CSV}: ${rows} rows, ${width} columns, all finite")
   return()
 endif()
-file(GLOB TP3_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/bench/*.cpp)
+file(GLOB TP3_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/bench/accuracy/*.cpp)
 add_executable(tp3-bench tools/tp3_bench.cpp ${TP3_BENCH_SOURCES})
 target_compile_options(tp3-bench PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-bench PRIVATE tp3_cli)

@@ -11,19 +11,21 @@ find_package(glfw3 REQUIRED)
 # libxcb with MIT-SHM (libxcb-shm0-dev); Xlib (libx11-dev) only for GLFW's display handle
 # (GLFW/glfw3native.h also includes Xrandr.h: libxrandr-dev).
 pkg_check_modules(X11SHM REQUIRED IMPORTED_TARGET xcb xcb-shm x11)
-# tools/window/ is the window itself (loop, input, presenters, pacing, title); tools/window/bench/
+# tools/window/ is the window itself (loop, input, presenters, pacing, title); tools/bench/window/
 # is what only the benchmarks and the tests drive (--bench and its X server, --soak, the
-# frame-time log).
+# frame-time log), which the window knows only through its frame observer and its options'
+# hooks; tools/tp3_window.cpp joins the two.
 set(TP3_WINDOW_SOURCES
   tools/window/app.cpp tools/window/fallback_presenter.cpp tools/window/faults.cpp
   tools/window/input.cpp tools/window/main_loop.cpp tools/window/options.cpp tools/window/pacing.cpp tools/window/shm_presenter.cpp
   tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp tools/window/title.cpp
-  tools/window/x11_glfw.cpp tools/window/x11_shm.cpp
-  tools/window/bench/bench.cpp tools/window/bench/bench_options.cpp tools/window/bench/child_process.cpp
-  tools/window/bench/frame_times.cpp tools/window/bench/key_freezes.cpp tools/window/bench/key_script.cpp
-  tools/window/bench/key_table.cpp tools/window/bench/soak.cpp tools/window/bench/soak_options.cpp
-  tools/window/bench/state_sample.cpp tools/window/bench/state_table.cpp tools/window/bench/x_server.cpp)
-add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES})
+  tools/window/x11_glfw.cpp tools/window/x11_shm.cpp)
+set(TP3_WINDOW_BENCH_SOURCES
+  tools/bench/window/bench.cpp tools/bench/window/bench_options.cpp tools/bench/window/child_process.cpp
+  tools/bench/window/frame_times.cpp tools/bench/window/key_freezes.cpp tools/bench/window/key_script.cpp
+  tools/bench/window/key_table.cpp tools/bench/window/soak.cpp tools/bench/window/soak_options.cpp
+  tools/bench/window/state_sample.cpp tools/bench/window/state_table.cpp tools/bench/window/x_server.cpp)
+add_executable(tp3 tools/tp3_window.cpp ${TP3_WINDOW_SOURCES} ${TP3_WINDOW_BENCH_SOURCES})
 target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3 PRIVATE tp3_cli glfw PkgConfig::X11SHM)
 
@@ -41,9 +43,9 @@ if(TP3_BUILD_TESTS)
                  tests/window/key_freezes_test.cpp tests/window/frame_log_test.cpp
                  tests/window/state_sample_test.cpp
                  tools/window/input.cpp tools/window/pacing.cpp
-                 tools/window/bench/key_freezes.cpp tools/window/bench/state_sample.cpp tools/window/frame_log.cpp)
+                 tools/bench/window/key_freezes.cpp tools/bench/window/state_sample.cpp tools/window/frame_log.cpp)
   target_include_directories(tp3_window_input_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools)
-  # The freeze rule's test runs tools/measure/freezes.py on the same log.
+  # The freeze rule's test runs tools/bench/measure/freezes.py on the same log.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   target_compile_definitions(tp3_window_input_tests PRIVATE TP3_PYTHON="${Python3_EXECUTABLE}")
   target_compile_options(tp3_window_input_tests PRIVATE ${TP3_WARNINGS})
@@ -353,7 +355,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
 
   # tp3 --bench's key table, briefly (one model, size and shading, keys 0.4 s apart), with the
   # validation layer on in every run: each key of the sequence (the one of
-  # tools/window/bench/key_script.cpp) has its row in the cold and the warm table, the summary
+  # tools/bench/window/key_script.cpp) has its row in the cold and the warm table, the summary
   # has both, and the cold run started with empty caches and left files in them. No time is
   # checked: a benchmark.
   set(sequence i i r s a z d e j u x p LEFT UP RIGHT DOWN t c k o o i r g n n t o SPACE 0 v m)

@@ -1,7 +1,7 @@
 // tp3-bench: accuracy against cost of the illumination models. Renders each case on the
 // Vulkan device, times it (GPU timestamps and CPU wall time), and measures its error against
 // the exact reference (engine/reference/exact.h); writes results.csv, results.md, the error
-// maps of one scene, and the plots (tools/bench_plots.py).
+// maps of one scene, and the plots (tools/bench/accuracy/bench_plots.py).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,12 +12,12 @@
 #include <string>
 #include <thread>
 #include <tuple>
-#include "bench/counts.h"
-#include "bench/error.h"
-#include "bench/plan.h"
-#include "bench/progress.h"
-#include "bench/report.h"
-#include "bench/timing.h"
+#include "bench/accuracy/counts.h"
+#include "bench/accuracy/error.h"
+#include "bench/accuracy/plan.h"
+#include "bench/accuracy/progress.h"
+#include "bench/accuracy/report.h"
+#include "bench/accuracy/timing.h"
 #include "cli_args.h"
 #include "gpu/check.h"
 #include "gpu/heap_reuse.h"
@@ -108,7 +108,7 @@ void declareOptions(tp3cli::OptionReader& cli, Options& o) {
              "caster; by default the models with an exact shape take the GPU's\n"
              "(the accuracy lens, checked against the CPU's by\n"
              "tests/render/exact_lens_test.cpp) and only the teapot the CPU's");
-    cli.flag("--no-plots", o.plots, "do not run tools/bench_plots.py", false);
+    cli.flag("--no-plots", o.plots, "do not run tools/bench/accuracy/bench_plots.py", false);
     cli.flag("--validate", o.validate,
              "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
     cli.text("--device", o.device, "INDEX|NAME", "the Vulkan device (also TP3_DEVICE)");
@@ -318,7 +318,7 @@ void runPlots(const std::string& out) {
         std::fprintf(stderr, "tp3-bench: no python3 with matplotlib (Debian: python3-matplotlib); plots skipped\n");
         return;
     }
-    const std::string script = std::string(TP3_SOURCE_DIR) + "/tools/bench_plots.py";
+    const std::string script = std::string(TP3_SOURCE_DIR) + "/tools/bench/accuracy/bench_plots.py";
     const std::string cmd = shellQuote(python) + " " + shellQuote(script) + " " + shellQuote(out);
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "tp3-bench: %s failed; plots incomplete\n", script.c_str());
 }

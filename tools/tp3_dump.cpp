@@ -7,8 +7,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include "bench/dump_bench.h"
 #include "cli_args.h"
-#include "dump_bench.h"
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
 #include "gpu/heap_reuse.h"

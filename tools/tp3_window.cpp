@@ -1,6 +1,6 @@
 // tp3: the TP3 scene in a window. Same State, same controls table, same renderer as tp3-dump;
 // only the target differs (a swapchain, or an offscreen image shown through X shared memory).
-// Here the window (tools/window/) meets what measures it (tools/window/bench/: --bench, the
+// Here the window (tools/window/) meets what measures it (tools/bench/window/: --bench, the
 // soak, the key table's keys), which it knows only as options and frame observers.
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +8,11 @@
 #include <string>
 #include <vector>
 #include <utility>
+#include "bench/window/bench.h"
+#include "bench/window/bench_options.h"
+#include "bench/window/key_script.h"
+#include "bench/window/soak.h"
+#include "bench/window/soak_options.h"
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
 #include "gpu/heap_reuse.h"
@@ -16,11 +21,6 @@
 #include "scene/state_json.h"
 #include "scene/texture_io.h"
 #include "window/app.h"
-#include "window/bench/bench.h"
-#include "window/bench/bench_options.h"
-#include "window/bench/key_script.h"
-#include "window/bench/soak.h"
-#include "window/bench/soak_options.h"
 #include "window/frame_observer.h"
 #include "window/main_loop.h"
 #include "window/options.h"

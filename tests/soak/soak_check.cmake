@@ -1,6 +1,6 @@
 # The soak test, with cmake -P (cmake/badinput.cmake): runs CMD (tp3 --soak N ... under
 # xvfb-run, validation on) and checks that
-#   - it exits 0 (no crash, no stall: tp3 stops at the first and exits 1, window/bench/frame_times.h;
+#   - it exits 0 (no crash, no stall: tp3 stops at the first and exits 1, bench/window/frame_times.h;
 #     --validate's exit 3 means a validation message) having presented all FRAMES frames, with
 #     no validation or sanitizer message in its output, each press of v having reloaded the
 #     shaders, and printed its median and worst frame;
@@ -48,7 +48,7 @@ endforeach()
 if(NOT all MATCHES "soak: ${FRAMES} frames presented")
   message(FATAL_ERROR "tp3 did not present ${FRAMES} frames")
 endif()
-# Key v is pressed on fixed frames (tools/window/bench/soak.cpp): each press must have reloaded.
+# Key v is pressed on fixed frames (tools/bench/window/soak.cpp): each press must have reloaded.
 if(all MATCHES "shader reload failed")
   message(FATAL_ERROR "a shader reload failed during the soak")
 endif()

@@ -1,9 +1,9 @@
-// The key table's freeze rule (tools/window/bench/key_freezes.h) on synthetic frame logs.
+// The key table's freeze rule (tools/bench/window/key_freezes.h) on synthetic frame logs.
 #include <gtest/gtest.h>
 #include <cstdio>
 #include <string>
 #include <vector>
-#include "window/bench/key_freezes.h"
+#include "bench/window/key_freezes.h"
 
 namespace {
 
@@ -111,11 +111,11 @@ TEST(KeyFreezes, BeforeIsTheMedianOfTheFramesJustBeforeTheKeysFrame) {
     EXPECT_DOUBLE_EQ(k[0].steadyMs, 3);
 }
 
-// The keys line tools/measure/freezes.py prints for log (its second, without the indent),
+// The keys line tools/bench/measure/freezes.py prints for log (its second, without the indent),
 // run by the Python found at configure time; "" when it fails.
 std::string freezesPy(const std::string& log) {
     const std::string command = std::string("'") + TP3_PYTHON + "' '" + TP3_SOURCE_DIR +
-                                "/tools/measure/freezes.py' '" + log + "' 2>&1";
+                                "/tools/bench/measure/freezes.py' '" + log + "' 2>&1";
     std::FILE* p = popen(command.c_str(), "r");
     if (!p) return "";
     std::string out;
@@ -132,7 +132,7 @@ std::string freezesPy(const std::string& log) {
 }
 
 // A real run's log (the teapot, hybrid, cold caches, the key table's sequence on a loaded
-// machine): each key's worst interval and freeze as tools/measure/freezes.py prints them for
+// machine): each key's worst interval and freeze as tools/bench/measure/freezes.py prints them for
 // the same file ("key worst" with a * for a freeze), so the two stay the same rule.
 TEST(KeyFreezes, AgreesWithFreezesPyOnARealLog) {
     const std::string log = std::string(TP3_SOURCE_DIR) + "/tests/window/key_run_frames.tsv";

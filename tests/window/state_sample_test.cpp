@@ -1,10 +1,10 @@
-// The state table's sample (tools/window/bench/state_sample.h): each row's keys reach the state
+// The state table's sample (tools/bench/window/state_sample.h): each row's keys reach the state
 // its name says, through the controls table the window uses, and no state comes twice.
 #include <gtest/gtest.h>
 #include <set>
 #include <string>
+#include "bench/window/state_sample.h"
 #include "scene/controls.h"
-#include "window/bench/state_sample.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // What the window's loop (window/main_loop.h) tells, and asks, whatever watches or drives it
 // from outside: the soak, the key table's scripted keys and the bench's stopwatch
-// (tools/window/bench/) are observers, so the window itself knows nothing of them. Every hook
+// (tools/bench/window/) are observers, so the window itself knows nothing of them. Every hook
 // does nothing by default.
 #pragma once
 #include "scene/state.h"
