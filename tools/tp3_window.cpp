@@ -1,12 +1,18 @@
 // tp3: the TP3 scene in a window. Same State, same controls table, same renderer as tp3-dump;
 // only the target differs (a swapchain, or an offscreen image shown through X shared memory).
+// Here the window (tools/window/) meets what measures it (tools/bench/window/: --bench, the
+// soak, the key table's keys), which it knows only as options and frame observers.
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 #include <utility>
+#include "bench/window/bench.h"
+#include "bench/window/bench_options.h"
+#include "bench/window/key_script.h"
+#include "bench/window/soak.h"
+#include "bench/window/soak_options.h"
 #include "controls/controls.h"
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
@@ -15,15 +21,15 @@
 #include "io/state_json.h"
 #include "io/texture_io.h"
 #include "window/app.h"
-#include "window/bench/bench.h"
-#include "window/bench/key_script.h"
-#include "window/bench/soak.h"
+#include "window/frame_observer.h"
 #include "window/main_loop.h"
 #include "window/options.h"
 
 namespace {
 
 using tp3w::App;
+using tp3w::Capture;
+using tp3w::FrameObserver;
 using tp3w::Options;
 
 void say(const std::string& line) {
@@ -56,12 +62,51 @@ void endWithoutIdleWork(App& app, tp3::ValidationLog& log, bool validate) {
     std::_Exit(code);
 }
 
-int run(const Options& o) {
+// The loop's observers, each hook passed on to each in order: the soak, then --bench-inject's
+// keys (a hidden option, which a soak may be given too).
+class Observers final : public FrameObserver {
+public:
+    explicit Observers(std::vector<FrameObserver*> list) : list_(std::move(list)) {}
+    void loopStarts(bool paced) override {
+        for (FrameObserver* o : list_) o->loopStarts(paced);
+    }
+    void beforeFrame(App& app, tp3::State& s, int presented) override {
+        for (FrameObserver* o : list_) o->beforeFrame(app, s, presented);
+    }
+    void afterFrame(App& app, int presented, const tp3::State& s) override {
+        for (FrameObserver* o : list_) o->afterFrame(app, presented, s);
+    }
+    bool wantsCapture(int frame) const override {
+        for (const FrameObserver* o : list_)
+            if (o->wantsCapture(frame)) return true;
+        return false;
+    }
+    void captured(int frame, const tp3::State& s, const Capture& c) override {
+        for (FrameObserver* o : list_)
+            if (o->wantsCapture(frame)) o->captured(frame, s, c);
+    }
+    void loopEnded() override {
+        for (FrameObserver* o : list_) o->loopEnded();
+    }
+
+private:
+    std::vector<FrameObserver*> list_;
+};
+
+// tp3's command line: the window's options, and beside them the bench's and the soak's.
+struct Command {
+    Options window;
+    tp3w::BenchOptions bench;
+    tp3w::SoakOptions soak;
+};
+
+int run(const Command& command) {
+    const Options& o = command.window;
     if (o.listDevices) {
         for (const std::string& line : tp3::describeDevices()) std::printf("%s\n", line.c_str());
         return 0;
     }
-    if (o.bench.on) return tp3w::runBench(o);
+    if (command.bench.on) return tp3w::runBench(o, command.bench);
     tp3::State s;
     if (!o.stateIn.empty()) s = tp3::loadStateFile(o.stateIn);
     if (o.lambertByDerivatives) s.lambertByDerivatives = *o.lambertByDerivatives;
@@ -97,11 +142,14 @@ int run(const Options& o) {
         say(std::string("device: ") + app.ctx.properties.deviceName);
         say(tp3::anisotropyChoice(app.ctx));
         if (const tp3::RasterizerThreads t = tp3::keepRasterizerThreadsApart(); !t.line.empty()) say(t.line);
-        // A run of --bench's key table: the keys pressed into the window's own input queue.
-        tp3w::KeyScript script(tp3::splitInputs(o.bench.inject), o.bench.keyGapMs / 1000.0);
-        std::function<void(int)> afterFrame;
-        if (!o.bench.inject.empty()) afterFrame = [&](int) { script.afterFrame(app.input); };
-        tp3w::runWindow(app, o, s, afterFrame);
+        // --soak (or --report-memory alone) drives the window; a run of --bench's key table
+        // presses its keys into the window's own input queue.
+        tp3w::Soak soak(command.soak, o.frames);
+        tp3w::KeyScript script(tp3::splitInputs(command.bench.inject), command.bench.keyGapMs / 1000.0);
+        std::vector<FrameObserver*> observers = {&soak};
+        if (!command.bench.inject.empty()) observers.push_back(&script);
+        Observers watch(std::move(observers));
+        tp3w::runWindow(app, o, s, &watch);
         if (o.shading == tp3::Shading::Hybrid) say(tp3::hybridSummary(app.renderer.modelPipelines));
         endWithoutIdleWork(app, *log, co.validate);
     }  // everything destroyed here: the layer reports leaks now, before the count is read
@@ -111,15 +159,20 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    Options o;
-    const auto cli = tp3w::optionReader(o);
+    Command c;
+    tp3w::MoreOptions more;
+    more.afterPacing = [&c](tp3cli::OptionReader& cli) { tp3w::declareBenchOptions(cli, c.bench); };
+    more.testAids = [&c](tp3cli::OptionReader& cli) { tp3w::declareSoakOptions(cli, c.soak); };
+    more.hidden = [&c](tp3cli::OptionReader& cli) { tp3w::declareHiddenBenchOptions(cli, c.bench); };
+    const auto cli = tp3w::optionReader(c.window, more);
     return tp3cli::runReportingErrors("tp3", cli->usage(), [&] {
         if (!cli->parse(argc, argv)) return 0;
-        tp3w::finishOptions(o);
+        tp3w::finishSoakOptions(c.soak, c.window.frames);  // before the window's: --soak N is --frames N
+        tp3w::finishOptions(c.window);
         // lavapipe frees and refaults megabytes a draw otherwise. Not in a soak with its memory
         // reported: its bound is about leaks, and the slack kept at the top of each thread's
         // arena, which malloc_trim cannot return, would pass for one (+12 MB over 9,000 frames).
-        if (!o.soak.reportMemory) tp3::keepFreedMemoryForReuse();
-        return run(o);
+        if (!c.soak.reportMemory) tp3::keepFreedMemoryForReuse();
+        return run(c);
     });
 }

@@ -175,7 +175,7 @@ void noteFrameVariants(ModelPipelines& m, const std::vector<PipelineKey>& keys);
 int dropStaleAnticipated(Context& ctx, ModelPipelines& m);
 // Every variant but the latest frame's own (frameOwn), ready or made and waiting for its first
 // draw, is retired, destroyed once no frame in flight can use it; returns how many. For the
-// soak's memory readings (window/bench/soak.h): which dozen variants the bound keeps depends on
+// soak's memory readings (bench/window/soak.h): which dozen variants the bound keeps depends on
 // the keys just before, and one costs 2-4 MB, so both readings hold the über pipelines and the
 // same frame's variants only.
 int retireVariantsButTheFrames(ModelPipelines& m);

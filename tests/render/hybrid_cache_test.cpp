@@ -183,7 +183,7 @@ TEST_F(SpecializedVsUber, EvictionNeverDestroysAPipelineInFlight) {
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
 }
 
-// The soak's memory readings (window/bench/soak.cpp): retiring keeps the frame's own variants
+// The soak's memory readings (bench/window/soak.cpp): retiring keeps the frame's own variants
 // and mesh and nothing else of the bounded caches (the teapot's filled-wireframe corners, drawn
 // by an earlier state, go too); what was retired is destroyed once no frame can draw it, and
 // the frames before and after are the same.
