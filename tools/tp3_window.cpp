@@ -133,7 +133,7 @@ int run(const Command& command) {
         tp3::RendererOptions ro;
         ro.shading = o.shading;
         ro.wireframe = o.wireframe;
-        ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/renderer.h)
+        ro.warmDraws = true;  // first draws off-frame (CPU devices only: render/first_draws.h)
         ro.uberAtCreation = false;  // the first frame first (window/main_loop.cpp)
         if (o.maxVariants) ro.maxVariants = size_t(*o.maxVariants);
         if (o.pipelineCache) ro.pipelineCachePath = tp3::defaultPipelineCachePath();

@@ -210,7 +210,7 @@ void createDevice(Context& ctx, const ContextOptions& o) {
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(ctx.physical, &supported);
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    // Without it, Lambert takes its face normal from derivatives (render/renderer.cpp).
+    // Without it, Lambert takes its face normal from derivatives (render/pass_shape.cpp asDrawnHere).
     features.features.geometryShader = supported.geometryShader && !o.withoutGeometryShader;
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
     features.features.wideLines = supported.wideLines;

@@ -5,7 +5,7 @@
 // llvmpipe (lavapipe) compiles a pipeline's code at its first draw, on the queue thread, not in
 // vkCreateGraphicsPipelines: a variant the worker has created would still cost its first frame
 // 4-8 ms (Mesa's cache warm) to 100 ms (cold). With warmFirst, a created variant waits in
-// `created` until the renderer has drawn one frame with it off-screen (renderer.h
+// `created` until the renderer has drawn one frame with it off-screen (first_draws.h
 // warmNextVariant, in the window's idle time), and only then joins `ready`.
 #pragma once
 #include <chrono>

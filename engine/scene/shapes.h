@@ -30,7 +30,7 @@ const char* modelName(int model);
 // Whether the model's mesh bounds a convex solid at every tessellation (cube, second cube,
 // sphere, capped cylinder and cone; not the torus or the teapot): then any ray meets at most one
 // front face and one back face, the front one nearer, so the transparent texels composite
-// exactly in two blended passes, without per-pixel lists (render/renderer.cpp). Pinned against
+// exactly in two blended passes, without per-pixel lists (render/pass_shape.cpp). Pinned against
 // the meshes by tests/unit/visibility_test.cpp (scene/mesh_bounds.h, isConvex).
 bool modelIsConvex(int model);
 

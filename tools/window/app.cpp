@@ -153,7 +153,7 @@ void startShaderReload(App& app, const std::string& dir, const tp3::State& s) {
     }
     auto reload = std::make_unique<App::Reload>();
     reload->dir = dir;
-    // By value: the worker reads the renderer's immutable parts only (render/renderer.h).
+    // By value: the worker reads the renderer's immutable parts only (render/shader_sets.h).
     reload->building = std::async(std::launch::async, [&r = app.renderer, recipe = tp3::shaderSetRecipe(app.renderer, &s), dir] {
         // At the normal priority, not the anticipation's idle one: asked for, it must finish on
         // a machine busy with other work too (at SCHED_IDLE the hybrid soak's reload, beside a

@@ -57,7 +57,7 @@ void openApp(App& app, int width, int height, tp3::ContextOptions options,
 bool reloadShaders(App& app, const std::string& dir);
 // Key v while the window runs: starts the same in the background (the previous pipelines keep
 // drawing); a second v while one is under way is refused with a line. s: the frame on screen
-// (hybrid: its variants are made again with the set, render/renderer.h shaderSetRecipe).
+// (hybrid: its variants are made again with the set, render/shader_sets.h shaderSetRecipe).
 void startShaderReload(App& app, const std::string& dir, const tp3::State& s);
 // In the idle time between frames: takes the built set (or prints the compile error and drops
 // it), first-draws one of its pipelines off-screen, or swaps it in when all are drawn and prints

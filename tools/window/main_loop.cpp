@@ -24,7 +24,7 @@ void say(const std::string& line) {
     std::fflush(stdout);
 }
 
-// Builds and first-draws off-screen what the frames after the first may use (render/renderer.h).
+// Builds and first-draws off-screen what the frames after the first may use (render/first_draws.h).
 void warmUpAfterFirstFrame(App& app, const tp3::State& shown) {
     const double start = glfwGetTime();
     tp3::State like = shown;  // at the framebuffer's size: the transparency lists are made for it
