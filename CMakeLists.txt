@@ -75,6 +75,11 @@ target_link_libraries(tp3_engine PUBLIC
   Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json PkgConfig::SPNG
   Threads::Threads)
 add_dependencies(tp3_engine tp3_shaders)
+# The run-time shader compiler (engine/gpu/shader_compiler.cpp, key v) is part of the engine so
+# the unit tests can call it headless. Threads was found first (glslang's targets name it).
+find_package(glslang REQUIRED)
+target_link_libraries(tp3_engine PUBLIC
+  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 
 # ---- tools ----
 # The command-line reader of the five programs (CLI11 behind it, compiled here once).
@@ -90,12 +95,17 @@ target_link_libraries(tp3-dump PRIVATE tp3_cli)
 include(cmake/artifacts.cmake)          # failed image comparisons' images, for the tests below
 include(cmake/textures.cmake)
 include(cmake/window.cmake)
-include(cmake/badinput.cmake OPTIONAL)  # bad-input, display-loss and soak tests
-include(cmake/exr.cmake)               # OpenEXR output of float frames (tinyexr)
-include(cmake/figures.cmake OPTIONAL)  # the statement's figures, rendered
 include(cmake/bench.cmake OPTIONAL)    # tp3-bench: accuracy against time
-include(cmake/fuzz.cmake OPTIONAL)     # libFuzzer targets for the loaders
 include(cmake/remise.cmake)            # remise.zip, the course's hand-in
+# The Windows build (tools/build-windows.sh) leaves out what needs Linux: the X server and
+# POSIX processes of the bad-input, display-loss and soak tests, tinyexr (not built for it),
+# the figures' maker (posix_spawn) and libFuzzer (clang).
+if(NOT WIN32)
+  include(cmake/badinput.cmake OPTIONAL)  # bad-input, display-loss and soak tests
+  include(cmake/exr.cmake)               # OpenEXR output of float frames (tinyexr)
+  include(cmake/figures.cmake OPTIONAL)  # the statement's figures, rendered
+  include(cmake/fuzz.cmake OPTIONAL)     # libFuzzer targets for the loaders
+endif()
 
 if(TP3_BUILD_TESTS)
   enable_testing()

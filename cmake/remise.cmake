@@ -12,7 +12,7 @@ add_custom_target(remise
 
 # Not in the sanitizer build: the unpacked copy is built without sanitizers either way, so there
 # it would only repeat the normal build's test (a whole second build of the engine).
-if(TP3_BUILD_TESTS AND NOT TP3_SANITIZE)
+if(TP3_BUILD_TESTS AND NOT TP3_SANITIZE AND NOT WIN32)  # Windows: the Linux build checks the hand-in
   # Unpacks the zip elsewhere, builds tp3-dump there, and its textured frame must be this
   # tree's tp3-dump's byte for byte: the hand-in is whole.
   add_test(NAME remise_builds_and_renders

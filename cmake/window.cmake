@@ -1,12 +1,22 @@
 # The interactive window program tp3 (GLFW), its runtime shader compiler and its tests.
 
-# The runtime shader compiler (engine/gpu/shader_compiler.cpp, key v) is part of the engine so
-# the unit tests can call it headless. Threads was found first (glslang's targets name it).
-find_package(glslang REQUIRED)
-target_link_libraries(tp3_engine PUBLIC
-  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
-
 find_package(glfw3 REQUIRED)
+if(WIN32)
+  # Windows (tools/build-windows.sh): the swapchain presents (VK_KHR_win32_surface, through GLFW);
+  # x11_none.cpp says why the shared-memory path is off, and bench_none.cpp why --bench is (it
+  # runs tp3 in an X server of its own). The window's tests need Xvfb and are left out.
+  add_executable(tp3 tools/tp3_window.cpp
+    tools/window/app.cpp tools/window/fallback_presenter.cpp tools/window/faults.cpp
+    tools/window/input.cpp tools/window/main_loop.cpp tools/window/options.cpp tools/window/pacing.cpp
+    tools/window/shm_presenter.cpp tools/window/frame_log.cpp tools/window/swapchain_presenter.cpp
+    tools/window/title.cpp tools/window/x11_none.cpp
+    tools/bench/window/bench_none.cpp tools/bench/window/bench_options.cpp tools/bench/window/frame_times.cpp
+    tools/bench/window/key_freezes.cpp tools/bench/window/key_script.cpp tools/bench/window/soak.cpp
+    tools/bench/window/soak_options.cpp tools/bench/window/state_sample.cpp)
+  target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
+  target_link_libraries(tp3 PRIVATE tp3_cli glfw)
+  return()
+endif()
 # The shared-memory present path (tools/window/x11_shm.cpp): a connection of its own through
 # libxcb with MIT-SHM (libxcb-shm0-dev); Xlib (libx11-dev) only for GLFW's display handle
 # (GLFW/glfw3native.h also includes Xrandr.h: libxrandr-dev).

@@ -3,7 +3,18 @@ include(GoogleTest)
 
 # TP3_TEST_ENV (top level): lavapipe pinned, validation on, the pipeline cache in the build tree.
 
+# On Windows (tools/build-windows.sh) the programs run through Wine: TP3_RUN goes before each
+# program a test script runs (CMake adds the emulator itself to gtest's and add_test's own).
+set(TP3_RUN "")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(TP3_RUN "${CMAKE_CROSSCOMPILING_EMULATOR};")
+endif()
+
 file(GLOB TP3_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+if(WIN32)
+  # Linux's own: the resident memory from /proc (heap_reuse_test.cpp).
+  list(REMOVE_ITEM TP3_UNIT_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/heap_reuse_test.cpp)
+endif()
 # texture_art: the drawing of the two textures (tools/, tp3-make-textures), checked against the PNGs.
 add_executable(tp3_unit_tests ${TP3_UNIT_TESTS} ${CMAKE_SOURCE_DIR}/tools/texture_art.cpp)
 target_compile_options(tp3_unit_tests PRIVATE ${TP3_WARNINGS})
@@ -11,6 +22,10 @@ target_link_libraries(tp3_unit_tests PRIVATE tp3_engine tp3_cli GTest::gtest_mai
 gtest_discover_tests(tp3_unit_tests PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
 
 file(GLOB TP3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+if(WIN32)
+  # Linux's own: llvmpipe's threads found in /proc and pinned with sched_setaffinity.
+  list(REMOVE_ITEM TP3_RENDER_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/render/rasterizer_threads_test.cpp)
+endif()
 add_executable(tp3_render_tests ${TP3_RENDER_TESTS})
 target_compile_options(tp3_render_tests PRIVATE ${TP3_WARNINGS})
 target_include_directories(tp3_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,6 +33,8 @@ target_link_libraries(tp3_render_tests PRIVATE tp3_engine tp3_test_artifacts GTe
 gtest_discover_tests(tp3_render_tests
   PROPERTIES LABELS "render;${TP3_ASAN_LABEL}" ENVIRONMENT "${TP3_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
+# The artifacts' sub-processes, the hosted CI file and the docs are checked by the Linux build.
+if(NOT WIN32)
 # The failure artifacts of the image comparisons (tests/artifacts.h): each kind of comparison
 # fails on purpose in a sub-process and leaves its three images. OnPurpose.* are those failures,
 # run only by the other tests of the binary, never by ctest itself.
@@ -52,10 +69,11 @@ add_test(NAME docs_options_and_links COMMAND Python3::Interpreter ${CMAKE_CURREN
          --root ${CMAKE_SOURCE_DIR} ${TP3_DOCS_PROGRAMS})
 add_test(NAME docs_checker_self_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py --self-test)
 set_tests_properties(docs_options_and_links docs_checker_self_test PROPERTIES LABELS docs TIMEOUT 120)
+endif()
 
 # The command-line contract of tp3-dump: misuse exits 2 with a message and the usage line.
 function(tp3_cli_test name expect pattern)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXPECT=${expect}
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${TP3_RUN}${ARGN}" -DEXPECT=${expect}
            "-DPATTERN=${pattern}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
   set_tests_properties(${name} PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
 endfunction()
@@ -75,7 +93,7 @@ tp3_cli_test(dump_out_folder_missing 2 "--state-out: the folder .* does not exis
 tp3_cli_test(dump_bad_shading 2 "--shading: expected uber, specialized or hybrid.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --shading fast)
 # The accuracy lens: its line's form and sane numbers; the teapot (no exact shape) and a bad
 # choice are refused with a message.
-add_test(NAME dump_lens_stats COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump> -DOUT=${out}
+add_test(NAME dump_lens_stats COMMAND ${CMAKE_COMMAND} "-DDUMP=${TP3_RUN}$<TARGET_FILE:tp3-dump>" -DOUT=${out}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/lens_stats.cmake)
 set_tests_properties(dump_lens_stats PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
 tp3_cli_test(dump_lens_teapot 2 "--lens: the teapot has no exact shape.*usage: tp3-dump" $<TARGET_FILE:tp3-dump> --keys "m m m" --lens exact --out ${out}/x.png)
@@ -86,7 +104,7 @@ tp3_cli_test(dump_lens_bad_choice 2 "--lens: expected frame, exact or error.*usa
 tp3_cli_test(dump_lambert_default_geometry 0 "specialized\\[0,[^]]*\\]\\+geometry"
              $<TARGET_FILE:tp3-dump> --validate --keys i --list-pipelines --out ${out}/lambert_geometry.png)
 add_test(NAME dump_lambert_derivatives COMMAND ${CMAKE_COMMAND}
-         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--lambert;derivatives;--keys;i;--list-pipelines;--out;${out}/lambert_derivatives.png"
+         "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--lambert;derivatives;--keys;i;--list-pipelines;--out;${out}/lambert_derivatives.png"
          -DEXPECT=0 "-DPATTERN=specialized\\[0,[0-9,-]*\\]" "-DABSENT=\\+geometry"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(dump_lambert_derivatives PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
@@ -94,10 +112,12 @@ tp3_cli_test(dump_bad_lambert 2 "--lambert: expected geometry or derivatives, go
              $<TARGET_FILE:tp3-dump> --lambert flat --out ${out}/x.png)
 tp3_cli_test(bench_bad_lambert 2 "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3-bench"
              $<TARGET_FILE:tp3-bench> --lambert flat)
-tp3_cli_test(figures_bad_lambert 2 "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3-make-figures"
-             $<TARGET_FILE:tp3-make-figures> --lambert flat)
+if(TARGET tp3-make-figures)  # not in the Windows build
+  tp3_cli_test(figures_bad_lambert 2 "--lambert: expected geometry or derivatives, got 'flat'.*usage: tp3-make-figures"
+               $<TARGET_FILE:tp3-make-figures> --lambert flat)
+endif()
 add_test(NAME dump_no_geometry_shader COMMAND ${CMAKE_COMMAND}
-         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--keys;i;--list-pipelines;--out;${out}/no_geometry.png"
+         "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--keys;i;--list-pipelines;--out;${out}/no_geometry.png"
          -DEXPECT=0 "-DPATTERN=has no geometry shader: Lambert's face normal comes from derivatives"
          "-DABSENT=\\+geometry" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(dump_no_geometry_shader PROPERTIES LABELS cli
@@ -105,16 +125,18 @@ set_tests_properties(dump_no_geometry_shader PROPERTIES LABELS cli
 # Normals as colours with transparent texels: alpha is 1, so the frame takes the opaque path and
 # builds no layer pipeline (no list pass for an opaque image).
 add_test(NAME dump_normals_no_layers COMMAND ${CMAKE_COMMAND}
-         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--keys;t o o n;--list-pipelines;--out;${out}/normals_transparent.png"
+         "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--keys;t o o n;--list-pipelines;--out;${out}/normals_transparent.png"
          -DEXPECT=0 "-DPATTERN=specialized\\[[^]]*\\]" "-DABSENT=\\+(opaque|partial) layer" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(dump_normals_no_layers PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+if(TARGET tp3_png_compare)  # the window's comparer: not in the Windows build
 # The transparency lists cut into bands (the node limit lowered so that a small frame needs
 # about ten): the same frame with 1 and 2 llvmpipe threads, byte for byte, and no warning.
 add_test(NAME dump_layers_bands_threads COMMAND ${CMAKE_COMMAND}
-         "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;600x400;--max-layer-nodes;40000;--out;%OUT%"
+         "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;600x400;--max-layer-nodes;40000;--out;%OUT%"
          -DOUT=${out}/layers_bands -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
 set_tests_properties(dump_layers_bands_threads PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
+endif()
 # Review F4: hybrid's off-screen first draws of a banded frame draw one band of the small
 # target; before, they set the frame's bands as render areas outside it (VUID-06079/06080).
 tp3_cli_test(dump_hybrid_banded_first_draws 0 "wrote .*600x400"
@@ -129,19 +151,19 @@ tp3_cli_test(dump_layers_row_beyond_limit 0 "warning: [0-9]+ partly transparent 
 # buffer holds (9.7 million, room for 8.4): two bands, and the frame is the same with 1 and 2
 # threads, with no warning (5-10 s a run on two cores). Not under the sanitizers: the banded
 # code is theirs through the small test above, and a 4K frame there is only time.
-if(NOT TP3_SANITIZE)
+if(NOT TP3_SANITIZE AND TARGET tp3_png_compare)
   add_test(NAME dump_layers_4k_threads COMMAND ${CMAKE_COMMAND}
-           "-DCMD=$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;3840x2160;--out;%OUT%"
+           "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;3840x2160;--out;%OUT%"
            -DOUT=${out}/layers_4k -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
   set_tests_properties(dump_layers_4k_threads PROPERTIES LABELS "cli;large" ENVIRONMENT "${TP3_TEST_ENV}" TIMEOUT 300)
 endif()
 tp3_cli_test(dump_bench_runs 0 "uber first frame.*normals as colour.*Mode change.*first variant frame.*first draw off-screen.*uber.*first draw costs.*Lambert.*guards cost.*per-pixel lists.*teapot, checkerboard" $<TARGET_FILE:tp3-dump> --bench --frames 2)
 tp3_cli_test(dump_help 0 "usage: tp3-dump.*--keys" $<TARGET_FILE:tp3-dump> --help)
-add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
+add_test(NAME dump_state_roundtrip COMMAND ${CMAKE_COMMAND} "-DDUMP=${TP3_RUN}$<TARGET_FILE:tp3-dump>"
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/state_roundtrip.cmake)
 set_tests_properties(dump_state_roundtrip PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
-add_test(NAME dump_pipeline_cache COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:tp3-dump>
+add_test(NAME dump_pipeline_cache COMMAND ${CMAKE_COMMAND} "-DDUMP=${TP3_RUN}$<TARGET_FILE:tp3-dump>"
          -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.cmake)
 set_tests_properties(dump_pipeline_cache PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
 

@@ -50,13 +50,11 @@ bool layerAvailable(const char* name) {
 }
 
 void createInstance(Context& ctx, const ContextOptions& o) {
+    // The loader's version is only what it says: Wine 8.0's vulkan-1.dll says 1.0 (it cannot ask
+    // the host's loader) and creates 1.3 instances. A loader that really is 1.0 refuses the
+    // instance below, and the device's own version is checked when it is chosen.
     uint32_t version = 0;
     VK_CHECK(vkEnumerateInstanceVersion(&version));
-    if (version < VK_API_VERSION_1_3)
-        throw std::runtime_error("the Vulkan loader supports only " +
-                                 std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
-                                 std::to_string(VK_API_VERSION_MINOR(version)) +
-                                 "; Vulkan 1.3 is needed");
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "tp3";
     app.apiVersion = VK_API_VERSION_1_3;
@@ -91,7 +89,13 @@ void createInstance(Context& ctx, const ContextOptions& o) {
             debug.pNext = &features;
         }
     }
-    VK_CHECK(vkCreateInstance(&info, nullptr, &ctx.instance));
+    const VkResult created = vkCreateInstance(&info, nullptr, &ctx.instance);
+    if (created == VK_ERROR_INCOMPATIBLE_DRIVER && version < VK_API_VERSION_1_3)
+        throw std::runtime_error("the Vulkan loader supports only " +
+                                 std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
+                                 std::to_string(VK_API_VERSION_MINOR(version)) +
+                                 "; Vulkan 1.3 is needed");
+    if (created != VK_SUCCESS) throwVulkanError("vkCreateInstance(&info, nullptr, &ctx.instance)", created);
 
     if (o.validate) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(

@@ -12,6 +12,9 @@ namespace tp3 {
 
 std::string defaultPipelineCachePath() {
     if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/tp3/pipeline-cache.bin";
+#if defined(_WIN32)
+    if (const char* a = std::getenv("LOCALAPPDATA"); a && *a) return std::string(a) + "/tp3/pipeline-cache.bin";
+#endif
     if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/tp3/pipeline-cache.bin";
     return {};
 }
@@ -83,8 +86,12 @@ void closePipelineCache(Context& ctx, PipelineCache& c) {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         out.write(data.data(), std::streamsize(data.size()));
         out.close();
-        // A cache that cannot be saved costs the next run some time, nothing else.
-        if (!out || data.empty() || std::rename(tmp.c_str(), c.path.c_str()) != 0) {
+        // A cache that cannot be saved costs the next run some time, nothing else. (The
+        // filesystem's rename replaces an existing file on Windows too, where std::rename fails.)
+        bool saved = out && !data.empty();
+        if (saved) std::filesystem::rename(tmp, c.path, ec);
+        saved = saved && !ec;
+        if (!saved) {
             std::remove(tmp.c_str());
             std::fprintf(stderr, "tp3: warning: could not save the pipeline cache to %s\n", c.path.c_str());
         }

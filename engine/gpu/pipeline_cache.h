@@ -14,8 +14,8 @@ struct PipelineCache {
     std::string warning;  // why the file on disk was not used, if it was not
 };
 
-// $XDG_CACHE_HOME/tp3/pipeline-cache.bin, else ~/.cache/tp3/pipeline-cache.bin; empty when
-// neither is known.
+// $XDG_CACHE_HOME/tp3/pipeline-cache.bin, else (Windows) %LOCALAPPDATA%/tp3/pipeline-cache.bin,
+// else ~/.cache/tp3/pipeline-cache.bin; empty when none is known.
 std::string defaultPipelineCachePath();
 // Why data is not a valid cache for this device, or empty when it is.
 std::string pipelineCacheProblem(const Context& ctx, const std::string& data);

@@ -13,6 +13,7 @@
 namespace tp3 {
 namespace {
 
+#if defined(__linux__)
 struct Named {
     int index;  // N of llvmpipe-N
     long tid;
@@ -43,6 +44,7 @@ std::string cpuList(const std::vector<int>& cpus) {
     for (size_t i = 0; i < cpus.size(); ++i) s += (i ? ", " : "") + std::to_string(cpus[i]);
     return s;
 }
+#endif
 
 }  // namespace
 
@@ -85,6 +87,8 @@ RasterizerThreads keepRasterizerThreadsApart() {
     }
     r.line = count + ", llvmpipe-N kept on the N-th core (CPUs " + cpuList(r.cpus) +
              "; TP3_PIN_THREADS=0 leaves them to the scheduler)";
+#else
+    r.line = "rasterizer threads left to the scheduler (keeping them apart is Linux only)";
 #endif
     return r;
 }

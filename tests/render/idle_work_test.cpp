@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include "../platform.h"
 #include "controls/controls.h"
 #include "gpu_fixture.h"
 #include "hybrid_fixture.h"
@@ -35,7 +36,7 @@ class TruncatedDie {
 public:
     TruncatedDie() {
         const std::string source = textureDirectory();
-        dir_ = std::filesystem::temp_directory_path() / ("tp3-truncated-die-" + std::to_string(::getpid()));
+        dir_ = std::filesystem::temp_directory_path() / ("tp3-truncated-die-" + std::to_string(processId()));
         std::filesystem::create_directories(dir_);
         std::filesystem::copy_file(source + "/echiquier.png", dir_ / "echiquier.png",
                                    std::filesystem::copy_options::overwrite_existing);
@@ -43,10 +44,10 @@ public:
         std::string head(300, '\0');
         in.read(head.data(), std::streamsize(head.size()));
         std::ofstream(dir_ / "de.png", std::ios::binary).write(head.data(), in.gcount());
-        setenv("TP3_TEXTURE_DIR", dir_.c_str(), 1);
+        setEnv("TP3_TEXTURE_DIR", dir_.string());
     }
     ~TruncatedDie() {
-        unsetenv("TP3_TEXTURE_DIR");
+        unsetEnv("TP3_TEXTURE_DIR");
         std::filesystem::remove_all(dir_);
     }
 

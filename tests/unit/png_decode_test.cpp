@@ -2,12 +2,12 @@
 // place, transparency applied, every CRC checked, compressed chunks bounded. The PNGs are built
 // here byte by byte (deflate by hand, no zlib), so each test shows exactly what the file holds.
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+#include "../platform.h"
 #include "io/texture_io.h"
 
 namespace tp3 {
@@ -127,7 +127,7 @@ std::string rgbaPng(int width, int height, bool interlaced, const std::string& e
 std::string tempPath(const std::string& name) {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     return (std::filesystem::path(::testing::TempDir()) /
-            ("tp3_png_" + std::to_string(getpid()) + "_" + test + "_" + name))
+            ("tp3_png_" + std::to_string(tp3::test::processId()) + "_" + test + "_" + name))
         .string();
 }
 

@@ -3,13 +3,13 @@
 // tests/fuzz/regressions_*/ where one was found by a fuzzer, so the fuzz ctests replay it under
 // ASan and UBSan; here it runs in the ordinary build, against the library the programs link.
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <nlohmann/json.hpp>
+#include "../platform.h"
 #include "io/state_json.h"
 #include "io/texture_io.h"
 
@@ -21,7 +21,7 @@ struct TempFile {
     std::string path;
     TempFile(const std::string& name, const std::string& bytes)
         : path((std::filesystem::path(::testing::TempDir()) /
-                ("tp3_regression_" + std::to_string(getpid()) + "_" + name))
+                ("tp3_regression_" + std::to_string(tp3::test::processId()) + "_" + name))
                    .string()) {
         std::ofstream(path, std::ios::binary) << bytes;
     }

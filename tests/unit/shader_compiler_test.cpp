@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
+#include "../platform.h"
 #include "gpu/shader_compiler.h"
 #include "render/renderer.h"
 #include "render/shader_sets.h"
@@ -23,7 +23,7 @@ protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir = fs::temp_directory_path() /
-              ("tp3_shader_compiler_" + std::to_string(getpid()) + "_" + info->name());
+              ("tp3_shader_compiler_" + std::to_string(tp3::test::processId()) + "_" + info->name());
         fs::remove_all(dir);
         fs::create_directories(dir);
     }

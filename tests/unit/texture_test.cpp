@@ -1,7 +1,6 @@
 // The two textures (texture_art.h), their committed PNGs, the loader and the mip chain
 // (texture_io.h).
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +9,7 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include "../platform.h"
 #include "io/image_io.h"
 #include "io/texture_io.h"
 #include "scene/shapes.h"
@@ -26,7 +26,7 @@ const std::string kBoardPng = TP3_SOURCE_DIR "/textures/echiquier.png";
 std::string tempPath(const std::string& name) {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     return (std::filesystem::path(::testing::TempDir()) /
-            ("tp3_texture_" + std::to_string(getpid()) + "_" + test + "_" + name))
+            ("tp3_texture_" + std::to_string(tp3::test::processId()) + "_" + test + "_" + name))
         .string();
 }
 
@@ -183,16 +183,16 @@ TEST(TextureFiles, RegeneratedBytesMatchCommittedFiles) {
 TEST(TextureFiles, PathsFollowTheEnvironment) {
     const char* saved = std::getenv("TP3_TEXTURE_DIR");
     const std::string restore = saved ? saved : "";
-    unsetenv("TP3_TEXTURE_DIR");
+    tp3::test::unsetEnv("TP3_TEXTURE_DIR");
     EXPECT_EQ(textureDirectory(), TP3_SOURCE_DIR "/textures");
     EXPECT_EQ(texturePath(TextureDice), kDicePng);
     EXPECT_EQ(texturePath(TextureCheckerboard), kBoardPng);
-    setenv("TP3_TEXTURE_DIR", "/elsewhere", 1);
+    tp3::test::setEnv("TP3_TEXTURE_DIR", "/elsewhere");
     EXPECT_EQ(texturePath(TextureDice), "/elsewhere/de.png");
     EXPECT_EQ(texturePath(TextureCheckerboard), "/elsewhere/echiquier.png");
     EXPECT_THROW(texturePath(TextureNone), std::invalid_argument);
-    if (saved) setenv("TP3_TEXTURE_DIR", restore.c_str(), 1);
-    else unsetenv("TP3_TEXTURE_DIR");
+    if (saved) tp3::test::setEnv("TP3_TEXTURE_DIR", restore.c_str());
+    else tp3::test::unsetEnv("TP3_TEXTURE_DIR");
 }
 
 // ---------------------------------------------------------------- die

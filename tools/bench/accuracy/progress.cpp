@@ -1,6 +1,12 @@
 #include "bench/accuracy/progress.h"
 #include <cstdio>
+#if defined(_WIN32)
+#include <io.h>
+#define isatty _isatty
+#define fileno _fileno
+#else
 #include <unistd.h>
+#endif
 
 namespace tp3::bench {
 namespace {
