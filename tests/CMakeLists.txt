@@ -16,17 +16,20 @@ if(WIN32)
   list(REMOVE_ITEM TP3_UNIT_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/heap_reuse_test.cpp)
 endif()
 # texture_art: the drawing of the two textures (tools/, tp3-make-textures), checked against the PNGs.
-add_executable(tp3_unit_tests ${TP3_UNIT_TESTS} ${CMAKE_SOURCE_DIR}/tools/texture_art.cpp)
+# platform.cpp: the process calls of the tests, on Linux and Windows.
+add_executable(tp3_unit_tests ${TP3_UNIT_TESTS} ${CMAKE_SOURCE_DIR}/tools/texture_art.cpp platform.cpp)
 target_compile_options(tp3_unit_tests PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3_unit_tests PRIVATE tp3_engine tp3_cli GTest::gtest_main)
 gtest_discover_tests(tp3_unit_tests PROPERTIES LABELS "unit;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
 
 file(GLOB TP3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 if(WIN32)
-  # Linux's own: llvmpipe's threads found in /proc and pinned with sched_setaffinity.
-  list(REMOVE_ITEM TP3_RENDER_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/render/rasterizer_threads_test.cpp)
+  # Linux's own: llvmpipe's threads found in /proc and pinned with sched_setaffinity; host
+  # memory imported for the MIT-SHM present path (std::aligned_alloc, which Windows lacks).
+  list(REMOVE_ITEM TP3_RENDER_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/render/rasterizer_threads_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/render/host_import_test.cpp)
 endif()
-add_executable(tp3_render_tests ${TP3_RENDER_TESTS})
+add_executable(tp3_render_tests ${TP3_RENDER_TESTS} platform.cpp)
 target_compile_options(tp3_render_tests PRIVATE ${TP3_WARNINGS})
 target_include_directories(tp3_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp3_render_tests PRIVATE tp3_engine tp3_test_artifacts GTest::gtest_main)

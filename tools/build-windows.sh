@@ -148,10 +148,11 @@ fi
 
 # Header-only: Debian's own files, with their CMake package configurations beside them.
 for d in glm CLI nlohmann vulkan vk_video stb; do
-  [ -d "/usr/include/$d" ] && cp -r "/usr/include/$d" "$prefix/include/"
+  # -a: their times kept, so that a rerun rebuilds nothing that includes them
+  [ -d "/usr/include/$d" ] && cp -a "/usr/include/$d" "$prefix/include/"
 done
-for d in glm CLI11 nlohmann_json; do cp -r "/usr/share/cmake/$d" "$prefix/share/cmake/"; done
-cp /usr/lib/x86_64-linux-gnu/wine/x86_64-windows/libvulkan-1.a "$prefix/lib/libvulkan-1.a"
+for d in glm CLI11 nlohmann_json; do cp -a "/usr/share/cmake/$d" "$prefix/share/cmake/"; done
+cp -a /usr/lib/x86_64-linux-gnu/wine/x86_64-windows/libvulkan-1.a "$prefix/lib/libvulkan-1.a"
 
 # ---- the project
 export PKG_CONFIG_LIBDIR=$prefix/lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=

@@ -396,7 +396,7 @@ int run(const Options& o) {
     std::printf("tp3-bench: %zu measurements in %.0f s on %s (exact images: %s); wrote %s and %s\n", rows.size(),
                 info.seconds, info.device.c_str(),
                 o.cpuReference ? "the CPU's for every model" : "the GPU's, the CPU's for the teapot",
-                (out / "results.csv").c_str(), (out / "results.md").c_str());
+                (out / "results.csv").string().c_str(), (out / "results.md").string().c_str());
     std::fflush(stdout);  // before the plot script writes to the same stream
     if (o.plots) runPlots(o.out);
     if (co.validate && (log->warnings > 0 || log->errors > 0)) {

@@ -1,4 +1,5 @@
 #include "gpu/context.h"
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -39,6 +40,16 @@ VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
     return info;
 }
 
+// Whether the validation layer is inserted by a loader the application cannot ask: under Wine
+// the application sees no layer (winevulkan lists none), but the host's loader, which winevulkan
+// calls, inserts the layers VK_INSTANCE_LAYERS names, and the validation layer then reports to
+// this program's messenger all the same. Wine hides VK_* variables from Windows programs, so
+// TP3_HOST_VALIDATION=1 says so (the Windows build's tests set both: CMakeLists.txt).
+bool validationByTheHost() {
+    const char* v = std::getenv("TP3_HOST_VALIDATION");
+    return v && std::strcmp(v, "1") == 0;
+}
+
 bool layerAvailable(const char* name) {
     uint32_t n = 0;
     VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
@@ -62,11 +73,12 @@ void createInstance(Context& ctx, const ContextOptions& o) {
     std::vector<const char*> extensions = o.instanceExtensions;
     std::vector<const char*> layers;
     if (o.validate) {
-        if (!layerAvailable(kValidationLayer))
+        const bool listed = layerAvailable(kValidationLayer);
+        if (!listed && !validationByTheHost())
             throw std::runtime_error(
                 "validation was asked for but VK_LAYER_KHRONOS_validation is not installed "
                 "(Debian: apt-get install vulkan-validationlayers)");
-        layers.push_back(kValidationLayer);
+        if (listed) layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};

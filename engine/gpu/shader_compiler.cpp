@@ -30,13 +30,13 @@ glslang_stage_t stageOf(const fs::path& path) {
     if (ext == ".comp") return GLSLANG_STAGE_COMPUTE;
     if (ext == ".tesc") return GLSLANG_STAGE_TESSCONTROL;
     if (ext == ".tese") return GLSLANG_STAGE_TESSEVALUATION;
-    throw ShaderCompileError(path.string() + ": unknown shader stage (expected .vert, .geom, "
+    throw ShaderCompileError(path.generic_string() + ": unknown shader stage (expected .vert, .geom, "
                              ".frag, .comp, .tesc or .tese)");
 }
 
 std::string readText(const fs::path& path, const std::string& from) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw ShaderCompileError(from + "cannot open shader file " + path.string());
+    if (!in) throw ShaderCompileError(from + "cannot open shader file " + path.generic_string());
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
@@ -97,7 +97,7 @@ struct ProgramDeleter {
 };
 
 std::string failure(const fs::path& path, const char* what, const char* log) {
-    std::string text = path.string() + ": " + what;
+    std::string text = path.generic_string() + ": " + what;
     if (log && *log) text += ":\n" + std::string(log);
     while (!text.empty() && text.back() == '\n') text.pop_back();
     return text;
@@ -126,7 +126,7 @@ std::vector<uint32_t> compileGlsl(const std::string& pathText, const std::vector
     input.resource = glslang_default_resource();
 
     std::unique_ptr<glslang_shader_t, ShaderDeleter> shader(glslang_shader_create(&input));
-    if (!shader) throw ShaderCompileError(path.string() + ": glslang could not create a shader");
+    if (!shader) throw ShaderCompileError(path.generic_string() + ": glslang could not create a shader");
     if (!glslang_shader_preprocess(shader.get(), &input))
         throw ShaderCompileError(failure(path, "preprocessing failed",
                                          glslang_shader_get_info_log(shader.get())));

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <spng.h>
 
@@ -22,6 +23,10 @@ constexpr size_t kMaxChunkCacheBytes = size_t(8) << 20;
 
 // The whole file, read before decoding so libspng only sees memory (one error path).
 std::vector<unsigned char> readFile(const std::string& path) {
+    // Said before opening: Linux opens a folder and fails the read (EISDIR), Windows refuses to
+    // open it (EACCES, "Permission denied"); the message is Linux's everywhere.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) fail(path, "cannot read: Is a directory");
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
     if (!file) fail(path, std::string("cannot open: ") + std::strerror(errno));
     std::vector<unsigned char> bytes;

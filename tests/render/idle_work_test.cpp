@@ -2,7 +2,6 @@
 // (anticipation, off-screen first draws, idle-priority workers) keeps the older promises: a
 // texture that cannot be loaded never ends it, the variant bound holds while the scene moves,
 // nothing a frame, a reload or the exit needs waits for idle-priority work.
-#include <sched.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -78,21 +77,21 @@ TEST(IdleWork, AnticipationPassesOverATextureThatCannotBeLoaded) {
 }
 
 // A worker that a busy machine gives no core: the builds made on an idle-priority thread
-// (anticipated variants) block until released; the others go through. policyAfter: the
-// blocked thread's scheduling policy once released.
+// (anticipated variants) block until released; the others go through. priorityAfter: the
+// blocked thread's priority once released.
 struct StarvedIdleWorkers {
     std::atomic<bool> released{false}, blockedOne{false}, timedOut{false};
-    std::atomic<int> policyAfter{-1};
+    std::atomic<ThreadPriority> priorityAfter{ThreadPriority::Other};
     void install(ModelPipelines& m) {
         m.settings.beforeBuild = [this](const PipelineKey&) {
-            if (sched_getscheduler(0) != SCHED_IDLE) return;
+            if (thisThreadPriority() != ThreadPriority::Idle) return;
             blockedOne = true;
             // Bounded, so that a regression fails instead of hanging the suite.
             const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
             while (!released && std::chrono::steady_clock::now() < until)
                 std::this_thread::sleep_for(std::chrono::milliseconds(2));
             if (!released) timedOut = true;
-            policyAfter = sched_getscheduler(0);
+            priorityAfter = thisThreadPriority();
         };
     }
     // An idle thread may itself wait for a core before it reaches the seam (the suite runs
@@ -194,7 +193,7 @@ TEST(IdleWork, TheExitRaisesIdleWorkersOrSaysItCannot) {
     const bool raised = raiseIdleWork(m);
     starved.released = true;
     finishBuilding(h.ctx, m);
-    EXPECT_EQ(starved.policyAfter.load() == SCHED_OTHER, raised) << "raiseIdleWork's answer is not what the thread got";
+    EXPECT_EQ(starved.priorityAfter.load() == ThreadPriority::Normal, raised) << "raiseIdleWork's answer is not what the thread got";
     std::printf("idle worker raised back to normal priority: %s\n", raised ? "yes" : "no (refused here)");
     destroyHeadless(h);
     EXPECT_FALSE(anyLogged(h));

@@ -30,7 +30,7 @@ protected:
     void TearDown() override { fs::remove_all(dir); }
     std::string write(const std::string& name, const std::string& text) {
         std::ofstream(dir / name) << text;
-        return (dir / name).string();
+        return (dir / name).generic_string();  // as the compiler names it (/ on Windows too)
     }
     static std::string errorOf(const std::string& path, const std::vector<std::string>& includes = {}) {
         try {
@@ -85,7 +85,7 @@ TEST_F(ShaderCompiler, ErrorInAnIncludedFileNamesThatFile) {
                                    "#include \"helper.glsl\"\n"
                                    "void main() {}\n");
     const std::string e = errorOf(path);
-    EXPECT_NE(e.find((dir / "helper.glsl").string() + ":2:"), std::string::npos) << e;
+    EXPECT_NE(e.find((dir / "helper.glsl").generic_string() + ":2:"), std::string::npos) << e;
 }
 
 TEST_F(ShaderCompiler, LinesAfterAnIncludeKeepTheirNumbers) {
@@ -114,7 +114,7 @@ TEST_F(ShaderCompiler, IncludeOfLightingFromAnIncludeDirectory) {
 }
 
 TEST_F(ShaderCompiler, MissingFileIsNamed) {
-    const std::string path = (dir / "nowhere.frag").string();
+    const std::string path = (dir / "nowhere.frag").generic_string();
     const std::string e = errorOf(path);
     EXPECT_NE(e.find(path), std::string::npos) << e;
 }

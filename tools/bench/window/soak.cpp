@@ -282,7 +282,11 @@ void Soak::beforeFrame(App& app, tp3::State& s, int presented) {
                       std::to_string(referenceWidth_) + "x" + std::to_string(referenceHeight_));
     }
     if (!options_.fixTextures.empty() && presented == kFixTexturesFrame) {
+#if defined(_WIN32)
+        _putenv_s("TP3_TEXTURE_DIR", options_.fixTextures.c_str());
+#else
         setenv("TP3_TEXTURE_DIR", options_.fixTextures.c_str(), 1);
+#endif
         say("soak: usable textures from " + options_.fixTextures + " (TP3_TEXTURE_DIR)");
     }
     if (finalStill || (presented >= memoryFrame_ - kStill && presented < memoryFrame_)) return;
