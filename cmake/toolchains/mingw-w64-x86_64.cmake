@@ -19,3 +19,11 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 # One self-contained .exe: the C++ runtime, winpthreads and the dependencies linked in, only
 # Windows' own DLLs (and vulkan-1.dll, the loader) left to find.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-static")
+
+# No interprocedural register allocation: with it, GCC 12 lets a caller keep a value in a
+# register the ABI says a call clobbers, because its own copy of the callee (an inline template,
+# a COMDAT) leaves it alone; the PE linker may keep another translation unit's copy, which does
+# not. Seen here: noteFrameVariants called std::set::find with rdx, the key, taken as kept across
+# std::map::find, whose linked copy uses rdx (a null key, SpecializedVsUber.HybridSurvivesAFailedBuild).
+set(CMAKE_C_FLAGS_INIT "-fno-ipa-ra")
+set(CMAKE_CXX_FLAGS_INIT "-fno-ipa-ra")

@@ -22,8 +22,8 @@ long residentBytes() {
 }
 
 // What the resident set loses when a thread frees 8 blocks of 1 MB it had written (less than
-// the 16 MB kept).
-long droppedByFrees() {
+// the 16 MB kept). Unused under AddressSanitizer, whose allocator is not glibc's.
+[[maybe_unused]] long droppedByFrees() {
     long dropped = 0;
     std::thread([&] {
         std::vector<char*> blocks;
