@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include "gpu/check.h"
 #include "gpu/driver_quirks.h"
+#include "gpu/portability.h"
 
 namespace tp3 {
 namespace {
@@ -81,7 +82,11 @@ void createInstance(Context& ctx, const ContextOptions& o) {
         if (listed) layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    // MoltenVK's driver is listed only to an instance that asks for portability drivers.
+    VkInstanceCreateFlags flags = 0;
+    askPortabilityEnumeration(instanceExtensions(), extensions, flags);
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.flags = flags;
     info.pApplicationInfo = &app;
     info.enabledLayerCount = uint32_t(layers.size());
     info.ppEnabledLayerNames = layers.data();
@@ -212,16 +217,6 @@ void pickPhysicalDevice(Context& ctx, const ContextOptions& o) {
     ctx.driverId = driver.driverID;
 }
 
-bool deviceOffers(VkPhysicalDevice pd, const char* extension) {
-    uint32_t n = 0;
-    VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr));
-    std::vector<VkExtensionProperties> all(n);
-    VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, all.data()));
-    for (const VkExtensionProperties& e : all)
-        if (std::strcmp(e.extensionName, extension) == 0) return true;
-    return false;
-}
-
 void createDevice(Context& ctx, const ContextOptions& o) {
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(ctx.physical, &supported);
@@ -246,9 +241,11 @@ void createDevice(Context& ctx, const ContextOptions& o) {
     queue.queueCount = 1;
     queue.pQueuePriorities = &priority;
 
+    const std::vector<VkExtensionProperties> offers = deviceExtensions(ctx.physical);
     std::vector<const char*> extensions;
     if (o.swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    if (o.externalMemoryHost && deviceOffers(ctx.physical, VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME)) {
+    askPortabilitySubset(offers, extensions);
+    if (o.externalMemoryHost && offered(offers, VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME)) {
         extensions.push_back(VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME);
         ctx.externalMemoryHost = true;
     }
@@ -319,8 +316,15 @@ void destroyContext(Context& ctx) {
 std::vector<std::string> describeDevices() {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.apiVersion = VK_API_VERSION_1_3;
+    // The devices createContext can choose from: portability drivers too, as there.
+    std::vector<const char*> extensions;
+    VkInstanceCreateFlags flags = 0;
+    askPortabilityEnumeration(instanceExtensions(), extensions, flags);
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.flags = flags;
     info.pApplicationInfo = &app;
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     VkInstance instance;
     VK_CHECK(vkCreateInstance(&info, nullptr, &instance));
     std::vector<std::string> lines;
