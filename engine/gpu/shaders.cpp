@@ -3,12 +3,12 @@
 #include <fstream>
 #include <stdexcept>
 #include "gpu/check.h"
+#include "io/program_files.h"
 
 namespace tp3 {
 
 std::string spirvDirectory() {
-    if (const char* d = std::getenv("TP3_SHADER_DIR"); d && *d) return d;
-    return TP3_SHADER_DIR;
+    return filesDirectory({"TP3_SHADER_DIR", "shaders", "model.vert.spv", TP3_SHADER_DIR});
 }
 
 std::vector<uint32_t> readSpirv(const std::string& path) {

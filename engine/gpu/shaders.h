@@ -7,7 +7,8 @@
 
 namespace tp3 {
 
-// TP3_SHADER_DIR from the environment, else the build tree's shaders/ folder.
+// TP3_SHADER_DIR from the environment, else shaders/ beside the executable if it holds the
+// SPIR-V, else the build tree's shaders/ folder (io/program_files.h).
 std::string spirvDirectory();
 std::vector<uint32_t> readSpirv(const std::string& path);  // throws naming the file
 VkShaderModule createShaderModule(Context& ctx, const std::vector<uint32_t>& code);

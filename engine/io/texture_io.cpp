@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <spng.h>
+#include "io/program_files.h"
 
 namespace tp3 {
 namespace {
@@ -143,9 +144,7 @@ ImageRGBA8 loadTexture(const std::string& path) {
 }
 
 std::string textureDirectory() {
-    const char* dir = std::getenv("TP3_TEXTURE_DIR");
-    if (dir && *dir) return dir;
-    return TP3_SOURCE_DIR "/textures";
+    return filesDirectory({"TP3_TEXTURE_DIR", "textures", "de.png", TP3_SOURCE_DIR "/textures"});
 }
 
 std::string texturePath(int texnumero) {

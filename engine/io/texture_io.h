@@ -21,7 +21,8 @@ constexpr int kMaxTextureSide = 16384;
 // (checked from the header, before anything is allocated).
 ImageRGBA8 loadTexture(const std::string& path);
 
-// $TP3_TEXTURE_DIR when set and not empty, else the source tree's textures/ folder.
+// $TP3_TEXTURE_DIR when set and not empty, else textures/ beside the executable if it holds
+// de.png, else the source tree's textures/ folder (io/program_files.h).
 std::string textureDirectory();
 // The file of a TextureChoice: 1 (dice) de.png, 2 (checkerboard) echiquier.png, in
 // textureDirectory(). Other values throw std::invalid_argument.

@@ -2,6 +2,7 @@
 #include <string>
 #include <tuple>
 #include "controls/controls.h"
+#include "io/program_files.h"
 
 namespace tp3w {
 
@@ -41,7 +42,7 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o, const MoreOptions
               "present_ms (since the window opened), frame_ms (drawing it),\n"
               "inputs (the tokens it applied, as --keys takes them)");
     cli->text("--shaders", o.shaderDir, "DIR",
-              "GLSL sources that key v recompiles (default: the source tree's\nshaders/)");
+              "GLSL sources that key v recompiles (default: shaders/ beside tp3\nif it holds them, else the source tree's shaders/)");
     cli->flag("--validate", o.validate,
               "Khronos validation layer on; exit 3 if it reported anything\n(also TP3_VALIDATE=1)");
     cli->choice("--shading", o.shading, tp3cli::shadingChoices(),
@@ -78,7 +79,9 @@ std::unique_ptr<tp3cli::OptionReader> optionReader(Options& o, const MoreOptions
 
 void finishOptions(Options& o) {
     if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;
-    if (o.shaderDir.empty()) o.shaderDir = std::string(TP3_SOURCE_DIR) + "/shaders";
+    // Key v's GLSL: shaders/ beside the program if its sources are there too (an installed tree).
+    if (o.shaderDir.empty())
+        o.shaderDir = tp3::filesDirectory({nullptr, "shaders", "lighting.glsl", TP3_SOURCE_DIR "/shaders"});
 }
 
 }  // namespace tp3w
