@@ -92,16 +92,23 @@ add_executable(tp3-dump tools/tp3_dump.cpp tools/bench/dump_bench.cpp)
 target_compile_options(tp3-dump PRIVATE ${TP3_WARNINGS})
 target_link_libraries(tp3-dump PRIVATE tp3_cli)
 
+# On Windows (tools/build-windows.sh) the programs run through Wine: TP3_RUN goes before each
+# program a test script runs (CMake adds the emulator itself to gtest's and add_test's own).
+set(TP3_RUN "")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(TP3_RUN "${CMAKE_CROSSCOMPILING_EMULATOR};")
+endif()
+
 include(cmake/artifacts.cmake)          # failed image comparisons' images, for the tests below
 include(cmake/textures.cmake)
 include(cmake/window.cmake)
 include(cmake/bench.cmake OPTIONAL)    # tp3-bench: accuracy against time
 include(cmake/remise.cmake)            # remise.zip, the course's hand-in
-# The Windows build (tools/build-windows.sh) leaves out what needs Linux: the X server and
-# POSIX processes of the bad-input, display-loss and soak tests, tinyexr (not built for it),
-# the figures' maker (posix_spawn) and libFuzzer (clang).
+include(cmake/badinput.cmake OPTIONAL)  # bad-input, display-loss and soak tests
+include(cmake/install.cmake)           # cmake --install: the programs with their files beside them
+# The Windows build (tools/build-windows.sh) leaves out what needs Linux: tinyexr (not built
+# for it), the figures' maker (posix_spawn) and libFuzzer (clang).
 if(NOT WIN32)
-  include(cmake/badinput.cmake OPTIONAL)  # bad-input, display-loss and soak tests
   include(cmake/exr.cmake)               # OpenEXR output of float frames (tinyexr)
   include(cmake/figures.cmake OPTIONAL)  # the statement's figures, rendered
   include(cmake/fuzz.cmake OPTIONAL)     # libFuzzer targets for the loaders

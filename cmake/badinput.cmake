@@ -21,8 +21,9 @@ endif()
 set(bi ${CMAKE_SOURCE_DIR}/tests/badinput)
 set(biw ${CMAKE_BINARY_DIR}/badinput)  # the runs' output files (sentinels)
 file(MAKE_DIRECTORY ${biw})
-set(dump $<TARGET_FILE:tp3-dump>)
-set(tp3 $<TARGET_FILE:tp3>)
+# TP3_RUN (CMakeLists.txt): Wine before each program in the Windows build.
+set(dump ${TP3_RUN}$<TARGET_FILE:tp3-dump>)
+set(tp3 ${TP3_RUN}$<TARGET_FILE:tp3>)
 
 # tp3_bad_input(name EXPECT code PATTERN regex PREFIX "tp3: " LABEL cli|window CMD cmd...
 #               [UNCHANGED files...] [SENTINELS files...] [ENV VAR=value...])
@@ -142,6 +143,11 @@ tp3_bad_input(badinput_window_state_texture_truncated EXPECT 2 LABEL window PREF
   UNCHANGED ${bi}/dice_texture.json ${bi}/textures_truncated/de.png
   ENV TP3_TEXTURE_DIR=${bi}/textures_truncated)
 
+# The display-loss and soak tests kill and restart X servers around the window (POSIX shell
+# scripts and X clients of their own): not for the Windows build under Wine.
+if(WIN32)
+  return()
+endif()
 find_program(TP3_XVFB_RUN xvfb-run)
 find_program(TP3_XVFB Xvfb)
 if(NOT TP3_XVFB_RUN OR NOT TP3_XVFB)

@@ -1,6 +1,19 @@
 # The interactive window program tp3 (GLFW), its runtime shader compiler and its tests.
 
 find_package(glfw3 REQUIRED)
+
+# What tests/window/interactive.sh's run must print (window_interactive*, on Linux and under
+# Wine): every console line, in order, then the title read back from the X server.
+string(CONCAT TP3_INTERACTIVE_PATTERN
+  "typeIllumination = 0 \\(Lambert\\).*typeIllumination = 1 \\(Gouraud\\).*"
+  "spotCutoff = 17.*spotExponent = 1.3.*shininess = 90.9091.*"
+  "light position = \\(3.7, 1, 15\\).*light position = \\(3.7, 1.3, 15\\).*"
+  "unknown key '!'.*unknown key \\(F5\\).*"
+  "theta = 350, phi = 3.33333.*light position = \\(4, 1.15, 15\\).*"
+  "spotDirection = \\(-5.6, -2.3, -10\\).*spotCutoff = 18.*shaders reloaded.*quit.*"
+  "title: tp3 - cube \\| Gouraud \\| specular Phong \\| spot OpenGL \\| cutoff [0-9.]+ "
+  "\\| exponent 1.3 \\|.*fps")
+
 if(WIN32)
   # Windows (tools/build-windows.sh): the swapchain presents (VK_KHR_win32_surface, through GLFW);
   # x11_none.cpp says why the shared-memory path is off, and bench_none.cpp why --bench is (it
@@ -15,6 +28,47 @@ if(WIN32)
     tools/bench/window/soak_options.cpp tools/bench/window/state_sample.cpp)
   target_compile_options(tp3 PRIVATE ${TP3_WARNINGS})
   target_link_libraries(tp3 PRIVATE tp3_cli glfw)
+  if(TP3_BUILD_TESTS)
+    # tp3.exe under Wine, on the X server the whole suite runs on (tools/build-windows.sh
+    # --test runs ctest under xvfb-run; a nested xvfb-run would give a second display to the one
+    # wineserver): it presents through the swapchain, takes the scripted keys and mouse tokens,
+    # and its screenshot is tp3-dump.exe's frame byte for byte.
+    add_executable(tp3_png_compare tests/window/png_compare.cpp)
+    target_compile_options(tp3_png_compare PRIVATE ${TP3_WARNINGS})
+    target_link_libraries(tp3_png_compare PRIVATE tp3_test_artifacts)
+    set(w ${CMAKE_BINARY_DIR}/window-tests)
+    file(MAKE_DIRECTORY ${w})
+    set(keys "i m p LMB:30,-10 MMB:5,5 RMB:-20,10 WHEEL:3 a d j SPACE")
+    foreach(case "default|3|" "keys|5|model = torus.*animate = true.*")
+      string(REPLACE "|" ";" case "${case}")
+      list(GET case 0 name)
+      list(GET case 1 frames)
+      list(GET case 2 said)
+      set(args --validate --frames ${frames})
+      if(name STREQUAL "keys")
+        list(APPEND args --keys "${keys}")
+      endif()
+      add_test(NAME window_${name}_wine COMMAND ${CMAKE_COMMAND}
+        "-DWINDOW=${TP3_RUN}$<TARGET_FILE:tp3>;${args};--screenshot;${w}/${name}.png"
+        -DEXPECT=0 "-DPATTERN=present: swapchain.*${said}wrote [^ ]*${name}.png"
+        "-DDUMP=${TP3_RUN}$<TARGET_FILE:tp3-dump>;${args};--out;${w}/${name}_dump.png"
+        "-DCOMPARE=${TP3_RUN}$<TARGET_FILE:tp3_png_compare>;${w}/${name}.png;${w}/${name}_dump.png"
+        -P ${CMAKE_SOURCE_DIR}/tests/window/window_test.cmake)
+      set_tests_properties(window_${name}_wine PROPERTIES LABELS window RESOURCE_LOCK tp3_wine_display
+                           ENVIRONMENT "${TP3_TEST_ENV};TP3_TEST_NAME=window_${name}_wine" TIMEOUT 180)
+    endforeach()
+    # Real X events into the Wine window (xdotool, as window_interactive on Linux): keys through
+    # both of GLFW's callbacks, the three drags, the wheel, key v recompiling with the Windows
+    # build of glslang, the title, then ESC. One window on the display at a time: the script
+    # finds it by its title.
+    find_program(TP3_XDOTOOL xdotool REQUIRED)
+    set(pattern "present: swapchain.*pacing: at most [0-9]+ frames a second.*${TP3_INTERACTIVE_PATTERN}")
+    add_test(NAME window_interactive_wine COMMAND ${CMAKE_COMMAND}
+      "-DWINDOW=bash;${CMAKE_SOURCE_DIR}/tests/window/interactive.sh;${TP3_RUN}$<TARGET_FILE:tp3>;--validate"
+      -DEXPECT=0 "-DPATTERN=${pattern}" -P ${CMAKE_SOURCE_DIR}/tests/window/window_test.cmake)
+    set_tests_properties(window_interactive_wine PROPERTIES LABELS window RESOURCE_LOCK tp3_wine_display
+                         ENVIRONMENT "${TP3_TEST_ENV}" TIMEOUT 180)
+  endif()
   return()
 endif()
 # The shared-memory present path (tools/window/x11_shm.cpp): a connection of its own through
@@ -406,16 +460,7 @@ if(TP3_BUILD_TESTS AND TP3_XVFB_RUN)
   # tools/install-deps.sh installs xdotool: a missing one is a broken set-up, not a skip.
   find_program(TP3_XDOTOOL xdotool REQUIRED)
   if(TP3_XDOTOOL)
-    # Every console line, in order, then the title read back from the X server.
-    string(CONCAT pattern
-      "typeIllumination = 0 \\(Lambert\\).*typeIllumination = 1 \\(Gouraud\\).*"
-      "spotCutoff = 17.*spotExponent = 1.3.*shininess = 90.9091.*"
-      "light position = \\(3.7, 1, 15\\).*light position = \\(3.7, 1.3, 15\\).*"
-      "unknown key '!'.*unknown key \\(F5\\).*"
-      "theta = 350, phi = 3.33333.*light position = \\(4, 1.15, 15\\).*"
-      "spotDirection = \\(-5.6, -2.3, -10\\).*spotCutoff = 18.*shaders reloaded.*quit.*"
-      "title: tp3 - cube \\| Gouraud \\| specular Phong \\| spot OpenGL \\| cutoff [0-9.]+ "
-      "\\| exponent 1.3 \\|.*fps")
+    set(pattern "${TP3_INTERACTIVE_PATTERN}")
     # Interactive (no --frames): paced at the monitor's refresh rate.
     foreach(path auto swapchain)
       if(path STREQUAL auto)

@@ -1,14 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${CMAKE_SOURCE_DIR}/cmake/test_env.cmake)
 
 # TP3_TEST_ENV (top level): lavapipe pinned, validation on, the pipeline cache in the build tree.
 
-# On Windows (tools/build-windows.sh) the programs run through Wine: TP3_RUN goes before each
-# program a test script runs (CMake adds the emulator itself to gtest's and add_test's own).
-set(TP3_RUN "")
-if(CMAKE_CROSSCOMPILING_EMULATOR)
-  set(TP3_RUN "${CMAKE_CROSSCOMPILING_EMULATOR};")
-endif()
+# TP3_RUN (top level): the emulator before each program a test script runs (Windows: Wine).
 
 file(GLOB TP3_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 if(WIN32)
@@ -33,8 +29,11 @@ add_executable(tp3_render_tests ${TP3_RENDER_TESTS} platform.cpp)
 target_compile_options(tp3_render_tests PRIVATE ${TP3_WARNINGS})
 target_include_directories(tp3_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp3_render_tests PRIVATE tp3_engine tp3_test_artifacts GTest::gtest_main)
-gtest_discover_tests(tp3_render_tests
-  PROPERTIES LABELS "render;${TP3_ASAN_LABEL}" ENVIRONMENT "${TP3_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tp3_render_tests PROPERTIES LABELS "render;${TP3_ASAN_LABEL}" DISCOVERY_TIMEOUT 60)
+tp3_gtest_environment(tp3_render_tests ${TP3_TEST_ENV})
+add_test(NAME render_tests_environment COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND}
+         -DBUILD=${CMAKE_BINARY_DIR} "-DEXPECTED=${TP3_TEST_ENV}" -P ${CMAKE_CURRENT_SOURCE_DIR}/test_environment.cmake)
+set_tests_properties(render_tests_environment PROPERTIES LABELS unit TIMEOUT 120)
 
 # The artifacts' sub-processes, the hosted CI file and the docs are checked by the Linux build.
 if(NOT WIN32)
@@ -136,7 +135,7 @@ if(TARGET tp3_png_compare)  # the window's comparer: not in the Windows build
 # about ten): the same frame with 1 and 2 llvmpipe threads, byte for byte, and no warning.
 add_test(NAME dump_layers_bands_threads COMMAND ${CMAKE_COMMAND}
          "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;600x400;--max-layer-nodes;40000;--out;%OUT%"
-         -DOUT=${out}/layers_bands -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
+         -DOUT=${out}/layers_bands "-DCOMPARE=${TP3_RUN}$<TARGET_FILE:tp3_png_compare>" -DABSENT=warning
          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
 set_tests_properties(dump_layers_bands_threads PROPERTIES LABELS cli ENVIRONMENT "${TP3_TEST_ENV}")
 endif()
@@ -157,7 +156,7 @@ tp3_cli_test(dump_layers_row_beyond_limit 0 "warning: [0-9]+ partly transparent 
 if(NOT TP3_SANITIZE AND TARGET tp3_png_compare)
   add_test(NAME dump_layers_4k_threads COMMAND ${CMAKE_COMMAND}
            "-DCMD=${TP3_RUN}$<TARGET_FILE:tp3-dump>;--validate;--state;${CMAKE_CURRENT_SOURCE_DIR}/window/half_transparent_teapot.json;--size;3840x2160;--out;%OUT%"
-           -DOUT=${out}/layers_4k -DCOMPARE=$<TARGET_FILE:tp3_png_compare> -DABSENT=warning
+           -DOUT=${out}/layers_4k "-DCOMPARE=${TP3_RUN}$<TARGET_FILE:tp3_png_compare>" -DABSENT=warning
            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frame_threads.cmake)
   set_tests_properties(dump_layers_4k_threads PROPERTIES LABELS "cli;large" ENVIRONMENT "${TP3_TEST_ENV}" TIMEOUT 300)
 endif()

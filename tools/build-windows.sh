@@ -81,14 +81,17 @@ fetch() {
   exit 1
 }
 
-# built PACKAGE VERSION: whether this version is already installed in the prefix.
-built() { [ -f "$deps/stamps/$1" ] && [ "$(cat "$deps/stamps/$1")" = "$2" ]; }
-stamp() { echo "$2" > "$deps/stamps/$1"; }
+# built PACKAGE VERSION: whether this version is already installed in the prefix, built with
+# this toolchain file (its flags: a change rebuilds every dependency).
+toolchain_sum=$(sha256sum "$toolchain" | cut -c1-16)
+built() { [ -f "$deps/stamps/$1" ] && [ "$(cat "$deps/stamps/$1")" = "$2 $toolchain_sum" ]; }
+stamp() { echo "$2 $toolchain_sum" > "$deps/stamps/$1"; }
 
 # cmake_dep PACKAGE VERSION [cmake options]: configure, build and install one CMake project.
 cmake_dep() {
   local pkg=$1 v=$2; shift 2
   echo "== $pkg $v"
+  rm -rf "$deps/obj/$pkg"  # a cache from other flags would keep them
   cmake -S "$deps/src/$pkg" -B "$deps/obj/$pkg" "${cross[@]}" "$@" >/dev/null
   cmake --build "$deps/obj/$pkg" -j "$jobs"
   cmake --install "$deps/obj/$pkg" >/dev/null
@@ -101,6 +104,7 @@ if ! built zlib "$v"; then
   # The static library only (the shared one needs win32/zlib1.rc, not in Debian's sources):
   # the .exe carries it (the toolchain links -static).
   echo "== zlib $v"
+  rm -rf "$deps/obj/zlib"
   cmake -S "$deps/src/zlib" -B "$deps/obj/zlib" "${cross[@]}" >/dev/null
   cmake --build "$deps/obj/zlib" -j "$jobs" --target zlibstatic
   cp "$deps/obj/zlib/libzlibstatic.a" "$prefix/lib/libz.a"

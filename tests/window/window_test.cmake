@@ -4,7 +4,7 @@
 #   WINDOW         the command (a ;-list); its exit code must be EXPECT and its output
 #                  (stdout then stderr) must match PATTERN and (optional) must not match REJECT
 #   DUMP           (optional) the reference command, which must exit 0
-#   COMPARE        (optional) png_compare A B, which must exit 0; A and B are deleted first so a
+#   COMPARE        (optional) [emulator] png_compare A B, which must exit 0; A and B are deleted first so a
 #                  file left by an earlier run cannot pass for this run's
 #   RASTERIZER_THREADS (optional, ON) the output must hold the rasterizer-thread line of the
 #                  case this run is in (engine/gpu/rasterizer_threads.cpp), not any of its forms:
@@ -26,7 +26,10 @@ if(BREAK_SHADERS)
 endif()
 
 if(COMPARE)
-  list(SUBLIST COMPARE 1 2 images)
+  # The last two (an emulator may come before the comparer).
+  list(LENGTH COMPARE n)
+  math(EXPR first "${n} - 2")
+  list(SUBLIST COMPARE ${first} 2 images)
   file(REMOVE ${images})
 endif()
 
