@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks the hosted-CI workflow (.github/workflows/ci.yml): it runs .ci/run and nothing else of
-its own, in a debian:12 container, uploads build/test-artifacts when it fails, and caches
-nothing (a cache could hide a missing install step).
+its own, in a debian:12 container: the Linux suites and the Windows build, in one job (.ci/run)
+or in two (.ci/run linux, .ci/run windows); each job uploads its suites' test-artifacts folder
+when it fails, and nothing is cached (a cache could hide a missing install step).
 
   check_workflow.py WORKFLOW             exit 0 if WORKFLOW passes, 1 with the reasons if not
   check_workflow.py --self-test WORKFLOW WORKFLOW must pass, and each of a set of broken copies
@@ -21,7 +22,22 @@ except ImportError:
 # The only actions a step may use: the checkout, and the upload of a failure's artifacts.
 ALLOWED_ACTIONS = ("actions/checkout@", "actions/upload-artifact@")
 CI_RUN = {".ci/run", "./.ci/run", "bash .ci/run"}
-ARTIFACTS = "build/test-artifacts"
+# What each part of .ci/run tests, and where its failed comparisons leave their images.
+PARTS = {"linux": "the Linux suites", "windows": "the Windows build"}
+ARTIFACTS = {"linux": "build/test-artifacts", "windows": "build-windows/build/test-artifacts"}
+
+
+def ci_run_parts(command):
+    """The parts a step's command runs (.ci/run [linux|windows]), or None if it is not .ci/run."""
+    words = command.split()
+    for n in (1, 2):
+        if " ".join(words[:n]) in CI_RUN:
+            rest = words[n:]
+            if not rest:
+                return set(PARTS)
+            if len(rest) == 1 and rest[0] in PARTS:
+                return {rest[0]}
+    return None
 
 
 def keys_anywhere(node, path=""):
@@ -47,41 +63,45 @@ def problems(workflow):
     jobs = workflow.get("jobs")
     if not isinstance(jobs, dict) or not jobs:
         return found + ["no jobs"]
-    runs_ci = uploads = False
+    covered = set()
     for name, job in jobs.items():
         container = job.get("container")
         image = container.get("image") if isinstance(container, dict) else container
         if image != "debian:12":
             found.append(f"job {name}: runs in {image!r}, not in the container debian:12")
         steps = job.get("steps") or []
-        ran_at = None
+        ran = set()
+        uploaded = set()
         for i, step in enumerate(steps):
             label = f"job {name}, step {i + 1} ({step.get('name', 'unnamed')})"
             if "run" in step:
                 command = " ".join(str(step["run"]).split())
-                if command not in CI_RUN:
-                    found.append(f"{label}: runs {command!r}; the only command is .ci/run")
+                parts = ci_run_parts(command)
+                if parts is None:
+                    found.append(f"{label}: runs {command!r}; the only command is .ci/run [linux|windows]")
                 else:
-                    runs_ci = True
-                    ran_at = i
+                    ran |= parts
             uses = str(step.get("uses", ""))
             if uses and not uses.startswith(ALLOWED_ACTIONS):
                 found.append(f"{label}: uses {uses}; only actions/checkout and actions/upload-artifact are allowed")
             if uses.startswith("actions/upload-artifact@"):
-                path = str((step.get("with") or {}).get("path", ""))
+                paths = str((step.get("with") or {}).get("path", "")).split()
                 condition = str(step.get("if", ""))
-                if ARTIFACTS not in path.split():
-                    found.append(f"{label}: uploads {path!r}, not {ARTIFACTS}")
-                elif "failure()" not in condition:
-                    found.append(f"{label}: uploads {ARTIFACTS} with if: {condition!r}, not if: failure()")
-                elif ran_at is None:
+                wanted = [ARTIFACTS[p] for p in sorted(ran)]
+                if not ran:
                     found.append(f"{label}: uploads before .ci/run has run")
+                elif not any(w in paths for w in wanted):
+                    found.append(f"{label}: uploads {' '.join(paths)!r}, not {' and '.join(wanted)}")
+                elif "failure()" not in condition:
+                    found.append(f"{label}: uploads {' '.join(paths)} with if: {condition!r}, not if: failure()")
                 else:
-                    uploads = True
-    if not runs_ci:
-        found.append("no step runs .ci/run")
-    if not uploads:
-        found.append(f"no step uploads {ARTIFACTS} when the run fails (actions/upload-artifact, if: failure())")
+                    uploaded |= {p for p in ran if ARTIFACTS[p] in paths}
+        for part in sorted(ran - uploaded):
+            found.append(f"job {name}: no step uploads {ARTIFACTS[part]} when the run fails "
+                         "(actions/upload-artifact, if: failure())")
+        covered |= ran
+    for part in sorted(set(PARTS) - covered):
+        found.append(f"no step runs .ci/run for {PARTS[part]} (.ci/run or .ci/run {part})")
     for key, where in keys_anywhere(workflow):
         if "cache" in key.lower():
             found.append(f"{where}: a cache setting; nothing may be cached")
@@ -121,6 +141,12 @@ def broken_copies(workflow):
     yield "the upload always", variant(lambda w: upload(w).pop("if")), "if: failure()"
     yield "the upload of another folder", variant(
         lambda w: upload(w)["with"].update(path="build/Testing")), "not build/test-artifacts"
+    yield "no Windows job", variant(lambda w: w["jobs"].pop("windows")), "no step runs .ci/run for the Windows build"
+    yield "the Windows job's upload of the Linux folder", variant(
+        lambda w: w["jobs"]["windows"]["steps"][-1]["with"].update(path="build/test-artifacts")), \
+        "not build-windows/build/test-artifacts"
+    yield "a part that does not exist", variant(
+        lambda w: w["jobs"]["windows"]["steps"][1].update(run="bash .ci/run macos")), "the only command"
     yield "no upload", variant(
         lambda w: w["jobs"][next(iter(w["jobs"]))].update(
             steps=[s for s in steps(w) if "upload-artifact" not in str(s.get("uses", ""))])), \
@@ -144,7 +170,8 @@ def main(argv):
         print(f"{path}: {p}")
     if found:
         return 1
-    print(f"{path}: runs .ci/run in debian:12, uploads {ARTIFACTS} on failure, caches nothing")
+    print(f"{path}: runs .ci/run (the Linux suites and the Windows build) in debian:12, uploads "
+          "each job's test-artifacts on failure, caches nothing")
     if not self_test:
         return 0
     failures = 0
