@@ -253,7 +253,8 @@ int main(int argc, char** argv) {
     Options o;
     tp3cli::OptionReader cli(
         "tp3-dump", "Renders the INF2705 TP3 scene offscreen (no window, no display) and writes a PNG.",
-        "Textures are read from TP3_TEXTURE_DIR when set, else from the source tree's textures/.\n"
+        "Textures are read from TP3_TEXTURE_DIR when set, else from textures/ beside tp3-dump if it\n"
+        "holds de.png (an installed tree), else from the source tree's textures/.\n"
         "Exit status: 0 done, 1 rendering failed, 2 bad usage or input (options, keys, state file,\n"
         "texture file), 3 validation messages.\n\nKeys and mouse:\n" +
             tp3::controlsHelp());
