@@ -4,10 +4,13 @@
 #ifndef TP3_LAYERS_GLSL
 #define TP3_LAYERS_GLSL
 
-const uint kEndOfList = 0xFFFFFFFFu;
+// A link (a head, a node's next) is the node's index + 1, so that 0 ends a list: a lane that
+// llvmpipe masks (outside the triangle, the scissor or the frame) reads zeros, and must find an
+// empty list there, not node 0 whose next is 0, which its group would walk to the bound.
+const uint kEndOfList = 0u;
 
 layout(std430, set = 1, binding = 0) buffer LayerHeads {
-    uint heads[];  // per pixel, row by row: the last node appended there, or kEndOfList
+    uint heads[];  // per pixel, row by row: the link to the last node appended there
 };
 
 // A node: the colour as two half-float pairs, the depth, the next node of the pixel.
@@ -19,7 +22,34 @@ layout(std430, set = 1, binding = 1) buffer LayerNodes {
     uvec4 nodes[];
 };
 
+// The tiles of kLayerTile x kLayerTile pixels that hold a list, so that the resolve shades
+// those only (engine/render/layers.h): most of the model's rectangle has none, and llvmpipe
+// pays a fragment's shader there all the same. The partial layer marks a tile the first time a
+// node lands in it and appends the tile's six corners to the resolve's indirect draw.
+const uint kLayerTile = 16u;
+
+layout(std430, set = 1, binding = 2) buffer LayerTiles {
+    uint tileVertices;   // VkDrawIndirectCommand: 6 per tile listed
+    uint tileInstances;  // 1
+    uint tileFirstVertex;
+    uint tileFirstInstance;
+    uvec4 tileGrid;      // tiles across, tiles down, the target's width and height in pixels
+    // tileGrid.x * tileGrid.y marks (0: no list), then as many listed tiles, then tile 0 for
+    // the off-screen first draw (render/first_draws.h), whatever the lists hold
+    uint tileData[];
+};
+
+#ifndef TP3_LAYERS_VERTEX
 uint pixelIndex() { return uint(gl_FragCoord.y) * width + uint(gl_FragCoord.x); }
+
+// Called by a fragment that has joined its pixel's list.
+void markTile() {
+    const uvec2 t = uvec2(gl_FragCoord.xy) / kLayerTile;
+    const uint tile = t.y * tileGrid.x + t.x;
+    if (atomicExchange(tileData[tile], 1u) == 0u)
+        tileData[tileGrid.x * tileGrid.y + atomicAdd(tileVertices, 6u) / 6u] = tile;
+}
+#endif
 
 // A node's depth key, in the partial layer: the fragment's distance along the view axis, linear,
 // so that surfaces keep their order at any near plane (gl_FragCoord.z crowds them towards 1 as

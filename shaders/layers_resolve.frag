@@ -11,8 +11,9 @@ layout(location = 0) out vec4 outColour;
 // close: the teapot stacks about eight surfaces) and the farthest are left out.
 const int kMaxLayers = 16;
 // A list is walked at most this far. llvmpipe runs every lane of a group through a loop, and
-// a lane it masks (killed, or past the frame's edge) reads zeros: node 0 whose next is 0, for
-// ever. So: no discard before the walks, and a bound on each.
+// a lane it masks (killed, or outside the triangle) reads zeros: an empty list (layers.glsl's
+// links), but a discarded lane would read its own list on. So: no discard before the walks,
+// and a bound on each.
 const uint kMaxWalk = 256u;
 
 // Fragments are ordered by their key (layers.glsl's layerKey: distance, then front before
@@ -35,9 +36,9 @@ void main() {
         uint bestZ = 0xFFFFFFFFu;
         uvec2 bestC = uvec2(0xFFFFFFFFu);
         int copies = 0;  // fragments with exactly that depth and colour
-        for (uint node = head, walked = 0u; node != kEndOfList && walked < kMaxWalk; ++walked) {
-            uvec4 v = nodes[node];
-            node = v.w;
+        for (uint link = head, walked = 0u; link != kEndOfList && walked < kMaxWalk; ++walked) {
+            uvec4 v = nodes[link - 1u];
+            link = v.w;
             uint z = v.z;
             if (!before(lastZ, lastC, z, v.xy)) continue;  // composited already
             if (before(z, v.xy, bestZ, bestC)) {

@@ -18,6 +18,7 @@ void main() {
     vec4 colour = surfaceFragment(i);
     uint node = atomicAdd(count, 1u);
     if (node >= capacity) return;  // counted: the CPU grows the buffer or cuts the frame into bands, and draws it again
-    uint next = atomicExchange(heads[pixelIndex()], node);
+    uint next = atomicExchange(heads[pixelIndex()], node + 1u);  // a link: layers.glsl
     nodes[node] = uvec4(packHalf2x16(colour.rg), packHalf2x16(colour.ba), layerKey(), next);
+    markTile();
 }

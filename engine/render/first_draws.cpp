@@ -46,12 +46,14 @@ FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small) {
         throw;
     }
     r.warming = false;
-    // The resolve over the whole small target: the frame's own rectangle (the model's, at the
-    // frame's size) mostly falls outside it, and a resolve cut to nothing is never first
-    // drawn, so the key that first shows transparent texels compiled it on its frame.
+    // The resolve over the whole small target, and drawn there whatever the lists hold (one
+    // tile): the frame's own rectangle (the model's, at the frame's size) mostly falls outside
+    // it, few of its fragments land in it, and a resolve cut to nothing, or an indirect draw of
+    // no tile, is never first drawn, so the key that first shows transparent texels compiled it
+    // on its frame.
     // One band: the frame's own are rows of the frame's size, outside the small target (review
     // F4: render areas outside it; the code compiled is the same for any band).
-    if (plan.layers) *plan.layers = LayersPass{{{0, 0}, small}, 1};
+    if (plan.layers) *plan.layers = LayersPass{{{0, 0}, small}, 1, true};
     return plan;
 }
 

@@ -18,26 +18,49 @@ constexpr VkDeviceSize kNodeSize = 16;
 // the pixels; a state whose material alpha is below 1 makes every fragment partial.
 constexpr uint32_t kMinCapacity = 1 << 16;
 constexpr VkDeviceSize kMaxNodesBytes = VkDeviceSize(512) << 20;
+// The tiles buffer (shaders/layers.glsl LayerTiles): the indirect draw and the grid, then per
+// tile its mark, then the tiles listed, then tile 0 for a first draw.
+constexpr uint32_t kTile = 16;  // layers.glsl kLayerTile
+constexpr VkDeviceSize kTilesHeader = 32;
+constexpr uint32_t kSetBindings = 3;
+
+uint32_t tileCount(const Layers& l) { return l.tilesX * l.tilesY; }
+
+// Where the lists' buffers are read in a frame: the partial layer and the resolve's fragments,
+// the resolve's vertices and its indirect draw (the tiles).
+constexpr Sync kListsUsed{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                              VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                              VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT};
+
+// No tile marked or listed (the partial layer lists them again): before each band's partial layer.
+void clearTileMarks(VkCommandBuffer cmd, const Layers& l) {
+    vkCmdFillBuffer(cmd, l.tiles.buffer, 0, sizeof(uint32_t), 0);  // the draw's vertices
+    vkCmdFillBuffer(cmd, l.tiles.buffer, kTilesHeader, VkDeviceSize(tileCount(l)) * sizeof(uint32_t), 0);
+}
 
 void writeSet(Context& ctx, const Layers& l) {
     writeDescriptors(ctx, l.set,
                      {bufferItem(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.heads.buffer),
-                      bufferItem(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.nodes.buffer)});
+                      bufferItem(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.nodes.buffer),
+                      bufferItem(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.tiles.buffer)});
 }
 
 }  // namespace
 
 void createLayers(Context& ctx, Layers& l, uint32_t slots) {
-    VkDescriptorSetLayoutBinding bindings[2]{};
-    for (uint32_t i = 0; i < 2; ++i)
-        bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    // The resolve's vertex stage reads the tiles (and declares the rest: layers.glsl).
+    VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
+    for (uint32_t i = 0; i < kSetBindings; ++i)
+        bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = 2;
+    info.bindingCount = kSetBindings;
     info.pBindings = bindings;
     VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &l.setLayout));
     l.supported = ctx.features.fragmentStoresAndAtomics;
     if (!l.supported) return;
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSetBindings};
     VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool.maxSets = 1;
     pool.poolSizeCount = 1;
@@ -56,6 +79,7 @@ void createLayers(Context& ctx, Layers& l, uint32_t slots) {
 void destroyLayers(Context& ctx, Layers& l) {
     destroyBuffer(ctx, l.heads);
     destroyBuffer(ctx, l.nodes);
+    destroyBuffer(ctx, l.tiles);
     destroyBuffer(ctx, l.asked);
     if (l.pool) vkDestroyDescriptorPool(ctx.device, l.pool, nullptr);
     if (l.setLayout) vkDestroyDescriptorSetLayout(ctx.device, l.setLayout, nullptr);
@@ -117,6 +141,13 @@ void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uin
         destroyBuffer(ctx, l.heads);
         l.heads = createBuffer(ctx, VkDeviceSize(std::max(pixels, 1u)) * sizeof(uint32_t),
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+        destroyBuffer(ctx, l.tiles);
+        l.tilesX = (width + kTile - 1) / kTile;
+        l.tilesY = (height + kTile - 1) / kTile;
+        l.tiles = createBuffer(ctx, kTilesHeader + (2 * VkDeviceSize(l.tilesX) * l.tilesY + 1) * sizeof(uint32_t),
+                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                               false);
     }
     if (capacity != l.capacity || !l.nodes.buffer) {
         destroyBuffer(ctx, l.nodes);
@@ -188,17 +219,19 @@ VkRect2D layersBandRect(const Layers& l, uint32_t band) {
 void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
     // The previous frame's resolve and count copy read these buffers.
     memoryBarrier(cmd,
-                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-                       VK_ACCESS_2_TRANSFER_READ_BIT},
+                  {kListsUsed.stages | VK_PIPELINE_STAGE_2_COPY_BIT, kListsUsed.access | VK_ACCESS_2_TRANSFER_READ_BIT},
                   {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
-    vkCmdFillBuffer(cmd, l.heads.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
+    vkCmdFillBuffer(cmd, l.heads.buffer, 0, VK_WHOLE_SIZE, 0);  // no link: every list empty
     const std::array<uint32_t, 4> header{0, l.capacity, l.width, 0};
     vkCmdUpdateBuffer(cmd, l.nodes.buffer, 0, sizeof header, header.data());
-    memoryBarrier(cmd,
-                  {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+    // The indirect draw (no vertex yet, one instance) and the grid; tile 0 after the list.
+    const std::array<uint32_t, 8> tiles{0, 1, 0, 0, l.tilesX, l.tilesY, l.width, l.height};
+    vkCmdUpdateBuffer(cmd, l.tiles.buffer, 0, sizeof tiles, tiles.data());
+    clearTileMarks(cmd, l);
+    vkCmdFillBuffer(cmd, l.tiles.buffer, kTilesHeader + 2 * VkDeviceSize(tileCount(l)) * sizeof(uint32_t),
+                    sizeof(uint32_t), 0);
+    memoryBarrier(cmd, {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                  kListsUsed);
 }
 
 void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
@@ -207,10 +240,9 @@ void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
     // come here, so one broad barrier.
     memoryBarrier(
         cmd,
-        {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
-             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-             VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+        {kListsUsed.stages | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+             VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+         kListsUsed.access | VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
         {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
@@ -220,11 +252,11 @@ void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
     // The heads need no clearing: a band's fragments (its scissor) touch its own pixels only.
     vkCmdFillBuffer(cmd, l.nodes.buffer, 0, sizeof(uint32_t), 0);  // count
+    // The tiles do: a tile across the bands' edge is listed again by the next band.
+    clearTileMarks(cmd, l);
     // A fill is CLEAR in synchronization2, COPY to Debian 12's synchronization validation.
-    memoryBarrier(cmd,
-                  {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+    memoryBarrier(cmd, {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                  kListsUsed);
 }
 
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve, const LayersPass& pass,
@@ -234,15 +266,15 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
     memoryBarrier(cmd,
                   {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
-                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
-                       VK_PIPELINE_STAGE_2_COPY_BIT,
-                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
-                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT});
+                  {kListsUsed.stages | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT |
+                       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                       VK_ACCESS_2_TRANSFER_READ_BIT});
     beginRendering(cmd, {{0, 0}, target.extent},
                    colourAttachment(target.colourView, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE));
     const VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-    // The full-screen triangle cut to the area and the band: llvmpipe then bins and shades
-    // only their tiles.
+    // The listed tiles' triangles, cut to the area and the band: llvmpipe then bins and shades
+    // only the pixels of tiles that hold a list.
     const VkRect2D rows = layersBandRect(l, band);
     const uint32_t x = std::min(uint32_t(std::max(area.offset.x, 0)), target.extent.width);
     const uint32_t y = std::min(uint32_t(std::max(area.offset.y, 0)), target.extent.height);
@@ -256,7 +288,10 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve.pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve.layout, 1, 1, &l.set, 0, nullptr);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
+        if (pass.firstDraw)
+            vkCmdDraw(cmd, 6, 1, 6 * tileCount(l), 0);  // the tile after the list: tile 0
+        else
+            vkCmdDrawIndirect(cmd, l.tiles.buffer, 0, 1, sizeof(VkDrawIndirectCommand));
     }
     vkCmdEndRendering(cmd);
     const VkBufferCopy count{0, (VkDeviceSize(slot) * kMaxLayerBands + band) * sizeof(uint32_t), sizeof(uint32_t)};

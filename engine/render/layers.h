@@ -1,7 +1,9 @@
 // Transparent texels composited in depth order (statement E12): the opaque fragments
 // are drawn as usual (a fully transparent one writes nothing), the partly transparent ones join
 // per-pixel lists (shaders/model_partial.frag), and a full-screen pass composites each list
-// nearest first over what is drawn (shaders/layers_resolve.frag). Exact on any model, whatever
+// nearest first over what is drawn (shaders/layers_resolve.frag), in the tiles of 16x16 pixels
+// that hold a list only (an indirect draw the partial layer fills: shaders/layers_tiles.vert).
+// Exact on any model, whatever
 // its triangle order, where the two blended passes it replaces were exact on convex ones only.
 #pragma once
 #include <cstdint>
@@ -21,11 +23,14 @@ constexpr uint32_t kMaxLayerBands = 1024;
 
 struct Layers {
     bool supported = false;  // the device's fragmentStoresAndAtomics
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // set 1: heads, nodes
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // set 1: heads, nodes, tiles
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
     // Shared by the frames in flight: each frame's commands wait for the previous frame's.
     Buffer heads, nodes;
+    // The resolve's indirect draw, the grid of tiles, each tile's mark, the tiles listed.
+    Buffer tiles;
+    uint32_t tilesX = 0, tilesY = 0;
     uint32_t width = 0, height = 0, capacity = 0;
     uint32_t maxNodes = 0;  // what one buffer may hold here (RendererOptions::maxLayerNodes lowers it)
     uint32_t wanted = 0;    // the most nodes a band asked for: the next prepare grows to it
@@ -34,7 +39,7 @@ struct Layers {
     Buffer asked;  // host-visible: per frame slot, one count per band
 };
 
-// The full-screen pass that composites the lists, remade with the shaders (key v).
+// The pass that composites the lists, over the tiles that hold one; remade with the shaders (key v).
 struct LayersResolve {
     VkShaderModule vertex = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
     VkPipeline pipeline = VK_NULL_HANDLE;
@@ -45,12 +50,15 @@ struct LayersResolve {
 struct LayersPass {
     VkRect2D area{};     // the pixels the model can cover (the resolve's only work)
     uint32_t bands = 1;  // the bands the partial layer and the resolve run in
+    // An off-screen first draw (render/first_draws.h): the resolve draws the first tile
+    // whatever the lists hold, so that llvmpipe compiles it (an empty indirect draw is not drawn).
+    bool firstDraw = false;
 };
 
 // The set layout (always: the pipeline layout names it), and the rest where supported.
 void createLayers(Context& ctx, Layers& l, uint32_t slots);
 void destroyLayers(Context& ctx, Layers& l);
-// From the SPIR-V of fullscreen.vert and layers_resolve.frag (nothing where the lists are not
+// From the SPIR-V of layers_tiles.vert and layers_resolve.frag (nothing where the lists are not
 // supported); throws, having made nothing, if it cannot be built.
 LayersResolve buildLayersResolve(Context& ctx, const Layers& l, VkPipelineLayout layout, VkFormat colourFormat,
                                  const std::vector<uint32_t>& vertex, const std::vector<uint32_t>& fragment);
@@ -69,14 +77,14 @@ void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uin
 // one that cannot be helped (a row alone needs more than a buffer: said once, on stderr).
 bool layersOverflowed(Layers& l, uint32_t slot);
 
-// Before the frame's rendering: empty lists.
+// Before the frame's rendering: empty lists, no tile listed.
 void recordLayersClear(VkCommandBuffer cmd, const Layers& l);
-// Between two bands (after the first band's resolve): the next band's lists start empty; the
+// Between two bands (after the first band's resolve): the next band's lists and tiles start empty; the
 // colour and depth written so far are visible to the next band's rendering.
 void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l);
 // After the rendering that drew band's layers has ended: composites them over the colour
-// target within pass.area (the pixels that can have a list: no list is read elsewhere) and the
-// band's rows, and records the band's count in slot.
+// target in the tiles that hold a list, within pass.area and the band's rows, and records the
+// band's count in slot.
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve, const LayersPass& pass,
                          const RenderTarget& target, uint32_t slot, uint32_t band);
 // The rows of band, as a scissor over the target.

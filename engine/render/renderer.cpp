@@ -45,7 +45,7 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         r.pool = createScenePool(ctx, slotCount);
         const std::vector<std::vector<uint32_t>> spirv = builtShaderSpirv();
         r.overlays = buildOverlays(ctx, r.layout, colourFormat, spirv.at(3), spirv.at(4));
-        r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(6), spirv.at(7));
+        r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(11), spirv.at(7));
         createLens(ctx, r.lens, r.setLayout, framesInFlight);
         r.lensShaders = buildLensShaders(ctx, r.lens, r.layout, colourFormat, r.pipelineCache.cache, spirv.at(6),
                                          spirv.at(8), spirv.at(9), false);

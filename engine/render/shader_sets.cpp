@@ -21,7 +21,8 @@ const std::vector<std::string>& shaderStageNames() {
     static const std::vector<std::string> names{"model.vert",         "model.geom",      "model.frag",
                                                 "line.vert",          "line.frag",       "model_partial.frag",
                                                 "fullscreen.vert",    "layers_resolve.frag",
-                                                "exact.frag",         "lens.frag",       "model_lines.geom"};
+                                                "exact.frag",         "lens.frag",       "model_lines.geom",
+                                                "layers_tiles.vert"};
     return names;
 }
 
@@ -87,7 +88,7 @@ std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetReci
     auto set = std::make_unique<ShaderSet>();
     try {
         set->overlays = buildOverlays(ctx, r.layout, r.colourFormat, spirv.at(3), spirv.at(4));
-        set->resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(6), spirv.at(7));
+        set->resolve = buildLayersResolve(ctx, r.layers, r.layout, r.colourFormat, spirv.at(11), spirv.at(7));
         // The lens's pipelines now too (pipelinesNow): a broken exact.frag or lens.frag is found
         // by the reload, not by the next frame that turns the lens on.
         set->lens = buildLensShaders(ctx, r.lens, r.layout, r.colourFormat, r.pipelineCache.cache, spirv.at(6),
