@@ -1,10 +1,10 @@
 // Transparent texels composited in depth order (statement E12): the opaque fragments
 // are drawn as usual (a fully transparent one writes nothing), the partly transparent ones join
-// per-pixel lists (shaders/model_partial.frag), and a full-screen pass composites each list
-// nearest first over what is drawn (shaders/layers_resolve.frag), in the tiles of 16x16 pixels
-// that hold a list only (an indirect draw the partial layer fills: shaders/layers_tiles.vert).
-// Exact on any model, whatever
-// its triangle order, where the two blended passes it replaces were exact on convex ones only.
+// per-pixel lists (shaders/model_partial.frag), and a pass composites each list nearest first
+// over what is drawn (shaders/layers_resolve.frag), in the tiles of 16x16 pixels where a list
+// begins only (an indirect draw the partial layer fills: shaders/layers_tiles.vert). Exact on
+// any model, whatever its triangle order, where the two blended passes it replaces were exact
+// on convex ones only.
 #pragma once
 #include <cstdint>
 #include <vector>
