@@ -9,12 +9,20 @@
 // empty list there, not node 0 whose next is 0, which its group would walk to the bound.
 const uint kEndOfList = 0u;
 
-layout(std430, set = 1, binding = 0) buffer LayerHeads {
+// The resolve's vertex stage only reads (a device need not allow stores there:
+// vertexPipelineStoresAndAtomics, not enabled).
+#ifdef TP3_LAYERS_VERTEX
+#define TP3_LAYERS_ACCESS readonly
+#else
+#define TP3_LAYERS_ACCESS
+#endif
+
+layout(std430, set = 1, binding = 0) TP3_LAYERS_ACCESS buffer LayerHeads {
     uint heads[];  // per pixel, row by row: the link to the last node appended there
 };
 
 // A node: the colour as two half-float pairs, the depth, the next node of the pixel.
-layout(std430, set = 1, binding = 1) buffer LayerNodes {
+layout(std430, set = 1, binding = 1) TP3_LAYERS_ACCESS buffer LayerNodes {
     uint count;     // nodes asked for this frame (may exceed capacity: the CPU grows the buffer)
     uint capacity;
     uint width;     // of the target, in pixels
@@ -28,7 +36,7 @@ layout(std430, set = 1, binding = 1) buffer LayerNodes {
 // node lands in it and appends the tile's six corners to the resolve's indirect draw.
 const uint kLayerTile = 16u;
 
-layout(std430, set = 1, binding = 2) buffer LayerTiles {
+layout(std430, set = 1, binding = 2) TP3_LAYERS_ACCESS buffer LayerTiles {
     uint tileVertices;   // VkDrawIndirectCommand: 6 per tile listed
     uint tileInstances;  // 1
     uint tileFirstVertex;
