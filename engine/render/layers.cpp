@@ -33,9 +33,9 @@ constexpr Sync kListsUsed{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
                               VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT};
 
-// No tile marked or listed (the partial layer lists them again): before each band's partial layer.
+// No tile marked (the partial layer marks and lists them again): before each band's partial
+// layer, with the draw's vertex count set to 0. Writes disjoint from the header's.
 void clearTileMarks(VkCommandBuffer cmd, const Layers& l) {
-    vkCmdFillBuffer(cmd, l.tiles.buffer, 0, sizeof(uint32_t), 0);  // the draw's vertices
     vkCmdFillBuffer(cmd, l.tiles.buffer, kTilesHeader, VkDeviceSize(tileCount(l)) * sizeof(uint32_t), 0);
 }
 
@@ -224,7 +224,8 @@ void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
     vkCmdFillBuffer(cmd, l.heads.buffer, 0, VK_WHOLE_SIZE, 0);  // no link: every list empty
     const std::array<uint32_t, 4> header{0, l.capacity, l.width, 0};
     vkCmdUpdateBuffer(cmd, l.nodes.buffer, 0, sizeof header, header.data());
-    // The indirect draw (no vertex yet, one instance) and the grid; tile 0 after the list.
+    // The indirect draw (no vertex yet, one instance) and the grid; no tile marked; tile 0
+    // after the list.
     const std::array<uint32_t, 8> tiles{0, 1, 0, 0, l.tilesX, l.tilesY, l.width, l.height};
     vkCmdUpdateBuffer(cmd, l.tiles.buffer, 0, sizeof tiles, tiles.data());
     clearTileMarks(cmd, l);
@@ -253,6 +254,7 @@ void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
     // The heads need no clearing: a band's fragments (its scissor) touch its own pixels only.
     vkCmdFillBuffer(cmd, l.nodes.buffer, 0, sizeof(uint32_t), 0);  // count
     // The tiles do: a tile across the bands' edge is listed again by the next band.
+    vkCmdFillBuffer(cmd, l.tiles.buffer, 0, sizeof(uint32_t), 0);  // the draw's vertices
     clearTileMarks(cmd, l);
     // A fill is CLEAR in synchronization2, COPY to Debian 12's synchronization validation.
     memoryBarrier(cmd, {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
