@@ -21,13 +21,29 @@ layout(std430, set = 1, binding = 0) TP3_LAYERS_ACCESS buffer LayerHeads {
     uint heads[];  // per pixel, row by row: the link to the last node appended there
 };
 
-// A node: the colour as two half-float pairs, the depth, the next node of the pixel.
+// A node: the colour as two half-float pairs, the depth key, the next node of the pixel.
 layout(std430, set = 1, binding = 1) TP3_LAYERS_ACCESS buffer LayerNodes {
     uint count;     // nodes asked for this frame (may exceed capacity: the CPU grows the buffer)
     uint capacity;
     uint width;     // of the target, in pixels
-    uint pad;
+    // The frame's partial fragments were appended by model_merged.frag, which tests them against
+    // the depth drawn so far only: the resolve leaves out those behind the final opaque depth.
+    uint merged;
+    uint mergedRows;  // model_merged.frag appends the rows above this one only (the first band's)
+    uint pad0, pad1, pad2;
     uvec4 nodes[];
+};
+
+// Each node's window depth (gl_FragCoord.z as the depth test sees it), beside its key: what the
+// resolve compares with the opaque depth of a merged frame.
+layout(std430, set = 1, binding = 3) TP3_LAYERS_ACCESS buffer LayerNodeDepths {
+    float nodeDepth[];
+};
+
+// A merged frame's opaque depth, per pixel as the heads, copied from the depth attachment
+// after the model is drawn (within the rectangle the model covers).
+layout(std430, set = 1, binding = 4) TP3_LAYERS_ACCESS buffer LayerOpaqueDepth {
+    float opaqueDepth[];
 };
 
 // The tiles of kLayerTile x kLayerTile pixels that hold a list, so that the resolve shades
@@ -70,6 +86,19 @@ void markTile() {
 uint layerKey() {
     float key = draw.matrProj[3][3] == 0.0 ? 1.0 / gl_FragCoord.w : gl_FragCoord.z;
     return (floatBitsToUint(max(key, 0.0)) & ~1u) | (frontFacing() ? 0u : 1u);
+}
+
+// A partly transparent fragment joins its pixel's list (model_partial.frag, model_merged.frag).
+// Its window depth is kept clamped to [0, 1], as llvmpipe's depth test clamps it (Vulkan's
+// depth range without VK_EXT_depth_range_unrestricted), so that the resolve's comparison with
+// the opaque depth is the depth test's, bit for bit.
+void appendFragment(vec4 colour) {
+    uint node = atomicAdd(count, 1u);
+    if (node >= capacity) return;  // counted: the CPU grows the buffer or cuts the frame into bands, and draws it again
+    uint next = atomicExchange(heads[pixelIndex()], node + 1u);  // a link: kEndOfList
+    nodes[node] = uvec4(packHalf2x16(colour.rg), packHalf2x16(colour.ba), layerKey(), next);
+    nodeDepth[node] = clamp(gl_FragCoord.z, 0.0, 1.0);
+    markTile();
 }
 #endif
 

@@ -25,6 +25,10 @@ bool before(uint z, uvec2 c, uint bestZ, uvec2 bestC) {
 
 void main() {
     uint head = heads[pixelIndex()];  // kEndOfList: nothing partly transparent here
+    // A merged frame's nodes were tested against the depth drawn before them only: those at or
+    // behind the final opaque depth (the depth test's LESS fails) are left out.
+    const bool filtered = merged != 0u;
+    const float opaque = filtered ? opaqueDepth[pixelIndex()] : 1.0;
     // Selection rather than a sorted array: llvmpipe keeps a dynamically indexed local array
     // in memory lane by lane, which made this pass fifty times slower. Each round walks the
     // list for the nearest fragment after the previous one (a few fragments a pixel).
@@ -38,7 +42,9 @@ void main() {
         int copies = 0;  // fragments with exactly that depth and colour
         for (uint link = head, walked = 0u; link != kEndOfList && walked < kMaxWalk; ++walked) {
             uvec4 v = nodes[link - 1u];
+            const bool hidden = filtered && !(nodeDepth[link - 1u] < opaque);
             link = v.w;
+            if (hidden) continue;
             uint z = v.z;
             if (!before(lastZ, lastC, z, v.xy)) continue;  // composited already
             if (before(z, v.xy, bestZ, bestC)) {

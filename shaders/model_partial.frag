@@ -15,10 +15,5 @@ void main() {
     // which lets llvmpipe skip the rest of a block whose lanes all left (a return does not).
     float alpha = surfaceAlpha(i);
     if (!(alpha > 0.0 && alpha < 1.0)) discard;
-    vec4 colour = surfaceFragment(i);
-    uint node = atomicAdd(count, 1u);
-    if (node >= capacity) return;  // counted: the CPU grows the buffer or cuts the frame into bands, and draws it again
-    uint next = atomicExchange(heads[pixelIndex()], node + 1u);  // a link: layers.glsl
-    nodes[node] = uvec4(packHalf2x16(colour.rg), packHalf2x16(colour.ba), layerKey(), next);
-    markTile();
+    appendFragment(surfaceFragment(i));
 }

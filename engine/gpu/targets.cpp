@@ -14,7 +14,7 @@ OffscreenTarget createOffscreenTarget(Context& ctx, VkExtent2D extent, VkFormat 
         t.colour = createImage(ctx, extent, colourFormat,
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT);
-        t.depth = createImage(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+        t.depth = createImage(ctx, extent, kDepthFormat, kDepthUsage,
                               VK_IMAGE_ASPECT_DEPTH_BIT);
         t.readback = createBuffer(ctx, VkDeviceSize(extent.width) * extent.height * t.bytesPerPixel,
                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);

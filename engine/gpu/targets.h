@@ -19,6 +19,8 @@ struct RenderTarget {
 };
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+// A transfer source too: a wireframe's transparent frame copies its depth (render/layers.h).
+constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 struct OffscreenTarget {
     Image colour;

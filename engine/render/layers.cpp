@@ -12,7 +12,7 @@
 namespace tp3 {
 namespace {
 
-constexpr VkDeviceSize kHeader = 16;  // count, capacity, width, pad
+constexpr VkDeviceSize kHeader = 32;  // count, capacity, width, merged, mergedRows, pad (layers.glsl LayerNodes)
 constexpr VkDeviceSize kNodeSize = 16;
 // The lists hold partly transparent fragments only (texel edges), usually a few per cent of
 // the pixels; a state whose material alpha is below 1 makes every fragment partial.
@@ -22,7 +22,7 @@ constexpr VkDeviceSize kMaxNodesBytes = VkDeviceSize(512) << 20;
 // tile its mark, then the tiles listed, then tile 0 for a first draw.
 constexpr uint32_t kTile = 16;  // layers.glsl kLayerTile
 constexpr VkDeviceSize kTilesHeader = 32;
-constexpr uint32_t kSetBindings = 3;
+constexpr uint32_t kSetBindings = 5;  // heads, nodes, tiles, node depths, opaque depth
 
 uint32_t tileCount(const Layers& l) { return l.tilesX * l.tilesY; }
 
@@ -39,11 +39,23 @@ void clearTileMarks(VkCommandBuffer cmd, const Layers& l) {
     vkCmdFillBuffer(cmd, l.tiles.buffer, kTilesHeader, VkDeviceSize(tileCount(l)) * sizeof(uint32_t), 0);
 }
 
+// The part of area within the target and rows [rowsTop, rowsBottom) (may be empty).
+VkRect2D areaWithin(const VkRect2D& area, VkExtent2D extent, uint32_t rowsTop, uint32_t rowsBottom) {
+    const uint32_t x = std::min(uint32_t(std::max(area.offset.x, 0)), extent.width);
+    const uint32_t y = std::min(uint32_t(std::max(area.offset.y, 0)), extent.height);
+    const uint32_t top = std::max(y, rowsTop);
+    const uint64_t end = std::min({uint64_t(y) + area.extent.height, uint64_t(extent.height), uint64_t(rowsBottom)});
+    const uint32_t bottom = uint32_t(std::max<uint64_t>(end, top));
+    return {{int32_t(x), int32_t(top)}, {std::min(area.extent.width, extent.width - x), bottom - top}};
+}
+
 void writeSet(Context& ctx, const Layers& l) {
     writeDescriptors(ctx, l.set,
                      {bufferItem(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.heads.buffer),
                       bufferItem(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.nodes.buffer),
-                      bufferItem(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.tiles.buffer)});
+                      bufferItem(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.tiles.buffer),
+                      bufferItem(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.nodeDepths.buffer),
+                      bufferItem(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, l.opaqueDepth.buffer)});
 }
 
 }  // namespace
@@ -79,6 +91,8 @@ void createLayers(Context& ctx, Layers& l, uint32_t slots) {
 void destroyLayers(Context& ctx, Layers& l) {
     destroyBuffer(ctx, l.heads);
     destroyBuffer(ctx, l.nodes);
+    destroyBuffer(ctx, l.nodeDepths);
+    destroyBuffer(ctx, l.opaqueDepth);
     destroyBuffer(ctx, l.tiles);
     destroyBuffer(ctx, l.asked);
     if (l.pool) vkDestroyDescriptorPool(ctx.device, l.pool, nullptr);
@@ -141,6 +155,9 @@ void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uin
         destroyBuffer(ctx, l.heads);
         l.heads = createBuffer(ctx, VkDeviceSize(std::max(pixels, 1u)) * sizeof(uint32_t),
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+        destroyBuffer(ctx, l.opaqueDepth);
+        l.opaqueDepth = createBuffer(ctx, VkDeviceSize(std::max(pixels, 1u)) * sizeof(float),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
         destroyBuffer(ctx, l.tiles);
         l.tilesX = (width + kTile - 1) / kTile;
         l.tilesY = (height + kTile - 1) / kTile;
@@ -155,6 +172,8 @@ void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uin
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                    VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                false);
+        destroyBuffer(ctx, l.nodeDepths);
+        l.nodeDepths = createBuffer(ctx, VkDeviceSize(capacity) * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
     }
     l.width = width;
     l.height = height;
@@ -216,13 +235,14 @@ VkRect2D layersBandRect(const Layers& l, uint32_t band) {
     return {{0, int32_t(l.bands.at(band))}, {l.width, l.bands.at(band + 1) - l.bands.at(band)}};
 }
 
-void recordLayersClear(VkCommandBuffer cmd, const Layers& l) {
+void recordLayersClear(VkCommandBuffer cmd, const Layers& l, const LayersPass& pass) {
     // The previous frame's resolve and count copy read these buffers.
     memoryBarrier(cmd,
                   {kListsUsed.stages | VK_PIPELINE_STAGE_2_COPY_BIT, kListsUsed.access | VK_ACCESS_2_TRANSFER_READ_BIT},
                   {VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
     vkCmdFillBuffer(cmd, l.heads.buffer, 0, VK_WHOLE_SIZE, 0);  // no link: every list empty
-    const std::array<uint32_t, 4> header{0, l.capacity, l.width, 0};
+    const uint32_t mergedRows = pass.merged ? l.bands.at(1) : 0;  // the first band's
+    const std::array<uint32_t, 8> header{0, l.capacity, l.width, pass.merged ? 1u : 0u, mergedRows, 0, 0, 0};
     vkCmdUpdateBuffer(cmd, l.nodes.buffer, 0, sizeof header, header.data());
     // The indirect draw (no vertex yet, one instance) and the grid; no tile marked; tile 0
     // after the list.
@@ -261,9 +281,35 @@ void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l) {
                   kListsUsed);
 }
 
+void recordOpaqueDepthCopy(VkCommandBuffer cmd, const Layers& l, const LayersPass& pass, const RenderTarget& target) {
+    const VkPipelineStageFlags2 tests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    transitionImage(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, {tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+                    {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+    // Rows as the heads (pixelIndex): the copy's rows are the target's width apart.
+    const VkRect2D r = areaWithin(pass.area, target.extent, 0, target.extent.height);
+    if (r.extent.width > 0 && r.extent.height > 0) {
+        VkBufferImageCopy region{};
+        region.bufferOffset = (VkDeviceSize(r.offset.y) * l.width + uint32_t(r.offset.x)) * sizeof(float);
+        region.bufferRowLength = l.width;
+        region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+        region.imageOffset = {r.offset.x, r.offset.y, 0};
+        region.imageExtent = {r.extent.width, r.extent.height, 1};
+        vkCmdCopyImageToBuffer(cmd, target.depth, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, l.opaqueDepth.buffer, 1,
+                               &region);
+    }
+    // Back for the bands after the first, which load it; the next frame's transition from
+    // UNDEFINED waits for the depth tests, and so, through this barrier, for the copy.
+    transitionImage(cmd, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, {VK_PIPELINE_STAGE_2_COPY_BIT, 0},
+                    {tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+    memoryBarrier(cmd, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
+}
+
 void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResolve& resolve, const LayersPass& pass,
                          const RenderTarget& target, uint32_t slot, uint32_t band) {
-    const VkRect2D area = pass.area;
     // The lists are complete; the colour target's writes come before the blend reads them.
     memoryBarrier(cmd,
                   {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -278,13 +324,7 @@ void recordLayersResolve(VkCommandBuffer cmd, const Layers& l, const LayersResol
     // The listed tiles' triangles, cut to the area and the band: llvmpipe then bins and shades
     // only the pixels of tiles that hold a list.
     const VkRect2D rows = layersBandRect(l, band);
-    const uint32_t x = std::min(uint32_t(std::max(area.offset.x, 0)), target.extent.width);
-    const uint32_t y = std::min(uint32_t(std::max(area.offset.y, 0)), target.extent.height);
-    const uint32_t top = std::max(y, uint32_t(rows.offset.y));
-    const uint64_t end = std::min({uint64_t(y) + area.extent.height, uint64_t(target.extent.height),
-                                   uint64_t(rows.offset.y) + rows.extent.height});
-    const uint32_t bottom = uint32_t(std::max<uint64_t>(end, top));
-    const VkRect2D scissor{{int32_t(x), int32_t(top)}, {std::min(area.extent.width, target.extent.width - x), bottom - top}};
+    const VkRect2D scissor = areaWithin(pass.area, target.extent, rows.offset.y, rows.offset.y + rows.extent.height);
     if (scissor.extent.width > 0 && scissor.extent.height > 0) {  // else the band has no list
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);

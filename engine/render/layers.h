@@ -4,7 +4,11 @@
 // over what is drawn (shaders/layers_resolve.frag), in the tiles of 16x16 pixels where a list
 // begins only (an indirect draw the partial layer fills: shaders/layers_tiles.vert). Exact on
 // any model, whatever its triangle order, where the two blended passes it replaces were exact
-// on convex ones only.
+// on convex ones only. The filled wireframe draws both layers in one pass instead
+// (shaders/model_merged.frag, LayersPass::merged): its partial fragments are then tested against
+// the depth drawn before them only, so each node keeps its window depth and the resolve leaves
+// out those at or behind the final opaque depth, copied after the pass: the depth test's LESS,
+// bit for bit, one pass later.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -27,7 +31,8 @@ struct Layers {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
     // Shared by the frames in flight: each frame's commands wait for the previous frame's.
-    Buffer heads, nodes;
+    // nodeDepths: each node's window depth; opaqueDepth: a merged frame's depth, per pixel.
+    Buffer heads, nodes, nodeDepths, opaqueDepth;
     // The resolve's indirect draw, the grid of tiles, each tile's mark, the tiles listed.
     Buffer tiles;
     uint32_t tilesX = 0, tilesY = 0;
@@ -53,6 +58,10 @@ struct LayersPass {
     // An off-screen first draw (render/first_draws.h): the resolve draws the first tile
     // whatever the lists hold, so that llvmpipe compiles it (an empty indirect draw is not drawn).
     bool firstDraw = false;
+    // The opaque and partial layers drawn in one pass (shaders/model_merged.frag: a wireframe's,
+    // whose partial layer would otherwise rasterize and shade every edge again): the opaque
+    // depth is copied after it and the resolve leaves out the nodes behind it.
+    bool merged = false;
 };
 
 // The set layout (always: the pipeline layout names it), and the rest where supported.
@@ -77,8 +86,11 @@ void prepareLayers(Context& ctx, Layers& l, uint32_t width, uint32_t height, uin
 // one that cannot be helped (a row alone needs more than a buffer: said once, on stderr).
 bool layersOverflowed(Layers& l, uint32_t slot);
 
-// Before the frame's rendering: empty lists, no tile listed.
-void recordLayersClear(VkCommandBuffer cmd, const Layers& l);
+// Before the frame's rendering: empty lists, no tile listed; pass says whether they are merged.
+void recordLayersClear(VkCommandBuffer cmd, const Layers& l, const LayersPass& pass);
+// A merged frame, after the rendering that drew the model: its depth within pass.area, copied
+// where the resolve reads it; the depth image is back in DEPTH_ATTACHMENT_OPTIMAL after.
+void recordOpaqueDepthCopy(VkCommandBuffer cmd, const Layers& l, const LayersPass& pass, const RenderTarget& target);
 // Between two bands (after the first band's resolve): the next band's lists and tiles start empty; the
 // colour and depth written so far are visible to the next band's rendering.
 void recordLayersNextBand(VkCommandBuffer cmd, const Layers& l);

@@ -17,6 +17,7 @@ std::string describe(const PipelineKey& k) {
     if (k.wireframe) d += std::string("+wireframe (") + wireframeStyleName(k.wireframeStyle) + ")";
     if (k.layer == ModelLayer::Opaque) d += "+opaque layer";
     if (k.layer == ModelLayer::Partial) d += "+partial layer";
+    if (k.layer == ModelLayer::Merged) d += "+merged layers";
     if (k.layer == ModelLayer::Blended) d += "+blend";
     return d;
 }
@@ -29,7 +30,9 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     const bool edges = key.wireframe && key.wireframeStyle == WireframeStyle::FilledEdges;
     const bool lines = key.wireframe && key.wireframeStyle == WireframeStyle::GeometryLines;
     d.geometry = lines ? s.lineGeometry : key.lambert ? s.geometry : VK_NULL_HANDLE;
-    d.fragment = key.layer == ModelLayer::Partial ? s.partialFragment : s.fragment;
+    d.fragment = key.layer == ModelLayer::Partial  ? s.partialFragment
+                 : key.layer == ModelLayer::Merged ? s.mergedFragment
+                                                   : s.fragment;
     d.polygonMode = key.wireframe && key.wireframeStyle == WireframeStyle::PolygonLines ? VK_POLYGON_MODE_LINE
                                                                                  : VK_POLYGON_MODE_FILL;
     d.dynamicCull = true;
@@ -37,7 +40,8 @@ VkPipeline build(Context& ctx, const PipelineSources& s, const PipelineKey& key)
     // Blended: back faces, then front faces over them; where a fold makes the two depths
     // bit-equal the front face must still land (the lists' opaque layer draws it first).
     if (key.layer == ModelLayer::Blended) d.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
-    // The partial layer tests against the opaque layer's depth and writes only its lists.
+    // The partial layer tests against the opaque layer's depth and writes only its lists (the
+    // merged layers write the opaque fragments: model_merged.frag).
     d.colourWrite = d.depthWrite = key.layer != ModelLayer::Partial;
     d.colourFormat = s.colourFormat;
     d.depthFormat = s.depthFormat;
@@ -309,8 +313,8 @@ void handOverWorkers(ModelPipelines& from, ModelPipelines& to) {
     from.askedBy.clear();
     if (!l.workers.empty()) {  // they read from's modules: those go with them
         PipelineSources& s = from.sources;
-        l.modules = {s.vertex, s.geometry, s.lineGeometry, s.fragment, s.partialFragment};
-        s.vertex = s.geometry = s.lineGeometry = s.fragment = s.partialFragment = VK_NULL_HANDLE;
+        l.modules = {s.vertex, s.geometry, s.lineGeometry, s.fragment, s.partialFragment, s.mergedFragment};
+        s.vertex = s.geometry = s.lineGeometry = s.fragment = s.partialFragment = s.mergedFragment = VK_NULL_HANDLE;
         to.leftovers.push_back(std::move(l));
     }
     for (ModelPipelines::Leftover& old : from.leftovers) to.leftovers.push_back(std::move(old));
@@ -387,11 +391,11 @@ void destroyModelPipelines(Context& ctx, ModelPipelines& m) {
     m.frameOwn.clear();
     m.waitingSince.clear();
     for (VkShaderModule s : {m.sources.vertex, m.sources.geometry, m.sources.lineGeometry, m.sources.fragment,
-                             m.sources.partialFragment})
+                             m.sources.partialFragment, m.sources.mergedFragment})
         if (s) vkDestroyShaderModule(ctx.device, s, nullptr);
     m.ready.clear();
     m.sources.vertex = m.sources.geometry = m.sources.lineGeometry = m.sources.fragment = m.sources.partialFragment =
-        VK_NULL_HANDLE;
+        m.sources.mergedFragment = VK_NULL_HANDLE;
 }
 
 }  // namespace tp3

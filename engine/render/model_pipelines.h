@@ -30,6 +30,7 @@ enum class ModelLayer {
     All,          // everything, opaque
     Opaque,       // the fragments of alpha 1; the others write neither colour nor depth
     Partial,      // 0 < alpha < 1: appended to their pixel's list, nothing written
+    Merged,       // Opaque and Partial in one pass (a wireframe's: render/layers.h)
     Blended,      // where the lists are not supported: everything, alpha-blended
 };
 
@@ -55,7 +56,8 @@ std::string describe(const PipelineKey& k);
 struct PipelineSources {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkShaderModule vertex = VK_NULL_HANDLE, geometry = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE,
-                   partialFragment = VK_NULL_HANDLE;  // model_partial.frag
+                   partialFragment = VK_NULL_HANDLE,  // model_partial.frag
+                   mergedFragment = VK_NULL_HANDLE;   // model_merged.frag
     VkFormat colourFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
     bool fillModeNonSolid = false;
     // model_lines.geom, for GeometryLines (where the device has a geometry stage).

@@ -45,7 +45,12 @@ std::vector<PipelineKey> variantKeysFor(const Renderer& r, const State& s, const
     PipelineKey key{specializationOf(effects, m.settings.guards), shape.lambert, s.wireframe, ModelLayer::All,
                     wireframeOf(r, s)};
     std::vector<ModelLayer> layers{ModelLayer::All};
-    if (shape.kind == PassShape::Layered) layers = {ModelLayer::Opaque, ModelLayer::Partial};
+    // The merged layers need the partial layer in a frame cut into bands only.
+    if (shape.kind == PassShape::Layered && mergedLayers(s.wireframe, key.wireframeStyle))
+        layers = r.layers.bands.size() > 2 ? std::vector{ModelLayer::Merged, ModelLayer::Partial}
+                                           : std::vector{ModelLayer::Merged};
+    else if (shape.kind == PassShape::Layered)
+        layers = {ModelLayer::Opaque, ModelLayer::Partial};
     if (shape.kind == PassShape::Blended) layers = {ModelLayer::Blended};
     std::vector<PipelineKey> keys;
     for (ModelLayer layer : layers) {
@@ -70,7 +75,10 @@ WireframeStyle wireframeOf(const Renderer& r, const State& s) {
     return wireframeFor(r.wireframe, it->second);
 }
 
-std::vector<ModelLayer> transparentLayers(const Renderer& r) {
+bool mergedLayers(bool wireframe, WireframeStyle style) { return wireframe && style == WireframeStyle::FilledEdges; }
+
+std::vector<ModelLayer> transparentLayers(const Renderer& r, bool merged) {
+    if (r.layers.supported && merged) return {ModelLayer::Merged, ModelLayer::Partial, ModelLayer::Blended};
     if (r.layers.supported) return {ModelLayer::Opaque, ModelLayer::Partial, ModelLayer::Blended};
     return {ModelLayer::Blended};
 }

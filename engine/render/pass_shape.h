@@ -27,9 +27,16 @@ std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& s);
 // The style s's wireframe is drawn in (render/wireframe.h): the renderer's, or with PerModel
 // the one for s's model.
 WireframeStyle wireframeOf(const Renderer& r, const State& s);
-// The passes of the transparent-texel mode: the two layers, or two blended passes where the
-// device cannot keep lists (or not for a frame that large).
-std::vector<ModelLayer> transparentLayers(const Renderer& r);
+// Whether the transparent-texel layers are drawn in one pass (render/layers.h, LayersPass::merged):
+// in the filled wireframe, whose partial layer would shade every triangle's edges again. Not in
+// polygon-mode lines: there each edge shared by two triangles is drawn twice in a pass, and the
+// opaque layer's early depth test, which a pass that writes the lists loses on llvmpipe, skips the
+// second drawing; merged, the teapot's and the torus's frames were no faster (measured 1800x1200).
+bool mergedLayers(bool wireframe, WireframeStyle style);
+// The passes of the transparent-texel mode: the two layers (merged, and the partial layer for
+// the bands after the first), or two blended passes where the device cannot keep lists (or not
+// for a frame that large).
+std::vector<ModelLayer> transparentLayers(const Renderer& r, bool merged);
 // The styles the wireframe may be drawn in here.
 std::vector<WireframeStyle> wireframeStyles(const Renderer& r);
 

@@ -147,13 +147,22 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
         // fold's edge) fails the partial layer's LESS test and loses: making it win takes the
         // partial layer's front faces drawn apart with LESS_OR_EQUAL, a second draw of the
         // mesh that cost the transparent frames 15-30% on lavapipe, for those few pixels.
-        const VkPipeline opaque = pipeline(ModelLayer::Opaque);
-        plan.passes = {opaque, opaque, pipeline(ModelLayer::Partial)};
-        plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
-        plan.passCount = 3;
         plan.layers = LayersPass{screenRectOf(mesh.bounds, modelView, plan.matrices.projection, s.nearPlane,
                                               {uint32_t(s.width), uint32_t(s.height)}),
                                  uint32_t(r.layers.bands.size() - 1)};
+        plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
+        if (mergedLayers(s.wireframe, style)) {
+            // The filled wireframe's two layers in one pass (render/layers.h): the partial
+            // layer draws the bands after the first only.
+            const VkPipeline merged = pipeline(ModelLayer::Merged);
+            plan.passes = {merged, merged, plan.layers->bands > 1 ? pipeline(ModelLayer::Partial) : VK_NULL_HANDLE};
+            plan.passCount = 2;
+            plan.layers->merged = true;
+        } else {
+            const VkPipeline opaque = pipeline(ModelLayer::Opaque);
+            plan.passes = {opaque, opaque, pipeline(ModelLayer::Partial)};
+            plan.passCount = 3;
+        }
         if (lines) {  // culling keeps no line out: the opaque layer's edges all in one pass
             plan.passes[1] = VK_NULL_HANDLE;
             plan.culls[0] = VK_CULL_MODE_NONE;
@@ -210,7 +219,8 @@ void bindAndDraw(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuMesh& m,
     }
 }
 
-// keepDepth: a later rendering (the next band of the lists) loads the depth.
+// keepDepth: a later rendering (the next band of the lists) loads the depth, or a copy reads it
+// (a merged frame's: render/layers.h).
 void beginSceneRendering(VkCommandBuffer cmd, const State& s, const RenderTarget& t, bool keepDepth) {
     transitionImage(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -265,11 +275,12 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
                  const RenderTarget& target, uint32_t slotIndex) {
     FrameSlot& slot = r.slots.at(slotIndex);
     const FrameMatrices& m = plan.matrices;
-    if (plan.layers) recordLayersClear(cmd, r.layers);
+    if (plan.layers) recordLayersClear(cmd, r.layers, *plan.layers);
     // Lists too long for one buffer: the partial layer and the resolve run band by band.
     const uint32_t bands = plan.layers ? plan.layers->bands : 1;
+    const bool merged = plan.layers && plan.layers->merged;
 
-    beginSceneRendering(cmd, s, target, bands > 1);
+    beginSceneRendering(cmd, s, target, bands > 1 || merged);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layout, 0, 1, &slot.set, 0,
                             nullptr);
     if (s.showAxes || s.showLightMarker)
@@ -302,6 +313,7 @@ void recordScene(Renderer& r, VkCommandBuffer cmd, const State& s, const FramePl
     }
     vkCmdEndRendering(cmd);
     if (!plan.layers) return;
+    if (merged) recordOpaqueDepthCopy(cmd, r.layers, *plan.layers, target);
     recordLayersResolve(cmd, r.layers, r.layersResolve, *plan.layers, target, slotIndex, 0);
     for (uint32_t b = 1; b < bands; ++b) {
         recordLayersNextBand(cmd, r.layers);

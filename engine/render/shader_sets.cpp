@@ -22,7 +22,7 @@ const std::vector<std::string>& shaderStageNames() {
                                                 "line.vert",          "line.frag",       "model_partial.frag",
                                                 "fullscreen.vert",    "layers_resolve.frag",
                                                 "exact.frag",         "lens.frag",       "model_lines.geom",
-                                                "layers_tiles.vert"};
+                                                "layers_tiles.vert",  "model_merged.frag"};
     return names;
 }
 
@@ -49,6 +49,7 @@ void initModelPipelines(const Renderer& r, const std::vector<std::vector<uint32_
     if (r.wireframe == WireframeStyle::GeometryLines) m.sources.lineGeometry = createShaderModule(ctx, spirv.at(10));
     m.sources.fragment = createShaderModule(ctx, spirv.at(2));
     m.sources.partialFragment = createShaderModule(ctx, spirv.at(5));
+    m.sources.mergedFragment = createShaderModule(ctx, spirv.at(12));
 }
 
 void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
@@ -57,7 +58,7 @@ void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
         for (bool wireframe : {false, true})
             for (WireframeStyle style : wireframe ? wireframeStyles(r) : std::vector{WireframeStyle::PolygonLines}) {
                 pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, ModelLayer::All, style});
-                for (ModelLayer layer : transparentLayers(r))
+                for (ModelLayer layer : transparentLayers(r, mergedLayers(wireframe, style)))
                     pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer, style});
             }
     }

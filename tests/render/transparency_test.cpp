@@ -311,6 +311,50 @@ TEST_F(GpuTest, TransparentLayersSplitIntoBandsBeyondOneBuffer) {
     EXPECT_EQ(reversed.ctx.log->errors.load() + reversed.ctx.log->warnings.load(), 0);
 }
 
+// The filled wireframe draws its opaque and partial layers in one pass (render/layers.h,
+// LayersPass::merged): the resolve then leaves out the nodes behind the final opaque depth,
+// without which TransparentWireframe fails on the teapot, the torus and the sphere. Polygon-mode
+// lines keep two passes. Cut into bands, the merged pass lists the first band's rows and the
+// partial layer the others': the frame is the one drawn in a single band, and the oracle's.
+TEST_F(GpuTest, TheFilledWireframeMergesItsLayersAlsoInBands) {
+    ContextOptions o = contextOptionsFromEnvironment({});
+    o.validate = true;
+    RendererOptions ro;
+    ro.wireframe = WireframeStyle::FilledEdges;
+    Headless filled, banded, lines;
+    createHeadless(filled, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    ro.maxLayerNodes = 4000;
+    createHeadless(banded, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    ro = RendererOptions{};
+    ro.wireframe = WireframeStyle::PolygonLines;
+    createHeadless(lines, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+    State s = halfTransparentTeapot(600, 400);
+    s.wireframe = true;
+
+    const FrameRGBA8 whole = renderFrame(filled, s);
+    const FramePlan plan = prepareFrame(filled.renderer, s);
+    ASSERT_TRUE(plan.layers.has_value());
+    EXPECT_TRUE(plan.layers->merged);
+    EXPECT_EQ(plan.passCount, 2u);
+    EXPECT_EQ(plan.passes[kPartialPass], VK_NULL_HANDLE) << "one band: no partial layer";
+    const FramePlan linesPlan = prepareFrame(lines.renderer, s);
+    ASSERT_TRUE(linesPlan.layers.has_value());
+    EXPECT_FALSE(linesPlan.layers->merged);
+    EXPECT_EQ(linesPlan.passCount, 3u);
+
+    const FrameRGBA8 cut = renderFrame(banded, s);
+    EXPECT_GT(banded.renderer.layers.bands.size() - 1, 2u) << "the frame was not cut into bands";
+    const FramePlan bandedPlan = prepareFrame(banded.renderer, s);
+    EXPECT_TRUE(bandedPlan.layers->merged);
+    EXPECT_NE(bandedPlan.passes[kPartialPass], VK_NULL_HANDLE) << "the bands after the first";
+    EXPECT_TRUE(sameFrame(whole, cut, 0, "filled wireframe, banded vs one band"));
+    EXPECT_TRUE(oracleMatch(compareToOracle(whole, compositedOracleOf(s, filled.ctx.properties.limits))));
+    for (Headless* h : {&filled, &banded, &lines}) {
+        destroyHeadless(*h);
+        EXPECT_EQ(h->ctx.log->errors.load() + h->ctx.log->warnings.load(), 0);
+    }
+}
+
 // A close near plane (state files accept any near > 0): at 1e-4 the window depth crowds
 // towards 1, and 35 units away surfaces 0.37 apart had one float value, so the lists ordered
 // them by colour. Their key is linear in the distance: the frame is the oracle's, whatever
