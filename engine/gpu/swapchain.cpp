@@ -41,7 +41,7 @@ void createPerImage(Context& ctx, Swapchain& sc) {
         VK_CHECK(vkCreateSemaphore(ctx.device, &s, nullptr, &semaphore));
         sc.renderFinished.push_back(semaphore);
     }
-    sc.depth = createImage(ctx, sc.extent, kDepthFormat, kDepthUsage,
+    sc.depth = createImage(ctx, sc.extent, kDepthFormat, depthUsage(ctx),
                            VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 

@@ -14,7 +14,7 @@ OffscreenTarget createOffscreenTarget(Context& ctx, VkExtent2D extent, VkFormat 
         t.colour = createImage(ctx, extent, colourFormat,
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT);
-        t.depth = createImage(ctx, extent, kDepthFormat, kDepthUsage,
+        t.depth = createImage(ctx, extent, kDepthFormat, depthUsage(ctx),
                               VK_IMAGE_ASPECT_DEPTH_BIT);
         t.readback = createBuffer(ctx, VkDeviceSize(extent.width) * extent.height * t.bytesPerPixel,
                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
@@ -29,6 +29,16 @@ void destroyOffscreenTarget(Context& ctx, OffscreenTarget& t) {
     destroyImage(ctx, t.colour);
     destroyImage(ctx, t.depth);
     destroyBuffer(ctx, t.readback);
+}
+
+bool depthCopyable(const Context& ctx) {
+    VkFormatProperties p{};
+    vkGetPhysicalDeviceFormatProperties(ctx.physical, kDepthFormat, &p);
+    return (p.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT) != 0;
+}
+
+VkImageUsageFlags depthUsage(const Context& ctx) {
+    return VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (depthCopyable(ctx) ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
 }
 
 RenderTarget renderTargetOf(const OffscreenTarget& t) {

@@ -19,8 +19,13 @@ struct RenderTarget {
 };
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-// A transfer source too: a wireframe's transparent frame copies its depth (render/layers.h).
-constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+// Whether kDepthFormat can be copied out of an image of optimal tiling (its TRANSFER_SRC format
+// feature, which Vulkan makes mandatory for no depth format; lavapipe has it): the filled
+// wireframe's transparent frame copies its depth (render/layers.h), and draws its layers apart
+// where it cannot.
+bool depthCopyable(const Context& ctx);
+// The depth images' usage: a transfer source too where depthCopyable.
+VkImageUsageFlags depthUsage(const Context& ctx);
 
 struct OffscreenTarget {
     Image colour;

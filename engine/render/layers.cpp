@@ -72,6 +72,7 @@ void createLayers(Context& ctx, Layers& l, uint32_t slots) {
     VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &l.setLayout));
     l.supported = ctx.features.fragmentStoresAndAtomics;
     if (!l.supported) return;
+    l.depthCopy = depthCopyable(ctx);
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSetBindings};
     VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool.maxSets = 1;

@@ -27,6 +27,7 @@ constexpr uint32_t kMaxLayerBands = 1024;
 
 struct Layers {
     bool supported = false;  // the device's fragmentStoresAndAtomics
+    bool depthCopy = false;  // depthCopyable (gpu/targets.h): the merged layers (LayersPass::merged) can be drawn
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // set 1: heads, nodes, tiles
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;

@@ -250,7 +250,7 @@ void prepareLens(Context& ctx, Lens& l, uint32_t width, uint32_t height, VkForma
     destroyImage(ctx, l.exactColour);
     const VkImageUsageFlags colour = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     l.frameColour = createImage(ctx, extent, frameFormat, colour, VK_IMAGE_ASPECT_COLOR_BIT);
-    l.frameDepth = createImage(ctx, extent, kDepthFormat, kDepthUsage,
+    l.frameDepth = createImage(ctx, extent, kDepthFormat, depthUsage(ctx),
                                VK_IMAGE_ASPECT_DEPTH_BIT);
     l.exactColour = createImage(ctx, extent, VK_FORMAT_R8G8B8A8_UNORM, colour, VK_IMAGE_ASPECT_COLOR_BIT);
     l.frameFormat = frameFormat;

@@ -46,7 +46,7 @@ std::vector<PipelineKey> variantKeysFor(const Renderer& r, const State& s, const
                     wireframeOf(r, s)};
     std::vector<ModelLayer> layers{ModelLayer::All};
     // The merged layers need the partial layer in a frame cut into bands only.
-    if (shape.kind == PassShape::Layered && mergedLayers(s.wireframe, key.wireframeStyle))
+    if (shape.kind == PassShape::Layered && mergedLayers(r, s.wireframe, key.wireframeStyle))
         layers = r.layers.bands.size() > 2 ? std::vector{ModelLayer::Merged, ModelLayer::Partial}
                                            : std::vector{ModelLayer::Merged};
     else if (shape.kind == PassShape::Layered)
@@ -75,7 +75,9 @@ WireframeStyle wireframeOf(const Renderer& r, const State& s) {
     return wireframeFor(r.wireframe, it->second);
 }
 
-bool mergedLayers(bool wireframe, WireframeStyle style) { return wireframe && style == WireframeStyle::FilledEdges; }
+bool mergedLayers(const Renderer& r, bool wireframe, WireframeStyle style) {
+    return r.layers.depthCopy && wireframe && style == WireframeStyle::FilledEdges;
+}
 
 std::vector<ModelLayer> transparentLayers(const Renderer& r, bool merged) {
     if (r.layers.supported && merged) return {ModelLayer::Merged, ModelLayer::Partial, ModelLayer::Blended};

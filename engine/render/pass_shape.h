@@ -32,7 +32,8 @@ WireframeStyle wireframeOf(const Renderer& r, const State& s);
 // polygon-mode lines: there each edge shared by two triangles is drawn twice in a pass, and the
 // opaque layer's early depth test, which a pass that writes the lists loses on llvmpipe, skips the
 // second drawing; merged, the teapot's and the torus's frames were no faster (measured 1800x1200).
-bool mergedLayers(bool wireframe, WireframeStyle style);
+// A device whose depth cannot be copied out draws them apart (gpu/targets.h depthCopyable).
+bool mergedLayers(const Renderer& r, bool wireframe, WireframeStyle style);
 // The passes of the transparent-texel mode: the two layers (merged, and the partial layer for
 // the bands after the first), or two blended passes where the device cannot keep lists (or not
 // for a frame that large).

@@ -151,7 +151,7 @@ FramePlan prepareFrame(Renderer& r, const State& asked) {
                                               {uint32_t(s.width), uint32_t(s.height)}),
                                  uint32_t(r.layers.bands.size() - 1)};
         plan.culls = {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT, VK_CULL_MODE_NONE};
-        if (mergedLayers(s.wireframe, style)) {
+        if (mergedLayers(r, s.wireframe, style)) {
             // The filled wireframe's two layers in one pass (render/layers.h): the partial
             // layer draws the bands after the first only.
             const VkPipeline merged = pipeline(ModelLayer::Merged);

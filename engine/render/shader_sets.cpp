@@ -58,7 +58,7 @@ void buildUberPipelines(const Renderer& r, ModelPipelines& m) {
         for (bool wireframe : {false, true})
             for (WireframeStyle style : wireframe ? wireframeStyles(r) : std::vector{WireframeStyle::PolygonLines}) {
                 pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, ModelLayer::All, style});
-                for (ModelLayer layer : transparentLayers(r, mergedLayers(wireframe, style)))
+                for (ModelLayer layer : transparentLayers(r, mergedLayers(r, wireframe, style)))
                     pipelineForKey(*r.ctx, m, {kUberSpecialization, lambert, wireframe, layer, style});
             }
     }

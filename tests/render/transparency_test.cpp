@@ -315,7 +315,8 @@ TEST_F(GpuTest, TransparentLayersSplitIntoBandsBeyondOneBuffer) {
 // LayersPass::merged): the resolve then leaves out the nodes behind the final opaque depth,
 // without which TransparentWireframe fails on the teapot, the torus and the sphere. Polygon-mode
 // lines keep two passes. Cut into bands, the merged pass lists the first band's rows and the
-// partial layer the others': the frame is the one drawn in a single band, and the oracle's.
+// partial layer the others': the frame is the one drawn in a single band, and the oracle's. A
+// device that cannot copy its depth out draws the layers apart, into the same frame.
 TEST_F(GpuTest, TheFilledWireframeMergesItsLayersAlsoInBands) {
     ContextOptions o = contextOptionsFromEnvironment({});
     o.validate = true;
@@ -349,6 +350,14 @@ TEST_F(GpuTest, TheFilledWireframeMergesItsLayersAlsoInBands) {
     EXPECT_NE(bandedPlan.passes[kPartialPass], VK_NULL_HANDLE) << "the bands after the first";
     EXPECT_TRUE(sameFrame(whole, cut, 0, "filled wireframe, banded vs one band"));
     EXPECT_TRUE(oracleMatch(compareToOracle(whole, compositedOracleOf(s, filled.ctx.properties.limits))));
+    // A device whose depth cannot be copied out (gpu/targets.h depthCopyable) draws the layers
+    // apart, into the same frame.
+    EXPECT_TRUE(filled.renderer.layers.depthCopy) << "lavapipe copies its depth";
+    filled.renderer.layers.depthCopy = false;
+    const FramePlan apart = prepareFrame(filled.renderer, s);
+    EXPECT_FALSE(apart.layers->merged);
+    EXPECT_EQ(apart.passCount, 3u);
+    EXPECT_TRUE(sameFrame(whole, renderFrame(filled, s), 0, "filled wireframe, layers apart vs merged"));
     for (Headless* h : {&filled, &banded, &lines}) {
         destroyHeadless(*h);
         EXPECT_EQ(h->ctx.log->errors.load() + h->ctx.log->warnings.load(), 0);

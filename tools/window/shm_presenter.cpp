@@ -81,7 +81,7 @@ void ShmPresenter::createTargets(VkExtent2D extent) {
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT);
     depth_ = tp3::createImage(ctx_, extent, tp3::kDepthFormat,
-                              tp3::kDepthUsage, VK_IMAGE_ASPECT_DEPTH_BIT);
+                              tp3::depthUsage(ctx_), VK_IMAGE_ASPECT_DEPTH_BIT);
     if (!socket_ && importAlignment_) importSegments();
     if (!imported_[0].buffer) readback_ = tp3::createBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
     extent_ = extent;
