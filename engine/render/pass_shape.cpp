@@ -70,9 +70,7 @@ std::vector<PipelineKey> variantKeysOf(const Renderer& r, const State& asked) {
 WireframeStyle wireframeOf(const Renderer& r, const State& s) {
     if (!s.wireframe) return WireframeStyle::PolygonLines;
     if (r.wireframe != WireframeStyle::PerModel) return r.wireframe;
-    auto [it, made] = r.triangleCounts.try_emplace({s.model, s.tessellation}, 0);
-    if (made) it->second = makeModelMesh(s.model, s.tessellation).indices.size() / 3;
-    return wireframeFor(r.wireframe, it->second);
+    return wireframeFor(r.wireframe, modelTriangleCount(s.model, s.tessellation));
 }
 
 bool mergedLayers(const Renderer& r, bool wireframe, WireframeStyle style) {

@@ -123,8 +123,6 @@ struct Renderer {
     // How the wireframe is drawn, decided once from the device (render/wireframe.h): never
     // Auto; PerModel: wireframeOf decides per frame.
     WireframeStyle wireframe = WireframeStyle::PolygonLines;
-    // The models' triangle counts, as (model, tessellation): PerModel's choice (wireframeOf).
-    mutable std::map<std::pair<int, int>, size_t> triangleCounts;
 };
 
 void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t framesInFlight,

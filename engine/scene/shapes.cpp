@@ -237,6 +237,27 @@ void appendPatch(Mesh& mesh, int patch, int n) {
 
 int segmentsOr(int tessellation, int byDefault) { return tessellation > 0 ? tessellation : byDefault; }
 
+// appendGrid's triangles: two a quad, one where a row is a point.
+size_t gridTriangles(int cols, int rows, int pointRows) { return size_t(cols) * (2 * size_t(rows) - pointRows); }
+
+// The patch edges whose four control points are one point (the lid's top, the bottom's
+// centre): each quad along one has a flat half, which appendPatch leaves out.
+int collapsedPatchEdges() {
+    int edges = 0;
+    for (int patch = 0; patch < teapot::kPatchCount; ++patch) {
+        auto collapsed = [&](auto pointAt) {
+            for (int k = 1; k < 4; ++k)
+                if (pointAt(k) != pointAt(0)) return false;
+            return true;
+        };
+        edges += collapsed([&](int k) { return controlPoint(patch, 0, k); }) +
+                 collapsed([&](int k) { return controlPoint(patch, 3, k); }) +
+                 collapsed([&](int k) { return controlPoint(patch, k, 0); }) +
+                 collapsed([&](int k) { return controlPoint(patch, k, 3); });
+    }
+    return edges;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- public
@@ -320,6 +341,27 @@ Mesh makeModelMesh(int model, int tessellation, int texnumero) {
         case Cylinder: return makeCylinder(0.3f, 0.3f, 3.0f, segments, segments);
         case Cone: return makeCylinder(0.0f, 0.5f, 3.0f, segments, segments);
         default: return {};
+    }
+}
+
+size_t modelTriangleCount(int model, int tessellation) {
+    const int segments = segmentsOr(tessellation, 32);
+    switch (model) {
+        case Cube:
+        case SecondCube: return 12;
+        case Torus: return gridTriangles(std::max(segments, 3), std::max(segments, 3), 0);
+        case Sphere: return gridTriangles(std::max(segments, 3), std::max(segments, 2), 2);
+        case Teapot: {
+            const int points = tessellation > 0 ? std::min(tessellation, 64) + 1 : 14;
+            // One quad a patch: some patches' corners then meet in other ways too.
+            if (points <= 2) return makeTeapot(points).indices.size() / 3;
+            static const int collapsed = collapsedPatchEdges();
+            const size_t side = size_t(points) - 1;
+            return teapot::kPatchCount * 2 * side * side - collapsed * side;
+        }
+        case Cylinder: return gridTriangles(std::max(segments, 3), std::max(segments, 1), 0) + 2 * size_t(std::max(segments, 3));
+        case Cone: return gridTriangles(std::max(segments, 3), std::max(segments, 1), 1) + size_t(std::max(segments, 3));
+        default: return 0;
     }
 }
 

@@ -24,6 +24,9 @@ Mesh makeTeapot(int pointsPerPatchSide = 14);
 // the segments per direction (the teapot then has tessellation+1 points per patch side).
 // texnumero only matters for the cubes.
 Mesh makeModelMesh(int model, int tessellation, int texnumero = TextureNone);
+// makeModelMesh(model, tessellation)'s triangle count, without making it (the teapot at 64
+// segments takes 35 ms to make: too long for a question asked in a frame's idle time).
+size_t modelTriangleCount(int model, int tessellation);
 // Placement of the mesh inside the model frame (teapot rotation, cylinder shift, ...).
 glm::mat4 modelPlacement(int model);
 const char* modelName(int model);

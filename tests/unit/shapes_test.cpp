@@ -126,6 +126,21 @@ TEST(ShapesModelMesh, DefaultSizes) {
     EXPECT_EQ(makeModelMesh(Cube, 9).vertices.size(), 24u);               // the cube ignores it
 }
 
+// What the wireframe's choice of style asks each idle step, for states one key away too: the
+// count without the mesh, equal to the mesh's at the keys' tessellations, the clamps' edges
+// (below 3 segments, the teapot past 64) and the default, and every teapot's.
+TEST(ShapesModelMesh, TriangleCountWithoutMakingTheMesh) {
+    auto expectSame = [](int model, int tessellation) {
+        EXPECT_EQ(modelTriangleCount(model, tessellation), makeModelMesh(model, tessellation).indices.size() / 3)
+            << modelName(model) << ", tessellation " << tessellation;
+    };
+    for (int model = 0; model < ModelCount; ++model)
+        for (int tessellation : {0, 1, 2, 3, 7, 8, 13, 16, 32, 63, 64, 65, 128, 256}) expectSame(model, tessellation);
+    // Every one the teapot has (past 64 it stays at 64): its flat halves are left out.
+    for (int tessellation = 0; tessellation <= 65; ++tessellation) expectSame(Teapot, tessellation);
+    EXPECT_EQ(modelTriangleCount(ModelCount, 0), 0u);
+}
+
 // ------------------------------------------------------------ cube
 
 struct Face {
