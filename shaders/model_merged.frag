@@ -1,6 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The opaque and partly transparent layers in one pass (a wireframe's: engine/render/layers.h):
+// The opaque and partly transparent layers in one pass (the filled wireframe's: engine/render/layers.h):
 // an opaque fragment is drawn as model.frag's opaque layer draws it, a partly transparent one
 // joins its pixel's list and writes neither colour nor depth, a fully transparent one nothing.
 // No early fragment tests (a partial fragment must not write depth), so a partial fragment is

@@ -30,7 +30,7 @@ enum class ModelLayer {
     All,          // everything, opaque
     Opaque,       // the fragments of alpha 1; the others write neither colour nor depth
     Partial,      // 0 < alpha < 1: appended to their pixel's list, nothing written
-    Merged,       // Opaque and Partial in one pass (a wireframe's: render/layers.h)
+    Merged,       // Opaque and Partial in one pass (the filled wireframe's: render/layers.h)
     Blended,      // where the lists are not supported: everything, alpha-blended
 };
 
