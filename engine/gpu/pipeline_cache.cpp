@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <vector>
 #include "gpu/check.h"
+#include "io/replace_file.h"
 
 namespace tp3 {
 
@@ -80,21 +80,9 @@ void closePipelineCache(Context& ctx, PipelineCache& c) {
             data.resize(size);
             if (vkGetPipelineCacheData(ctx.device, c.cache, &size, data.data()) != VK_SUCCESS) data.clear();
         }
-        std::error_code ec;
-        std::filesystem::create_directories(std::filesystem::path(c.path).parent_path(), ec);
-        const std::string tmp = c.path + ".tmp";
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out.write(data.data(), std::streamsize(data.size()));
-        out.close();
-        // A cache that cannot be saved costs the next run some time, nothing else. (The
-        // filesystem's rename replaces an existing file on Windows too, where std::rename fails.)
-        bool saved = out && !data.empty();
-        if (saved) std::filesystem::rename(tmp, c.path, ec);
-        saved = saved && !ec;
-        if (!saved) {
-            std::remove(tmp.c_str());
+        // A cache that cannot be saved costs the next run some time, nothing else.
+        if (data.empty() || !replaceFile(c.path, data.data(), data.size()))
             std::fprintf(stderr, "tp3: warning: could not save the pipeline cache to %s\n", c.path.c_str());
-        }
     }
     vkDestroyPipelineCache(ctx.device, c.cache, nullptr);
     c.cache = VK_NULL_HANDLE;
