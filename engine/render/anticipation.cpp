@@ -70,7 +70,9 @@ bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool 
     // What was made for the states one key away from an earlier state and never drawn.
     dropStaleAnticipated(*r.ctx, m);
     if (!m.building.empty()) return false;  // one at a time, and none beside a frame's own
-    const Neighbour* toDraw = nullptr;  // the first neighbour whose variants are all made
+    // The first neighbour whose variants are all made and whose first draw fits.
+    const Neighbour* toDraw = nullptr;
+    std::vector<PipelineKey> toFirstDraw;
     for (const Neighbour& n : neighbours) {
         auto anyIn = [&n](const auto& set) {
             return std::any_of(n.keys.begin(), n.keys.end(), [&](const PipelineKey& k) { return set.count(k) > 0; });
@@ -80,12 +82,20 @@ bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool 
         bool started = false;
         for (const PipelineKey& k : n.keys) started = startVariantBuild(*r.ctx, m, k, &n.state, true) || started;
         if (started) return true;
-        if (!toDraw && anyIn(m.created)) toDraw = &n;
+        if (toDraw || !anyIn(m.created)) continue;
+        std::vector<PipelineKey> made;
+        for (const PipelineKey& k : n.keys)
+            if (m.created.count(k)) made.push_back(k);
+        // Where the next frame would wait for it, a later neighbour's may still fit (one
+        // drawn before on this machine, where this one was not).
+        if (still || firstDrawSeconds(r, made) < secondsLeft) {
+            toDraw = &n;
+            toFirstDraw = std::move(made);
+        }
     }
-    if (!toDraw || (!still && r.warmDrawSeconds >= secondsLeft)) return false;  // the next frame would wait
-    for (const PipelineKey& k : toDraw->keys)
-        if (m.created.count(k)) takeCreated(m, k);
-    warmFrame(r, toDraw->state);
+    if (!toDraw) return false;
+    for (const PipelineKey& k : toFirstDraw) takeCreated(m, k);
+    warmFrame(r, toDraw->state, toFirstDraw);
     return true;
 }
 

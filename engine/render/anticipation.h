@@ -29,8 +29,8 @@ std::vector<Neighbour> neighbourStates(const Renderer& r, const State& current, 
 
 // One step: starts the workers of the first neighbour whose variants are missing (one
 // neighbour at a time, none while another worker runs), or first-draws off-screen the first
-// whose variants are all made, if it fits: secondsLeft (until the next frame is due) holds
-// Renderer::warmDrawSeconds, or still. Returns whether it did anything. Hybrid with warm
+// whose variants are all made and whose first draw fits: secondsLeft (until the next frame is
+// due) holds what it will cost (render/first_draws.h firstDrawSeconds), or still. Returns whether it did anything. Hybrid with warm
 // draws only (elsewhere: false, nothing done).
 bool anticipateStep(Renderer& r, const State& current, double secondsLeft, bool still);
 

@@ -12,7 +12,12 @@ bool warmDrawsOn(const Renderer& r) {
     return r.options.warmDraws && r.ctx && r.ctx->properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
-void warmFrame(Renderer& r, const State& s) {
+double firstDrawSeconds(const Renderer& r, const std::vector<PipelineKey>& variants) {
+    if (allDrawnBefore(r.drawnBefore, variants)) return r.warmDrawSeconds;
+    return std::max(r.warmDrawSeconds, r.coldDrawSeconds);
+}
+
+void warmFrame(Renderer& r, const State& s, const std::vector<PipelineKey>& variants) {
     Context& ctx = *r.ctx;
     const auto start = std::chrono::steady_clock::now();
     // Small: llvmpipe's code does not depend on the target's size, only on its formats.
@@ -32,8 +37,14 @@ void warmFrame(Renderer& r, const State& s) {
     ++r.warmFrames;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // A slow one is remembered for a while (Mesa's cache cold, the next is likely slow too),
-    // then forgotten as quick ones follow: the expected cost errs on the long side.
-    r.warmDrawSeconds = std::max(seconds, r.warmDrawSeconds * 0.75);
+    // then forgotten as quick ones follow: the expected cost errs on the long side. Variants
+    // never drawn here have a memory of their own, with a floor: a cheap one says little of
+    // the next (render/drawn_before.h).
+    if (allDrawnBefore(r.drawnBefore, variants))
+        r.warmDrawSeconds = std::max(seconds, r.warmDrawSeconds * 0.75);
+    else
+        r.coldDrawSeconds = std::max({seconds, r.coldDrawSeconds * 0.75, kColdFirstDrawSeconds});
+    for (const PipelineKey& k : variants) noteDrawn(r.drawnBefore, k);
 }
 
 FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small) {
@@ -66,8 +77,17 @@ bool warmNextVariant(Renderer& r) {
     while (it != m.created.end() && m.speculative.count(it->first)) ++it;
     if (it == m.created.end()) return false;
     // From here prepareFrame picks it for the state that asked.
-    warmFrame(r, takeCreated(m, it->first));
+    const PipelineKey key = it->first;
+    warmFrame(r, takeCreated(m, key), {key});
     return true;
+}
+
+double nextVariantDrawSeconds(Renderer& r) {
+    ModelPipelines& m = r.modelPipelines;
+    collectBuilt(m);
+    for (const auto& [key, created] : m.created)
+        if (!m.speculative.count(key)) return firstDrawSeconds(r, {key});  // warmNextVariant's
+    return r.warmDrawSeconds;
 }
 
 std::vector<State> warmUpStates(const Renderer& r, const State& like) {

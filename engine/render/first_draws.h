@@ -32,8 +32,15 @@ std::vector<State> warmUpStates(const Renderer& r, const State& like);
 // Returns whether it drew (false: nothing was waiting). For the window's idle time, or between
 // two unpaced frames.
 bool warmNextVariant(Renderer& r);
-// Draws s once into the small off-screen target with the pipelines prepareFrame picks.
-void warmFrame(Renderer& r, const State& s);
+// What warmNextVariant's first draw will cost, by firstDrawSeconds (nothing waiting: the warm
+// guess), for the window's choice of when to take it (tools/window/pacing.h firstDrawNow).
+double nextVariantDrawSeconds(Renderer& r);
+// What a first draw of these variants will cost: Renderer::warmDrawSeconds where this machine
+// has drawn every one of them before (render/drawn_before.h), else coldDrawSeconds if more.
+double firstDrawSeconds(const Renderer& r, const std::vector<PipelineKey>& variants);
+// Draws s once into the small off-screen target with the pipelines prepareFrame picks; variants:
+// those it first draws (none: über's), noted as drawn, their time kept as warm or cold.
+void warmFrame(Renderer& r, const State& s, const std::vector<PipelineKey>& variants = {});
 // The plan of an off-screen first draw of s into a target of extent small: s's own (its size:
 // the same passes, culls and layers), not counted as a frame, its layers resolved over the
 // whole small target in one band.

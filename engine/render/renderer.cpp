@@ -44,6 +44,8 @@ void createRenderer(Renderer& r, Context& ctx, VkFormat colourFormat, uint32_t f
         r.layout = createScenePipelineLayout(ctx, r.setLayout, r.layers.setLayout);
         r.pool = createScenePool(ctx, slotCount);
         const std::vector<std::vector<uint32_t>> spirv = builtShaderSpirv();
+        r.drawnBefore = openDrawnBefore(drawnBeforePath(options.pipelineCachePath),
+                                        drawnBeforeIdentity(ctx.properties, spirv));
         r.overlays = buildOverlays(ctx, r.layout, colourFormat, spirv.at(3), spirv.at(4));
         r.layersResolve = buildLayersResolve(ctx, r.layers, r.layout, colourFormat, spirv.at(11), spirv.at(7));
         createLens(ctx, r.lens, r.setLayout, framesInFlight);
@@ -76,6 +78,7 @@ void destroyRenderer(Renderer& r) {
     destroyFrameCommands(ctx, r.warmCommands);
     destroySceneResources(r);
     closePipelineCache(ctx, r.pipelineCache);
+    saveDrawnBefore(r.drawnBefore);
     destroyOverlays(ctx, r.overlays);
     destroyLayersResolve(ctx, r.layersResolve);
     destroyLayers(ctx, r.layers);

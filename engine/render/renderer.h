@@ -21,6 +21,7 @@
 #include "gpu/pipeline_cache.h"
 #include "gpu/targets.h"
 #include "render/effects.h"
+#include "render/drawn_before.h"
 #include "render/frame_data.h"
 #include "render/frame_plan.h"
 #include "render/layers.h"
@@ -119,6 +120,10 @@ struct Renderer {
     // waits): the last one's, or a decaying memory of a slower one before it. The window takes
     // one only where it fits (tools/window/pacing.h firstDrawNow, render/anticipation.h).
     double warmDrawSeconds = 0.0;
+    // The same for a first draw of variants never drawn on this machine (drawnBefore): llvmpipe
+    // compiles them then, 40-150 ms here. Never below kColdFirstDrawSeconds.
+    double coldDrawSeconds = kColdFirstDrawSeconds;
+    DrawnBefore drawnBefore;  // render/drawn_before.h
     bool warming = false;  // inside warmFrame: its prepareFrame does not count as a frame
     // How the wireframe is drawn, decided once from the device (render/wireframe.h): never
     // Auto; PerModel: wireframeOf decides per frame.

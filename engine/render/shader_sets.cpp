@@ -98,6 +98,7 @@ std::unique_ptr<ShaderSet> buildShaderSet(const Renderer& r, const ShaderSetReci
         for (const PipelineKey& key : recipe.keep) pipelineForKey(ctx, set->model, key);
         buildUberPipelines(r, set->model);
         set->current = recipe.current;
+        set->identity = drawnBeforeIdentity(ctx.properties, spirv);
     } catch (...) {
         destroyShaderSet(ctx, *set);
         throw;
@@ -135,6 +136,9 @@ bool warmShaderSetStep(Renderer& r, ShaderSet& set, const State& like) {
 void installShaderSet(Renderer& r, ShaderSet& set) {
     Context& ctx = *r.ctx;
     swapShaderSet(r, set);
+    // Edited shaders: their variants compile again at their first draws (the same SPIR-V as
+    // before, a reload that changed nothing, keeps what was drawn).
+    restartDrawnBefore(r.drawnBefore, set.identity);
     // The previous set's workers (idle-priority ones may get no core for seconds on a busy
     // machine) finish unwaited, with the modules they read, their pipelines destroyed then.
     handOverWorkers(set.model, r.modelPipelines);

@@ -50,6 +50,7 @@ struct ShaderSet {
     ModelPipelines model;
     size_t warmed = 0;  // warmUpStates drawn so far (then the current frame, if kept)
     std::optional<State> current;
+    std::string identity;  // its SPIR-V's, for the variants drawn before (render/drawn_before.h)
 };
 // current (hybrid): the frame on screen, whose variants the set builds and first draws too, so
 // that the frames after the swap draw with variants at once rather than with über while the

@@ -2,8 +2,10 @@
 // kept stay within the bound, the ones made ahead never evict the frame's own, no pipeline in
 // flight is destroyed, and a reload or a failed build leaves the frames drawing.
 #include <chrono>
+#include <filesystem>
 #include <future>
 #include <set>
+#include "../platform.h"
 #include "compare.h"
 #include "controls/controls.h"
 #include "gpu/check.h"
@@ -115,6 +117,57 @@ TEST_F(SpecializedVsUber, AnticipationDrawsOnlyWhereTheIdleTimeHoldsIt) {
     destroyHeadless(h);
     EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
     EXPECT_EQ(g.ctx.log->errors.load() + g.ctx.log->warnings.load(), 0);
+}
+
+// A variant this machine has never drawn costs a compile at its first draw (40-150 ms on
+// llvmpipe), whatever the last first draws cost: anticipation leaves it to a still scene
+// where the idle time holds only a cheap one, and takes it there once it has been drawn before
+// (render/drawn_before.h). What was drawn is kept across runs, beside the pipeline cache.
+TEST_F(SpecializedVsUber, AnticipationWaitsForStillTimeForAVariantNeverDrawnHere) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("tp3-first-draws-" + std::to_string(test::processId()));
+    std::filesystem::remove_all(dir);
+    const State s = smallGouraud();
+    std::vector<PipelineKey> made;
+    {
+        Headless h;
+        RendererOptions ro;
+        ro.shading = Shading::Hybrid;
+        ro.warmDraws = true;
+        ro.pipelineCachePath = (dir / "tp3" / "pipeline-cache.bin").string();
+        ContextOptions o = contextOptionsFromEnvironment({});
+        o.validate = true;
+        createHeadless(h, o, VK_FORMAT_R8G8B8A8_UNORM, ro);
+        ModelPipelines& m = h.renderer.modelPipelines;
+        drawUntilSwitched(h, s);
+        const PipelineKey own = variantKeysOf(h.renderer, s).at(0);
+        EXPECT_TRUE(wasDrawnBefore(h.renderer.drawnBefore, own)) << "its off-screen first draw was not noted";
+        h.renderer.warmDrawSeconds = 0.0;  // the last first draws were cheap
+        const int warmFrames = h.renderer.warmFrames;
+        anticipateAll(h, s, 0.02, false);
+        EXPECT_EQ(h.renderer.warmFrames, warmFrames) << "a never-drawn variant first drawn in 20 ms of idle time";
+        ASSERT_FALSE(m.created.empty()) << "the workers did not build ahead";
+        for (const auto& [key, created] : m.created) {
+            EXPECT_GE(firstDrawSeconds(h.renderer, {key}), kColdFirstDrawSeconds) << describe(key);
+            noteDrawn(h.renderer.drawnBefore, key);
+            made.push_back(key);
+            EXPECT_EQ(firstDrawSeconds(h.renderer, {key}), 0.0) << describe(key);
+        }
+        EXPECT_TRUE(anticipateStep(h.renderer, s, 0.02, false));
+        EXPECT_EQ(h.renderer.warmFrames, warmFrames + 1) << "one drawn before was not first drawn";
+        anticipateAll(h, s, 0.0, true);  // still: every one
+        EXPECT_TRUE(m.created.empty());
+        destroyHeadless(h);
+        EXPECT_EQ(h.ctx.log->errors.load() + h.ctx.log->warnings.load(), 0);
+    }
+    Headless next;
+    RendererOptions ro;
+    ro.pipelineCachePath = (dir / "tp3" / "pipeline-cache.bin").string();
+    createHeadless(next, contextOptionsFromEnvironment({}), VK_FORMAT_R8G8B8A8_UNORM, ro);
+    EXPECT_TRUE(wasDrawnBefore(next.renderer.drawnBefore, variantKeysOf(next.renderer, s).at(0)));
+    for (const PipelineKey& k : made) EXPECT_TRUE(wasDrawnBefore(next.renderer.drawnBefore, k)) << describe(k);
+    destroyHeadless(next);
+    std::filesystem::remove_all(dir);
 }
 
 // With a small bound, anticipation fills what the cache holds beside the frame's own variant

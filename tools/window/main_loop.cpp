@@ -145,7 +145,7 @@ void runWindow(App& app, const Options& o, tp3::State s, FrameObserver* observer
             if (stepShaderReload(app, s)) return true;
             const double now = glfwGetTime(), left = due - now;
             const bool still = sceneStill(s, now - lastInput);
-            if (firstDrawNow(app.renderer.warmDrawSeconds, left, interval, still,
+            if (firstDrawNow(tp3::nextVariantDrawSeconds(app.renderer), left, interval, still,
                              tp3::longestWaitSeconds(app.renderer.modelPipelines)) &&
                 tp3::warmNextVariant(app.renderer))
                 return true;

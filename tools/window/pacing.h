@@ -24,8 +24,9 @@ double nextDue(double previousDue, double now, double interval);
 // submitted meanwhile waits). Nothing on screen moves when the picture does not change by itself
 // (no animation, no sliding texture: tp3::pictureMoves) and no input came for kStillSeconds: a
 // late frame of the same picture is not seen. A first draw a frame has asked for is taken now
-// when the next frame would wait for it one refresh at most (its cost, the mean of the last
-// ones, under max(secondsLeft, interval)), when nothing moves, or when a frame has waited
+// when the next frame would wait for it one refresh at most (its cost, tp3::nextVariantDrawSeconds:
+// the last first draws' where this machine drew the variant before, else at least
+// tp3::kColdFirstDrawSeconds, under max(secondsLeft, interval)), when nothing moves, or when a frame has waited
 // kLongestFirstDrawWait or more for a variant (tp3::longestWaitSeconds: since the frame asked,
 // not since the last input, so keys pressed faster than that still get their variants); until
 // then über draws (Mesa's cache cold: 40-100 ms a first draw). Unpaced (interval 0): always.
