@@ -3,6 +3,7 @@
 #include <chrono>
 #include "gpu/frame_commands.h"
 #include "io/texture_io.h"
+#include "render/pass_shape.h"
 #include "render/scene_resources.h"
 #include "render/shader_sets.h"
 
@@ -95,20 +96,41 @@ std::vector<State> warmUpStates(const Renderer& r, const State& like) {
     if (!r.ctx->features.geometryShader) base.lambertByDerivatives = true;
     // Lines and the marker's triangles: the overlays' pipelines are drawn in every warm frame.
     base.showAxes = base.showLightMarker = true;
+    // Each wireframe style the renderer draws, from like's model if it draws in it, else from
+    // the first model that does: on llvmpipe the teapot's wireframe is filled edges and the
+    // others' polygon-mode lines, and the first frame of the style the warm-up had left out
+    // compiled there (the second cube's wireframe after the teapot's: 157 ms, the key table's
+    // `m`, Mesa's cache cold). Filled edges from like's model only: another's would make its
+    // de-indexed copy (the teapot's, 3 vertices a triangle) at start-up for the warm draw alone,
+    // and the mesh cache would drop it later (the über soak's heap fell 7% after frame 2,000).
+    std::vector<int> wireframeModels;
+    for (WireframeStyle style : wireframeStyles(r)) {
+        State w = base;
+        w.wireframe = true;
+        for (int model = -1; model < ModelCount; ++model) {
+            if (model >= 0 && style == WireframeStyle::FilledEdges) break;
+            if (model >= 0) w.model = model;  // like's own first
+            if (wireframeOf(r, w) != style) continue;
+            wireframeModels.push_back(w.model);
+            break;
+        }
+    }
     std::vector<State> states;
     for (int lambert : {0, 1})
         for (bool wireframe : {false, true})
-            for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)})
-                for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
-                    if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
-                    if (t != TextureNone && !r.textures.count(t)) continue;  // its file is unusable
-                    State s = base;
-                    s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
-                    s.wireframe = wireframe;
-                    s.varsUnif.texnumero = t;
-                    s.varsUnif.afficheTexelNoir = black;
-                    states.push_back(s);
-                }
+            for (int model : wireframe ? wireframeModels : std::vector{base.model})
+                for (int t : {int(TextureNone), int(TextureDice), int(TextureCheckerboard)})
+                    for (int black : {int(BlackTexelBlack), int(BlackTexelTransparent)}) {
+                        if (t == TextureNone && black == BlackTexelTransparent) continue;  // opaque then
+                        if (t != TextureNone && !r.textures.count(t)) continue;  // its file is unusable
+                        State s = base;
+                        s.model = model;
+                        s.varsUnif.typeIllumination = lambert ? Lambert : Gouraud;
+                        s.wireframe = wireframe;
+                        s.varsUnif.texnumero = t;
+                        s.varsUnif.afficheTexelNoir = black;
+                        states.push_back(s);
+                    }
     return states;
 }
 

@@ -25,7 +25,9 @@ struct WarmUpReport {
     int frames = 0;     // off-screen frames drawn
 };
 WarmUpReport warmUp(Renderer& r, const State& like);
-// The off-screen frames warmUp draws: each über pass and stage with each texture and sampler.
+// The off-screen frames warmUp draws: each über pass and stage with each texture and sampler,
+// the wireframe in like's style and in polygon-mode lines if the renderer draws them (with
+// PerModel, from a model drawn so; filled edges from like's model only).
 std::vector<State> warmUpStates(const Renderer& r, const State& like);
 // Hybrid with warm draws: takes one variant a worker has finished for a frame that asked (not
 // an anticipated one), draws that frame once off-screen with it, then lets the frames use it.

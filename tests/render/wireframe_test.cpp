@@ -13,9 +13,11 @@
 // whichever way Lambert's face normal is made, in either wireframe style.
 #include <algorithm>
 #include <cstring>
+#include <set>
 #include <vector>
 #include "compare.h"
 #include "gpu_fixture.h"
+#include "render/first_draws.h"
 #include "render/pass_shape.h"
 #include "scene/shapes.h"
 #include "scene/state.h"
@@ -243,6 +245,34 @@ TEST_F(Wireframe, AutoDrawsFilledOnlyModelsOfManyTriangles) {
             EXPECT_FALSE(a.rgba == other.rgba) << modelName(model) << ": the two styles draw apart";
         }
     EXPECT_EQ(automatic.messages() + lines.messages() + filled.messages(), 0);
+}
+
+// The window's warm-up first draws the wireframe in polygon mode LINE whatever the model it
+// starts on: Auto on llvmpipe draws the teapot's in filled edges and the others' in LINE, and
+// LINE left out compiled on the frame that first showed it (the key table's `m` from the
+// teapot's wireframe to the second cube's: 157 ms). Filled edges only from a model drawn so
+// (another's de-indexed copy would be made for the warm draw alone).
+TEST_F(Wireframe, TheWarmUpFirstDrawsTheLinesWhateverTheModel) {
+    StyledRenderer automatic(Shading::Hybrid, WireframeStyle::Auto), lines(Shading::Hybrid, WireframeStyle::PolygonLines);
+    auto stylesWarmed = [](const Renderer& r, int model) {
+        State like;
+        like.model = model;
+        std::set<WireframeStyle> styles;
+        for (const State& w : warmUpStates(r, like))
+            if (w.wireframe) styles.insert(wireframeOf(r, w));
+        return styles;
+    };
+    const std::set<WireframeStyle> both{WireframeStyle::PolygonLines, WireframeStyle::FilledEdges};
+    EXPECT_EQ(stylesWarmed(automatic.h.renderer, Teapot), both);
+    for (int model : {int(Cube), int(Teapot), int(Cone)})
+        EXPECT_EQ(stylesWarmed(lines.h.renderer, model), std::set{WireframeStyle::PolygonLines}) << modelName(model);
+    for (int model : {int(Cube), int(Cone)})
+        EXPECT_EQ(stylesWarmed(automatic.h.renderer, model), std::set{WireframeStyle::PolygonLines}) << modelName(model);
+    State like;
+    like.model = Teapot;
+    for (const State& w : warmUpStates(automatic.h.renderer, like))
+        if (!w.wireframe) EXPECT_EQ(w.model, Teapot) << "the filled states are like's model's";
+    EXPECT_EQ(automatic.messages() + lines.messages(), 0);
 }
 
 // The soak's slow frame (seed 1, frame 1,270): the sphere in wireframe, Lambert, the sliding
