@@ -69,26 +69,33 @@ FramePlan prepareWarmPlan(Renderer& r, const State& s, VkExtent2D small) {
     return plan;
 }
 
+namespace {
+
+// The first variant a frame has asked for that is made and not yet first drawn (collected
+// first); the anticipated ones wait for idle time that can hold their first draw
+// (render/anticipation.h).
+const PipelineKey* nextAskedVariant(ModelPipelines& m) {
+    collectBuilt(m);
+    for (const auto& [key, created] : m.created)
+        if (!m.speculative.count(key)) return &key;
+    return nullptr;
+}
+
+}  // namespace
+
 bool warmNextVariant(Renderer& r) {
     ModelPipelines& m = r.modelPipelines;
-    collectBuilt(m);
-    // The variants frames have asked for; the anticipated ones wait for idle time that can
-    // hold their first draw (render/anticipation.h).
-    auto it = m.created.begin();
-    while (it != m.created.end() && m.speculative.count(it->first)) ++it;
-    if (it == m.created.end()) return false;
+    const PipelineKey* next = nextAskedVariant(m);
+    if (!next) return false;
     // From here prepareFrame picks it for the state that asked.
-    const PipelineKey key = it->first;
+    const PipelineKey key = *next;
     warmFrame(r, takeCreated(m, key), {key});
     return true;
 }
 
 double nextVariantDrawSeconds(Renderer& r) {
-    ModelPipelines& m = r.modelPipelines;
-    collectBuilt(m);
-    for (const auto& [key, created] : m.created)
-        if (!m.speculative.count(key)) return firstDrawSeconds(r, {key});  // warmNextVariant's
-    return r.warmDrawSeconds;
+    const PipelineKey* next = nextAskedVariant(r.modelPipelines);
+    return next ? firstDrawSeconds(r, {*next}) : r.warmDrawSeconds;
 }
 
 std::vector<State> warmUpStates(const Renderer& r, const State& like) {
